@@ -15,6 +15,7 @@ pub const PREC: u32 = 320;
 pub mod mp_elliptic;
 pub mod mp_frame;
 pub mod mp_jacobi;
+pub mod mp_kirchhoff;
 pub mod mp_poly;
 pub mod mp_rod;
 pub mod points_elliptic;
