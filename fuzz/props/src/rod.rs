@@ -3,7 +3,8 @@
 //! κ_min → 0 ⇔ λ = tP, a = 2 + ε), then evaluated at s over many periods.
 //!
 //! Checked: no panic; an invalid rod gives a typed error (never a panic); a valid rod never gives
-//! NaN or infinity (position, tangent, frame); |tangent| = 1 within 8 eps; continuity in s
+//! NaN or infinity (position, tangent, frame); |tangent| = 1 within the tangent budget
+//! 32 eps·max(1, |s|); continuity in s
 //! (|r(s + h) − r(s)| ≤ h plus the position budget); f32 and f64 agree (the f32 rod built from
 //! the same f32-exact parameters) within 64 eps_f32 · max(1, |s|, √u3).
 
@@ -152,9 +153,13 @@ fn check_prec<T: Real>(c: &RodCase) -> Result<Option<([f64; 3], f64)>, String> {
         return Err(format!("tangent({s:?}) = {tg:?} not finite"));
     }
     let n = tg.iter().map(|&x| fl(x) * fl(x)).sum::<f64>().sqrt();
-    if (n - 1.0).abs() > 8.0 * eps {
+    // The documented tangent budget (Rod::tangent, issue 4): |t − t_ref| ≤ 32 eps·max(1, |s|),
+    // which bounds ||t| − 1| too. (This property used a flat 8 eps before, stricter than the
+    // contract: large λ, a give ρφ̇ = q/2ρ + λρ/2 as a sum of terms ≫ 1.)
+    let tb = 32.0 * eps * fl(s).abs().max(1.0);
+    if (n - 1.0).abs() > tb {
         return Err(format!(
-            "|tangent({s:?})| − 1 = {:e} = {:.1} eps (> 8)",
+            "|tangent({s:?})| − 1 = {:e} = {:.1} eps (> 32 eps·max(1, |s|) = {tb:e})",
             n - 1.0,
             (n - 1.0) / eps
         ));

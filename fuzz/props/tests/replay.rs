@@ -110,3 +110,33 @@ fn replay_rod_corpus() {
     }
     assert!(n > 0, "no rod corpus");
 }
+
+/// Triage helper: replay every file of the directory `$FUZZ_REPLAY_DIR` through the rod
+/// properties and print one line per failing input (`FUZZ_REPLAY_DIR=fuzz/artifacts/rod cargo
+/// test -p elastica-fuzz-props --test replay -- --ignored replay_rod_dir --nocapture`).
+#[test]
+#[ignore = "triage helper: needs FUZZ_REPLAY_DIR"]
+fn replay_rod_dir() {
+    let Ok(dir) = std::env::var("FUZZ_REPLAY_DIR") else {
+        return;
+    };
+    let mut paths: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.is_file())
+        .collect();
+    paths.sort();
+    let (mut n, mut bad) = (0, 0);
+    for p in &paths {
+        let bytes = std::fs::read(p).unwrap_or_default();
+        if let Some(case) = decode::<rod::RodCase>(&bytes) {
+            n += 1;
+            if let Err(m) = rod::check(&case) {
+                bad += 1;
+                println!("FAIL {}: {m}", p.display());
+            }
+        }
+    }
+    println!("{bad} of {n} decoded inputs fail ({} files)", paths.len());
+}

@@ -2,6 +2,7 @@
 //! (ρH, ρG, a) (eq. 5.20–5.26) and from a helix's radius and pitch (eq. 4.1, ERRATA B6).
 //! They keep the root differences exact: the rod is built from the roots they define, not by
 //! re-solving p3 from rounded (λ, tP, a).
+use crate::dd::Dd;
 use crate::domain::check_inputs;
 use crate::error::DomainError;
 use crate::rod::Rod;
@@ -154,11 +155,54 @@ fn envelope_branch<T: Real>(
     Ok((lambda, tp, r, q))
 }
 
-/// Real roots of the monic quartic x⁴ + c2 x² + c1 x + c0, ascending, by bisection on the
-/// monotone pieces between the critical points (roots of the cubic 4x³ + 2c2 x + c1).
-fn depressed_quartic_roots<T: Real>(c2: T, c1: T, c0: T) -> heapless::Vec<T, 4> {
-    let qv = |x: T| ((x * x + c2) * x + c1) * x + c0;
+/// The depressed quartic Q(x) = x⁴ + c2 x² + c1 x + c0 of [`roots_params`], with c2 and c0 in
+/// double-word (they are polynomials in the exact roots and cancel near the singular sets).
+#[derive(Clone, Copy)]
+struct Quartic<T> {
+    c2: Dd<T>,
+    c1: T,
+    c0: Dd<T>,
+}
+
+impl<T: Real> Quartic<T> {
+    /// Q(x) in double-word.
+    fn eval(&self, x: T) -> Dd<T> {
+        Dd::prod(x, x)
+            .add(self.c2)
+            .mul_t(x)
+            .add_t(self.c1)
+            .mul_t(x)
+            .add(self.c0)
+    }
+    /// Bound on the error of Q(x) as a function of the true roots: c1 = −8q' carries the
+    /// rounding of q' = ±√P (≤ 2 eps relative), everything else is double-word (eps² of the
+    /// terms' magnitudes).
+    fn tol(&self, x: T) -> T {
+        let ax = x.abs();
+        let mag = ((ax * ax + self.c2.hi.abs()) * ax + self.c1.abs()) * ax + self.c0.hi.abs();
+        T::c(4.0) * T::EPS * self.c1.abs() * ax + T::c(64.0) * T::EPS * T::EPS * mag
+    }
+}
+
+/// Real roots of Q, ascending, by bisection (signs of the double-word Q) on the monotone pieces
+/// between the critical points (roots of the cubic 4x³ + 2c2 x + c1). A critical point where
+/// |Q| is within [`Quartic::tol`] of zero is a double root (one entry): the decision follows the
+/// rounding of the inputs, not a fixed fraction of the coefficients' size, so roots that are
+/// clearly not realisable are rejected in f32 as in f64 (fuzz: f32 accepted
+/// (−3.99963, 0, 1.0045), whose Q has its minimum 0.07 above zero).
+fn depressed_quartic_roots<T: Real>(qd: &Quartic<T>) -> heapless::Vec<T, 4> {
+    let sign = |x: T| -> i8 {
+        let v = qd.eval(x);
+        if v.hi > T::ZERO {
+            1
+        } else if v.hi < T::ZERO {
+            -1
+        } else {
+            0
+        }
+    };
     let mut out: heapless::Vec<T, 4> = heapless::Vec::new();
+    let (c2, c1, c0) = (qd.c2.t(), qd.c1, qd.c0.t());
     let bound = T::ONE + c2.abs().max(c1.abs()).max(c0.abs());
     let mut pts: heapless::Vec<T, 5> = heapless::Vec::new();
     let _ = pts.push(-bound);
@@ -179,34 +223,34 @@ fn depressed_quartic_roots<T: Real>(c2: T, c1: T, c0: T) -> heapless::Vec<T, 4> 
         if hi <= lo {
             continue;
         }
-        let (flo, fhi) = (qv(lo), qv(hi));
-        if flo == T::ZERO {
+        let (slo, shi) = (sign(lo), sign(hi));
+        if slo == 0 {
             if out.last() != Some(&lo) {
                 let _ = out.push(lo);
             }
             continue;
         }
-        if fhi == T::ZERO {
+        if shi == 0 {
             let _ = out.push(hi);
             continue;
         }
-        if (flo > T::ZERO) == (fhi > T::ZERO) {
-            // touching a double root at a critical point within rounding
-            let mid = if flo.abs() < fhi.abs() { lo } else { hi };
-            if qv(mid).abs() <= T::c(64.0) * T::EPS * bound * bound * bound * bound
-                && out.last() != Some(&mid)
-            {
+        if slo == shi {
+            // no sign change: a double root at a critical point if |Q| there is within the
+            // rounding of the inputs (the outer ends ±bound are never critical points)
+            let (flo, fhi) = (qd.eval(lo).t().abs(), qd.eval(hi).t().abs());
+            let mid = if flo < fhi { lo } else { hi };
+            let crit = mid != -bound && mid != bound;
+            if crit && qd.eval(mid).t().abs() <= qd.tol(mid) && out.last() != Some(&mid) {
                 let _ = out.push(mid);
             }
             continue;
         }
-        let up = fhi > T::ZERO;
         for _ in 0..cap {
             let mid = lo + (hi - lo) * T::HALF;
             if mid <= lo || mid >= hi {
                 break;
             }
-            if (qv(mid) > T::ZERO) == up {
+            if sign(mid) == shi {
                 hi = mid;
             } else {
                 lo = mid;
@@ -217,61 +261,137 @@ fn depressed_quartic_roots<T: Real>(c2: T, c1: T, c0: T) -> heapless::Vec<T, 4> 
     out
 }
 
-/// All (λ, tP, a) whose p3 has the roots (u1, u2, u3) (eq. 2.28 backwards), ascending in λ.
-///
-/// With S1 = u1 + u2 + u3, S2 = u1u2 + u1u3 + u2u3, P = −u1u2u3 ≥ 0 and q' = λa − 2tP = ±√P:
-/// a = (S1 + λ²)/2, tP = (λa − q')/2, and λ solves λ⁴ + 2S1λ² − 8q'λ + S1² − 4S2 − 16 = 0.
-/// The branches with q' = −√P are the mirror images λ → −λ, tP → −tP (Sec. II E).
-///
-/// Domain: finite, u1 ≤ 0 ≤ u2 ≤ u3, u3 > 0.
-pub fn roots_params<T: Real>(
+/// One branch of [`roots_params`]: (λ, tP, a) and q = 2tP − λa = −q', exact in sign and
+/// accurate to 2 eps from the roots (q' = ±√(−u1)√u2√u3), never recomputed from the rounded
+/// (λ, tP, a) (near m = 1 and n = 1 at once q is below the rounding of 2tP − λa and its sign
+/// decides the direction of the φ turn, ERRATA C1, C4).
+#[derive(Clone, Copy, Debug)]
+struct Branch<T> {
+    p: Params<T>,
+    q: T,
+}
+
+/// Every branch, in the order documented at [`roots_params`].
+fn roots_branches<T: Real>(
     u1: T,
     u2: T,
     u3: T,
-) -> Result<heapless::Vec<Params<T>, 8>, DomainError> {
+) -> Result<heapless::Vec<Branch<T>, 8>, DomainError> {
     if !(u1.is_finite() && u2.is_finite() && u3.is_finite()) {
         return Err(DomainError::NotFinite);
     }
     if !(u1 <= T::ZERO && T::ZERO <= u2 && u2 <= u3 && u3 > T::ZERO) {
         return Err(DomainError::InvalidRoots);
     }
-    let s1 = u1 + u2 + u3;
-    let s2 = u1 * u2 + u1 * u3 + u2 * u3;
-    let p = -(u1 * u2 * u3);
-    let qp = p.max(T::ZERO).sqrt();
-    let c2 = T::TWO * s1;
-    let c0 = s1 * s1 - T::c(4.0) * s2 - T::c(16.0);
-    let mut out: heapless::Vec<Params<T>, 8> = heapless::Vec::new();
+    // every rod has u3 ≤ a + 2 and −u1 ≤ λ² + 4 (z1 ≥ −1, z1 + z2 ≥ −2, Appendix C), so
+    // larger roots belong to no accepted (λ, tP, a) and would only overflow the quartic
+    let lim = crate::domain::param_limit::<T>() + T::c(4.0);
+    if !(u3 <= lim && -u1 <= lim) {
+        return Err(DomainError::TooLarge {
+            limit: lim.to_f64(),
+        });
+    }
+    // S1 = u1 + u2 + u3, S2 = u1u2 + u1u3 + u2u3 in double-word (exact inputs)
+    let s1 = Dd::new(u1).add_t(u2).add_t(u3);
+    let s2 = Dd::prod(u1, u2).add(Dd::prod(u1, u3)).add(Dd::prod(u2, u3));
+    // √P = √(−u1 u2 u3) as a product of square roots (no underflow of the product)
+    let qp = (-u1).sqrt() * u2.sqrt() * u3.sqrt();
+    let four = T::c(4.0);
+    // c0 = S1² − 4 S2 − 16 = (S1 − 4)(S1 + 4) − 4 S2: no cancellation against 16
+    let c0 = s1.add_t(-four).mul(s1.add_t(four)).sub(s2.scale(four));
+    let mut out: heapless::Vec<Branch<T>, 8> = heapless::Vec::new();
     for sign in [T::ONE, -T::ONE] {
         let q = sign * qp;
         if sign < T::ZERO && qp == T::ZERO {
             break; // mirror set identical to the first when P = 0
         }
-        let c1 = T::c(-8.0) * q;
-        for lambda in depressed_quartic_roots(c2, c1, c0) {
-            let a = (s1 + lambda * lambda) * T::HALF;
+        let qd = Quartic {
+            c2: s1.scale(T::TWO),
+            c1: T::c(-8.0) * q,
+            c0,
+        };
+        for lambda in depressed_quartic_roots(&qd) {
+            let a = s1.add(Dd::prod(lambda, lambda)).t() * T::HALF;
             let tp = (lambda * a - q) * T::HALF;
-            let _ = out.push((lambda, tp, a));
+            let _ = out.push(Branch {
+                p: (lambda, tp, a),
+                q: -q,
+            });
         }
     }
-    // ascending in λ: repeated minimum extraction (≤ 8 entries, no indexing, no panics)
-    let mut sorted: heapless::Vec<Params<T>, 8> = heapless::Vec::new();
+    // Ascending in λ by repeated minimum extraction (≤ 8 entries, no indexing, no panics).
+    // Near m = 1 or n = 1 (P → 0) each λ of the q' = +√P set has a twin in the −√P set:
+    // with E(λ) = λ⁴ + 2S1λ² + c0, Q± = E ∓ 8√P λ, the twins sit at λ0 ± 8√P λ0/E'(λ0) and
+    // E'(λ0) = 8 λ0 a, so λ(+√P) − λ(−√P) = 2√P/a to first order. Twins that agree within
+    // their rounding (8 eps·max|λ|) are therefore put in their true order by the sign of a
+    // (a > 0: the −√P twin first), not by the last bits of two bisections, which differ
+    // between f32 and f64 (fuzz: branch 0 of (−1.56e−15, 5.55e−15, 1.99) had opposite φ turns).
+    let plus = |b: &Branch<T>| b.q < T::ZERO; // q = −q'
+    let before = |x: &Branch<T>, y: &Branch<T>| -> bool {
+        let (lx, ly) = (x.p.0, y.p.0);
+        let tie = (lx - ly).abs() <= T::c(8.0) * T::EPS * lx.abs().max(ly.abs());
+        if tie && plus(x) != plus(y) {
+            let plus_first = !(x.p.2 + y.p.2 > T::ZERO);
+            plus(x) == plus_first
+        } else {
+            lx < ly
+        }
+    };
+    let mut sorted: heapless::Vec<Branch<T>, 8> = heapless::Vec::new();
     let mut taken = [false; 8];
     for _ in 0..out.len() {
-        let mut best: Option<(usize, Params<T>)> = None;
-        for (i, (&p, &t)) in out.iter().zip(taken.iter()).enumerate() {
-            if !t && best.is_none_or(|(_, b)| p.0 < b.0) {
-                best = Some((i, p));
+        let mut best: Option<(usize, Branch<T>)> = None;
+        for (i, (b, &t)) in out.iter().zip(taken.iter()).enumerate() {
+            if !t && best.is_none_or(|(_, c)| before(b, &c)) {
+                best = Some((i, *b));
             }
         }
-        if let Some((i, p)) = best {
+        if let Some((i, b)) = best {
             if let Some(t) = taken.get_mut(i) {
                 *t = true;
             }
-            let _ = sorted.push(p);
+            let _ = sorted.push(b);
         }
     }
     Ok(sorted)
+}
+
+/// All (λ, tP, a) whose p3 has the roots (u1, u2, u3) (eq. 2.28 backwards), ascending in λ.
+///
+/// With S1 = u1 + u2 + u3, S2 = u1u2 + u1u3 + u2u3, P = −u1u2u3 ≥ 0 and q' = λa − 2tP = ±√P:
+/// a = (S1 + λ²)/2, tP = (λa − q')/2, and λ solves λ⁴ + 2S1λ² − 8q'λ + S1² − 4S2 − 16 = 0.
+/// The branches with q' = −√P are the mirror images λ → −λ, tP → −tP (Sec. II E).
+///
+/// Rounding-aware decisions: S1, S2 and the constant term (S1 − 4)(S1 + 4) − 4S2 are kept in
+/// double-word and the quartic is evaluated in double-word, so the number of real λ is decided
+/// by the inputs, not by the rounding of S1² − 16 (fuzz: f32 found spurious λ ≈ 0, a = −2
+/// branches for the roots (−3.9999998, 1.1e−16, 2.2e−16) where f64 found none); a touching
+/// (double) λ is accepted only within the rounding of q' (see `depressed_quartic_roots`).
+/// Where P → 0 (m → 1, n → 1) the two sets give twin λ that differ by 2√P/a only; twins that
+/// agree within 8 eps·|λ| are put in their true order from that first-order difference (the
+/// −√P twin first when a > 0), so a branch index means the same rod in f32 and f64 instead of
+/// following the last bit of λ.
+///
+/// Domain: finite, u1 ≤ 0 ≤ u2 ≤ u3, u3 > 0, u3 and −u1 ≤ [`crate::param_limit`].
+///
+/// ```
+/// // the helix of the circle λ = tP = a = 1 has roots (−1, 1, 1)
+/// let b = elastica::roots_params(-1.0f32, 1.0, 1.0).unwrap();
+/// assert!(b.iter().any(|&(l, t, a)| (l - 1.0).abs() < 1e-5 && (t - 1.0).abs() < 1e-5 && (a - 1.0).abs() < 1e-5));
+/// // roots no rod has: Q(λ) stays 0.07 above zero (rejected in f32 as in f64)
+/// assert!(elastica::roots_params(-3.9996338f32, 0.0, 1.0045142).unwrap().is_empty());
+/// ```
+pub fn roots_params<T: Real>(
+    u1: T,
+    u2: T,
+    u3: T,
+) -> Result<heapless::Vec<Params<T>, 8>, DomainError> {
+    let b = roots_branches(u1, u2, u3)?;
+    let mut out: heapless::Vec<Params<T>, 8> = heapless::Vec::new();
+    for x in b.iter() {
+        let _ = out.push(x.p);
+    }
+    Ok(out)
 }
 
 impl<T: Real> Rod<T> {
@@ -357,8 +477,11 @@ impl<T: Real> Rod<T> {
     /// assert!(b.iter().any(|&(l, t, a)| (l - 1.0).abs() < 1e-12 && (t - 1.0).abs() < 1e-12 && (a - 1.0).abs() < 1e-12));
     /// ```
     pub fn from_roots(u1: T, u2: T, u3: T, branch: usize) -> Result<Self, DomainError> {
-        let list = roots_params(u1, u2, u3)?;
-        let &(lambda, tp, a) = list.get(branch).ok_or(DomainError::InvalidRoots)?;
+        let list = roots_branches(u1, u2, u3)?;
+        let &Branch {
+            p: (lambda, tp, a),
+            q,
+        } = list.get(branch).ok_or(DomainError::InvalidRoots)?;
         check_inputs(lambda, tp, a)?;
         let (h, l) = a.two_sum(-u3);
         let r = RootData {
@@ -370,7 +493,6 @@ impl<T: Real> Rod<T> {
             d31: u3 - u1,
             v1: h + l,
         };
-        let q = crate::roots::coeffs(lambda, tp, a).q.t();
         Ok(Rod::from_parts(lambda, tp, a, r, q))
     }
 }

@@ -314,6 +314,20 @@ impl<T: Real> Rod<T> {
     }
 
     /// Unit tangent r'(s) = (ρ̇ cos φ − ρφ̇ sin φ, ρ̇ sin φ + ρφ̇ cos φ, ż) (eq. 2.25).
+    ///
+    /// Accuracy: budget |t − t_ref| ≤ 32 eps·max(1, |s|) (the issue-4 scale of the positions;
+    /// host-tests `rod_tangent` against the MPFR reference tangent), which also bounds
+    /// ||t| − 1|; measured ≤ 9.2 (f64) and ≤ 7.2 (f32) in those units over all singular sets
+    /// (crate docs). ||t| − 1| is not 1 ulp: ρφ̇ = q/(2ρ) + λρ/2 is a sum of terms that can
+    /// exceed 1 for large λ, a.
+    ///
+    /// ```
+    /// let rod = elastica::Rod::new(-4.0f64, -6.0, 21.31731).unwrap();
+    /// let s = -3.9843735694885254;
+    /// let t = rod.tangent(s).unwrap();
+    /// let n = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+    /// assert!((n - 1.0).abs() <= 32.0 * f64::EPSILON * s.abs().max(1.0));
+    /// ```
     pub fn tangent(&self, s: T) -> Result<[T; 3], EvalError> {
         let ph = self.phase(s)?;
         let cyl = self.cyl_at(&ph);
