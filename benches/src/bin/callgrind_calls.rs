@@ -1,0 +1,388 @@
+//! Fixed kernel calls for noise-free instruction counts under `valgrind --tool=callgrind`
+//! (issue 8, "Benches and noise-free counts"). Driven by `scripts/callgrind.sh`, which writes
+//! `docs/callgrind.md` and checks `docs/callgrind-baseline.tsv`.
+//!
+//! ```text
+//! callgrind_calls list           # every case name, one a line (f32/NAME and f64/NAME)
+//! callgrind_calls f64/ellip_k    # run one case; prints `calls=N` (N kernel calls measured)
+//! ```
+//!
+//! Method. Each case builds its inputs (the same deterministic point sets as the criterion
+//! benches, `benches::elliptic`, 256 points; rods: 256 arcs over ±10 periods, as `rod.rs`),
+//! evaluates every point once as a warm-up, then calls [`measured`] once, which evaluates
+//! every point once more. `measured` is `#[inline(never)]` and the script runs callgrind with
+//! `--toggle-collect='callgrind_calls::measured*' --collect-atstart=no`, so the counted
+//! instructions are exactly those executed inside `measured` (its callees included): N kernel
+//! calls, their inputs loaded through `black_box`, their results stored through `black_box`.
+//! Instructions per call = Ir / N. Callgrind counts are exact and, for a given binary and
+//! input, identical from run to run (no sampling, no timer); the loop overhead (a load, a
+//! store, an increment and a branch, a handful of instructions) is shown by the `empty` case.
+//!
+//! With `CALLGRIND_CALLS_TIME=P` the case runs natively P times and prints the fastest pass in
+//! ns (`ns_per_pass=…`, before `calls=N`): the wall-clock companion of the counts, used by the
+//! script for the time column of the rod-point breakdown (timing is noisy; counts are not).
+//!
+//! The `piece_*` cases evaluate the parts of one rod point (positions only) separately, at the
+//! arguments that `Rod::position` passes them at the same 256 arcs, for the cost breakdown
+//! "Where a rod point goes" in `docs/callgrind.md`.
+use std::hint::black_box;
+
+use benches::{cast, elliptic as sets, SplitMix64, N_POINTS};
+use elastica::{a_min, FastRod, FrameWant, Rod, Want};
+use elastica_elliptic as ee;
+use elastica_elliptic::JacobiParam;
+use elastica_polyroots::{cubic_roots, quartic_roots};
+use elastica_real::Real;
+
+/// Every case, without its precision prefix (`f32/` or `f64/`).
+const CASES: [&str; 34] = [
+    "empty",
+    "sin_cos",
+    "ellip_k",
+    "ellip_e",
+    "ellip_f",
+    "ellip_einc",
+    "ellip_pi",
+    "ellip_piinc",
+    "carlson_rf",
+    "carlson_rd",
+    "carlson_rj",
+    "carlson_rc",
+    "jacobi_sncndn",
+    "jacobi_param_new",
+    "jacobi_param_sncndn",
+    "cubic_roots",
+    "quartic_roots",
+    "rod_new",
+    "rod_position",
+    "rod_sample_position",
+    "rod_sample_tangent",
+    "rod_sample_all",
+    "rod_with_frame",
+    "frame_orientation",
+    "frame_sample_all",
+    "fast_rod_new",
+    "fast_position",
+    "positions_grid_point",
+    "fast_grid_point",
+    "piece_phase",
+    "piece_jacobi",
+    "piece_rd",
+    "piece_rj",
+    "piece_sin_cos_sqrt",
+];
+
+/// The counted region: `f` on every point once, inputs and results through `black_box`.
+/// Never inlined, so callgrind's `--toggle-collect` sees its entry and exit.
+#[inline(never)]
+fn measured<P: Copy, R>(pts: &[P], f: &mut impl FnMut(P) -> R) {
+    for &p in pts {
+        black_box(f(black_box(p)));
+    }
+}
+
+/// Warm up (every point once, not counted), then the counted pass. Returns the call count.
+///
+/// With `CALLGRIND_CALLS_TIME=P` in the environment (a timing run, not under valgrind), the
+/// pass is repeated P times instead and the fastest pass is printed as `ns_per_pass=…`.
+fn run<P: Copy, R>(pts: &[P], mut f: impl FnMut(P) -> R) -> usize {
+    for &p in pts {
+        black_box(f(black_box(p)));
+    }
+    let passes: u32 = std::env::var("CALLGRIND_CALLS_TIME")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
+    if passes == 0 {
+        measured(pts, &mut f);
+    } else {
+        let mut best = f64::INFINITY;
+        for _ in 0..passes {
+            let t = std::time::Instant::now();
+            measured(pts, &mut f);
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+        println!("ns_per_pass={:.1}", best * 1e9);
+    }
+    pts.len()
+}
+
+/// The rod of the per-point cases: a generic 3D rod (m ≈ 0.80, n ≈ 0.82) that the per-rod
+/// Chebyshev path (`FastRod`) accepts, the `generic` rod of `benches/benches/rod_fast.rs`.
+const ROD: (f64, f64, f64) = (0.3, 0.7, 2.5);
+
+/// 16 generic rods for the construction cases: λ, tP uniform in [−1, 1), a = a_min(λ, tP) plus
+/// a log-uniform margin in [0.05, 3) (inside the domain, away from its boundary).
+fn rod_params<T: Real>() -> Vec<[T; 3]> {
+    let mut g = SplitMix64::new(0x0c0d);
+    let mut v = Vec::new();
+    while v.len() < 16 {
+        let l = g.uniform(-1.0, 1.0);
+        let t = g.uniform(-1.0, 1.0);
+        let margin = g.log_uniform(0.05, 3.0);
+        if let Ok(am) = a_min(l, t) {
+            let p = [T::c(l), T::c(t), T::c(am + margin)];
+            if Rod::new(p[0], p[1], p[2]).is_ok() {
+                v.push(p);
+            }
+        }
+    }
+    v
+}
+
+/// 256 arc lengths spread over ±10 periods (the golden-ratio sequence of the rod benches).
+fn arcs<T: Real>(rod: &Rod<T>) -> Vec<T> {
+    let s_per = rod.constants().s_per.map_or(f64::INFINITY, |p| p.to_f64());
+    let span = if s_per.is_finite() {
+        10.0 * s_per
+    } else {
+        50.0
+    };
+    (0..N_POINTS)
+        .map(|i| T::c(-span + 2.0 * span * ((i as f64 * 0.618_033_988_75) % 1.0)))
+        .collect()
+}
+
+/// Coefficients (highest first) of lead·∏(x − r)·∏(x² − 2re x + re² + im²).
+fn coeffs(lead: f64, real: &[f64], pairs: &[(f64, f64)]) -> Vec<f64> {
+    let mut c = vec![lead];
+    let mut mul = |q: &[f64]| {
+        let mut n = vec![0.0; c.len() + q.len() - 1];
+        for (i, a) in c.iter().enumerate() {
+            for (j, b) in q.iter().enumerate() {
+                n[i + j] += a * b;
+            }
+        }
+        c = n;
+    };
+    for &r in real {
+        mul(&[1.0, -r]);
+    }
+    for &(re, im) in pairs {
+        mul(&[1.0, -2.0 * re, re * re + im * im]);
+    }
+    c
+}
+
+/// The `random` polynomial set of `benches/benches/polyroots.rs` (same seeds): half from
+/// random roots with magnitudes 1e-3…1e3 (some complex pairs), half with coefficients
+/// uniform in [−1, 1].
+fn poly_set<const K: usize>(seed: u64) -> Vec<[f64; K]> {
+    let deg = K - 1;
+    let mut g = SplitMix64::new(seed);
+    (0..N_POINTS)
+        .map(|i| {
+            let c = if i % 2 == 0 {
+                let mut real = vec![];
+                let mut pairs = vec![];
+                let mut left = deg;
+                while left > 0 {
+                    let s = if g.unit() < 0.5 { -1.0 } else { 1.0 };
+                    let mag = g.log_uniform(1e-3, 1e3);
+                    if left >= 2 && g.unit() < 0.3 {
+                        pairs.push((s * mag, g.log_uniform(1e-3, 1e3)));
+                        left -= 2;
+                    } else {
+                        real.push(s * mag);
+                        left -= 1;
+                    }
+                }
+                coeffs(g.log_uniform(1e-3, 1e3), &real, &pairs)
+            } else {
+                (0..=deg).map(|_| g.uniform(-1.0, 1.0)).collect()
+            };
+            let mut a = [0.0; K];
+            a.copy_from_slice(&c);
+            a
+        })
+        .collect()
+}
+
+/// Run the case `name` in precision `T` (`N`: the Chebyshev size of `FastRod` for `T`, as in
+/// the `rod_fast` bench). Returns the number of calls counted, or `None` for an unknown name.
+fn case<T: Real, const N: usize>(name: &str) -> Option<usize> {
+    let n = N_POINTS;
+    let rod = Rod::<T>::new(T::c(ROD.0), T::c(ROD.1), T::c(ROD.2)).ok()?;
+    let s = arcs(&rod);
+    Some(match name {
+        "empty" => run(&cast::<T, 1>(&sets::m(n)), |[m]| m),
+        "sin_cos" => run(&cast::<T, 2>(&sets::u_m(n)), |[u, _]| u.sin_cos()),
+        "ellip_k" => run(&cast::<T, 1>(&sets::m(n)), |[m]| ee::ellip_k(m)),
+        "ellip_e" => run(&cast::<T, 1>(&sets::m(n)), |[m]| ee::ellip_e(m)),
+        "ellip_f" => run(&cast::<T, 2>(&sets::phi_m(n)), |[p, m]| ee::ellip_f(p, m)),
+        "ellip_einc" => run(&cast::<T, 2>(&sets::phi_m(n)), |[p, m]| {
+            ee::ellip_einc(p, m)
+        }),
+        "ellip_pi" => run(&cast::<T, 2>(&sets::n_m(n)), |[c, m]| ee::ellip_pi(c, m)),
+        "ellip_piinc" => run(&cast::<T, 3>(&sets::n_phi_m(n)), |[c, p, m]| {
+            ee::ellip_piinc(c, p, m)
+        }),
+        "carlson_rf" => run(&cast::<T, 3>(&sets::xyz(n)), |[x, y, z]| {
+            ee::carlson_rf(x, y, z)
+        }),
+        "carlson_rd" => run(&cast::<T, 3>(&sets::xyz(n)), |[x, y, z]| {
+            ee::carlson_rd(x, y, z)
+        }),
+        "carlson_rj" => run(&cast::<T, 4>(&sets::xyzp(n)), |[x, y, z, p]| {
+            ee::carlson_rj(x, y, z, p)
+        }),
+        "carlson_rc" => run(&cast::<T, 2>(&sets::xy(n)), |[x, y]| ee::carlson_rc(x, y)),
+        "jacobi_sncndn" => run(&cast::<T, 2>(&sets::u_m(n)), |[u, m]| {
+            ee::jacobi_sncndn(u, m)
+        }),
+        "jacobi_param_new" => run(&cast::<T, 1>(&sets::m(n)), |[m]| JacobiParam::from_m(m)),
+        "jacobi_param_sncndn" => {
+            // m = 0.7 (hyperbolic series), u uniform in [−K, K] as the rod passes it (the
+            // `jacobi_param/PREC/m0.7` set of the criterion bench).
+            let jp = JacobiParam::<T>::new(T::c(0.3)).ok()?;
+            let k = jp.quarter_period().to_f64();
+            let mut g = SplitMix64::new(0x5eed ^ 0.7f64.to_bits());
+            let us: Vec<T> = (0..n).map(|_| T::c(g.uniform(-k, k))).collect();
+            run(&us, |u| jp.sncndn(u))
+        }
+        "cubic_roots" => run(&cast::<T, 4>(&poly_set::<4>(31)), |[a, b, c, d]| {
+            cubic_roots(a, b, c, d)
+        }),
+        "quartic_roots" => run(&cast::<T, 5>(&poly_set::<5>(41)), |[a, b, c, d, e]| {
+            quartic_roots(a, b, c, d, e)
+        }),
+        "rod_new" => run(&rod_params::<T>(), |[l, t, a]| Rod::new(l, t, a)),
+        "rod_position" => run(&s, |x| rod.position(x)),
+        "rod_sample_position" => run(&s, |x| rod.sample(x, Want::POSITION)),
+        "rod_sample_tangent" => run(&s, |x| rod.sample(x, Want::TANGENT)),
+        "rod_sample_all" => run(&s, |x| rod.sample(x, Want::ALL)),
+        "rod_with_frame" => {
+            let rods: Vec<Rod<T>> = rod_params::<T>()
+                .into_iter()
+                .filter_map(|[l, t, a]| Rod::new(l, t, a).ok())
+                .collect();
+            run(&rods.iter().collect::<Vec<_>>(), |r| {
+                r.with_frame(T::ONE, T::ZERO)
+            })
+        }
+        "frame_orientation" => {
+            let fr = rod.with_frame(T::ONE, T::ZERO).ok()?;
+            run(&s, |x| fr.orientation(x))
+        }
+        "frame_sample_all" => {
+            let fr = rod.with_frame(T::ONE, T::ZERO).ok()?;
+            run(&s, |x| fr.sample(x, FrameWant::ALL))
+        }
+        "fast_rod_new" => {
+            let rods: Vec<Rod<T>> = rod_params::<T>()
+                .into_iter()
+                .filter_map(|[l, t, a]| Rod::new(l, t, a).ok())
+                .collect();
+            run(&rods.iter().collect::<Vec<_>>(), |r| {
+                FastRod::<T, N>::new(r)
+            })
+        }
+        "fast_position" => {
+            let fast = FastRod::<T, N>::new(&rod);
+            if !fast.is_fast() {
+                eprintln!(
+                    "note: FastRod fell back to the exact path: {:?}",
+                    fast.fallback()
+                );
+            }
+            run(&s, |x| fast.position(x))
+        }
+        "positions_grid_point" => {
+            // One positions_grid call of 256 points, counted per point.
+            let mut out = vec![[T::ZERO; 3]; n];
+            let h = grid_step(&rod);
+            let s0 = *s.first()?;
+            run(&[s0], |x| rod.positions_grid(x, h, &mut out).ok());
+            n
+        }
+        "fast_grid_point" => {
+            let fast = FastRod::<T, N>::new(&rod);
+            let mut out = vec![[T::ZERO; 3]; n];
+            let h = grid_step(&rod);
+            let s0 = *s.first()?;
+            run(&[s0], |x| fast.positions_grid(x, h, &mut out).ok());
+            n
+        }
+        // The parts of Rod::position (kernels/elastica/src/eval.rs): `phase` = reduction by
+        // whole periods + Jacobi sn cn dn; `jacobi` = sn cn dn alone at the reduced w;
+        // `rd` = the z term's R_D(cn², dn², 1); `rj` = the φ term's R_J(cn², dn², 1, n_c + n cn²);
+        // `sin_cos_sqrt` = ρ = √u and (sin φ, cos φ) of the Cartesian step.
+        "piece_phase" => run(&s, |x| rod.phase(x)),
+        "piece_jacobi" => {
+            let jp = JacobiParam::<T>::new(rod.constants().mc).ok()?;
+            let ws: Vec<T> = s
+                .iter()
+                .filter_map(|&x| rod.phase(x).ok())
+                .map(|p| p.w)
+                .collect();
+            run(&ws, |w| jp.sncndn(w))
+        }
+        "piece_rd" => {
+            let args: Vec<[T; 2]> = s
+                .iter()
+                .filter_map(|&x| rod.phase(x).ok())
+                .map(|p| [p.cn * p.cn, p.dn * p.dn])
+                .collect();
+            run(&args, |[c2, d2]| ee::raw::carlson_rd(c2, d2, T::ONE))
+        }
+        "piece_rj" => {
+            let c = rod.constants();
+            let args: Vec<[T; 3]> = s
+                .iter()
+                .filter_map(|&x| rod.phase(x).ok())
+                .map(|p| {
+                    let c2 = p.cn * p.cn;
+                    [c2, p.dn * p.dn, c.nc + c.n * c2]
+                })
+                .collect();
+            run(&args, |[c2, d2, p]| ee::raw::carlson_rj(c2, d2, T::ONE, p))
+        }
+        "piece_sin_cos_sqrt" => {
+            let args: Vec<[T; 2]> = s
+                .iter()
+                .filter_map(|&x| rod.cylindrical(x).ok())
+                .map(|c| [c.u, c.phi.unwrap_or(T::ZERO)])
+                .collect();
+            run(&args, |[u, phi]| (u.sqrt(), phi.sin_cos()))
+        }
+        _ => return None,
+    })
+}
+
+/// The grid step of the rod benches: s_per/25.6 (0.4 on an infinite period).
+fn grid_step<T: Real>(rod: &Rod<T>) -> T {
+    let s_per = rod.constants().s_per.map_or(f64::INFINITY, |p| p.to_f64());
+    T::c(if s_per.is_finite() { s_per / 25.6 } else { 0.4 })
+}
+
+fn main() {
+    let arg = std::env::args().nth(1).unwrap_or_default();
+    if arg == "list" {
+        for prec in ["f32", "f64"] {
+            for c in CASES {
+                println!("{prec}/{c}");
+            }
+        }
+        return;
+    }
+    let calls = match arg.split_once('/') {
+        Some(("f32", name)) => case::<f32, 16>(name),
+        Some(("f64", name)) => case::<f64, 32>(name),
+        _ => None,
+    };
+    let known = arg
+        .split_once('/')
+        .is_some_and(|(p, n)| (p == "f32" || p == "f64") && CASES.contains(&n));
+    match calls {
+        Some(n) => println!("calls={n}"),
+        None if known => {
+            eprintln!("case {arg:?} could not build its inputs (a kernel returned an error)");
+            std::process::exit(1);
+        }
+        None => {
+            eprintln!("usage: callgrind_calls list | callgrind_calls f32/NAME | f64/NAME");
+            eprintln!("unknown case {arg:?}; `callgrind_calls list` prints the names");
+            std::process::exit(2);
+        }
+    }
+}

@@ -1,0 +1,524 @@
+#!/usr/bin/env bash
+# Noise-free instruction counts (issue 8, "Benches and noise-free counts"): every case of the
+# `callgrind_calls` bin (benches/src/bin/callgrind_calls.rs) under valgrind --tool=callgrind,
+# the table and the cost breakdown of a rod point in docs/callgrind.md, and a regression check
+# against the committed baseline docs/callgrind-baseline.tsv.
+#
+#   bash scripts/callgrind.sh            # build, count, write docs/callgrind.md, check the baseline
+#   bash scripts/callgrind.sh --update   # the same, then rewrite the baseline from this run
+#   bash scripts/callgrind.sh f64/ellip_k f32/rod_position   # only these cases (no docs written)
+#
+# Exit status: 0 when no case costs more than MARGIN percent (default 5) above its baseline,
+# 1 when one does (the culprits are printed), 0 with a "skipped" message when valgrind is
+# missing. About 30 s on 2 cores with a warm target dir (a fresh release build of the bin adds
+# the kernels' compile time, about a minute).
+#
+# Why 5 %: callgrind counts are exact (the same binary on the same input executes the same
+# instructions, run after run, on any x86-64 host), so the margin is not there for noise. It
+# absorbs the small shifts that a change elsewhere causes through LLVM's inlining and register
+# allocation decisions, and stays below the smallest regression worth catching: one more
+# duplication step of a Carlson integral costs roughly 10-15 % of R_D or R_J, one more term of
+# a series a similar share of its kernel. Improvements beyond the margin are reported too (lock
+# them in with --update). The counts depend on the compiler: the baseline records rustc's
+# version, and a mismatch is printed beside any failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+MARGIN=${CALLGRIND_MARGIN:-5}
+update=0
+cases=()
+for a in "$@"; do
+  case "$a" in
+    --update) update=1 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
+    *) cases+=("$a") ;;
+  esac
+done
+
+if ! command -v valgrind >/dev/null 2>&1; then
+  echo "callgrind.sh: valgrind is not installed; instruction-count check SKIPPED (apt-get install valgrind)"
+  exit 0
+fi
+
+cargo build --release -q -p benches --bin callgrind_calls
+target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
+bin="$target_dir/release/callgrind_calls"
+full=0
+if [ ${#cases[@]} -eq 0 ]; then
+  full=1
+  mapfile -t cases < <("$bin" list)
+fi
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+export bin out
+# One valgrind run per case, two at a time. Only the instructions executed inside
+# callgrind_calls::measured (and its callees) are counted.
+printf '%s\n' "${cases[@]}" | xargs -P "${JOBS:-2}" -I{} bash -c '
+  c={}; f=${c//\//_}
+  valgrind --tool=callgrind --collect-atstart=no "--toggle-collect=callgrind_calls::measured*" \
+    --dump-instr=no --callgrind-out-file="$out/$f.out" "$bin" "$c" >"$out/$f.calls" 2>"$out/$f.log" \
+    || { echo "callgrind.sh: case $c failed:"; tail -5 "$out/$f.log"; exit 255; }'
+
+# Wall-clock companion of the breakdown (full runs only): the parts of a rod point timed
+# natively, one at a time after the valgrind runs, fastest of 2000 passes over the 256 points.
+if [ $full -eq 1 ]; then
+  for p in f32 f64; do
+    for c in sin_cos rod_position fast_position piece_phase piece_jacobi piece_rd piece_rj piece_sin_cos_sqrt; do
+      CALLGRIND_CALLS_TIME=2000 "$bin" "$p/$c" >"$out/time_${p}_$c"
+    done
+  done
+fi
+
+commit=$(git rev-parse --short HEAD)
+# Uncommitted changes to what is measured (the kernels, the bin, the lock file) are named.
+dirty=$(git status --porcelain -- kernels benches/src Cargo.lock 2>/dev/null | awk '{print $2}')
+if [ -n "$dirty" ]; then
+  ndirty=$(printf '%s\n' "$dirty" | wc -l)
+  commit="$commit + $ndirty uncommitted files: $(printf '%s\n' "$dirty" | paste -sd, - | sed 's/,/, /g')"
+fi
+export commit full update MARGIN
+export rustc_v=$(rustc -V) valgrind_v=$(valgrind --version)
+python3 - "${cases[@]}" <<'EOF'
+import collections, os, re, sys
+
+out, full, update = os.environ["out"], os.environ["full"] == "1", os.environ["update"] == "1"
+margin = float(os.environ["MARGIN"])
+commit, rustc_v, valgrind_v = os.environ["commit"], os.environ["rustc_v"], os.environ["valgrind_v"]
+cases = sys.argv[1:]
+base_path, doc_path = "docs/callgrind-baseline.tsv", "docs/callgrind.md"
+
+
+def parse(path):
+    """Self costs per (function, source file of the inlined code) and inclusive costs per
+    call edge of a callgrind profile (--dump-instr=no, compressed names)."""
+    names, selfc, edges = collections.defaultdict(dict), collections.Counter(), collections.Counter()
+    fn = cfn = fl = fi = None
+    pending, totals = False, None
+
+    def name(space, v):
+        # compressed names: "(id) name" defines, "(id)" refers; files and functions have
+        # separate id spaces
+        m = re.match(r"\((\d+)\)(?: (.*))?$", v)
+        if not m:
+            return v
+        if m.group(2) is not None:
+            names[space][m.group(1)] = m.group(2)
+        return names[space].get(m.group(1), "?")
+
+    for line in open(path):
+        line = line.rstrip("\n")
+        if line.startswith("fl="):
+            fl = fi = name("file", line[3:])
+        elif line.startswith(("fi=", "fe=")):
+            fi = name("file", line[3:])
+        elif line.startswith(("cfi=", "cfl=")):
+            name("file", line[4:])
+        elif line.startswith("fn="):
+            fn, fi = name("fn", line[3:]), fl
+        elif line.startswith("cfn="):
+            cfn = name("fn", line[4:])
+        elif line.startswith("calls="):
+            pending = True
+        elif line.startswith("totals:"):
+            totals = int(line.split()[1])
+        elif line[:1] in "0123456789+-*":
+            p = line.split()
+            c = int(p[1]) if len(p) > 1 else 0
+            if pending:
+                edges[(fn, cfn)] += c
+                pending = False
+            else:
+                selfc[(fn, fi)] += c
+    return selfc, edges, totals
+
+
+res = {}
+for c in cases:
+    f = c.replace("/", "_")
+    calls = int(open(f"{out}/{f}.calls").read().split("=")[1])
+    _, _, ir = parse(f"{out}/{f}.out")
+    if not ir or not calls:
+        sys.exit(f"callgrind.sh: nothing counted for {c}: did the name of "
+                 "callgrind_calls::measured change (symbol mangling)?")
+    res[c] = (calls, ir, ir / calls)
+
+# ---- baseline comparison ------------------------------------------------------------------
+base, base_rustc = {}, None
+if os.path.exists(base_path):
+    for line in open(base_path):
+        if line.startswith("# rustc:"):
+            base_rustc = line.split(":", 1)[1].strip()
+        if line.startswith("#") or line.startswith("case\t") or not line.strip():
+            continue
+        c, calls, ir, per = line.rstrip("\n").split("\t")
+        base[c] = float(per)
+
+regressions, improved, new = [], [], []
+for c, (calls, ir, per) in res.items():
+    if c not in base:
+        new.append(c)
+        continue
+    d = 100.0 * (per / base[c] - 1.0)
+    if d > margin:
+        regressions.append((c, base[c], per, d))
+    elif d < -margin:
+        improved.append((c, base[c], per, d))
+missing = [c for c in base if full and c not in res]
+
+# ---- the table ----------------------------------------------------------------------------
+names = []
+for c in cases:
+    n = c.split("/", 1)[1]
+    if n not in names:
+        names.append(n)
+unit = {p: res[f"{p}/sin_cos"][2] for p in ("f32", "f64") if f"{p}/sin_cos" in res}
+
+
+def cell(c):
+    if c not in res:
+        return " | "
+    per = res[c][2]
+    p = c.split("/")[0]
+    ratio = f"{per / unit[p]:.2f}" if p in unit else "–"
+    return f"{per:,.1f} | {ratio}"
+
+
+WHAT = {
+    "empty": "the loop alone (identity on the point): overhead included in every row",
+    "sin_cos": "libm sincos / sincosf, u ∈ [−20, 20) (the unit)",
+    "ellip_k": "K(m), m ∈ [0, 0.999)",
+    "ellip_e": "E(m)",
+    "ellip_f": "F(φ\\|m), φ ∈ [0, π/2)",
+    "ellip_einc": "E(φ\\|m)",
+    "ellip_pi": "Π(n\\|m), n ∈ [−2, 0.95)",
+    "ellip_piinc": "Π(n; φ\\|m)",
+    "carlson_rf": "R_F, arguments log-uniform in [1e-3, 1e3)",
+    "carlson_rd": "R_D",
+    "carlson_rj": "R_J (p > 0)",
+    "carlson_rc": "R_C (y > 0)",
+    "jacobi_sncndn": "sn cn dn one-shot (u, m), u ∈ [−20, 20)",
+    "jacobi_param_new": "JacobiParam::from_m (the per-m constants)",
+    "jacobi_param_sncndn": "JacobiParam::sncndn, m = 0.7, u ∈ [−K, K]",
+    "cubic_roots": "cubic, the `random` set of the polyroots bench",
+    "quartic_roots": "quartic, the `random` set",
+    "rod_new": "Rod::new (16 generic rods)",
+    "rod_position": "Rod::position (one rod, 256 arcs over ±10 periods)",
+    "rod_sample_position": "Rod::sample(s, Want::POSITION)",
+    "rod_sample_tangent": "Rod::sample(s, Want::TANGENT)",
+    "rod_sample_all": "Rod::sample(s, Want::ALL) (position, tangent, curvature)",
+    "rod_with_frame": "Rod::with_frame (16 generic rods)",
+    "frame_orientation": "RodFrame::orientation",
+    "frame_sample_all": "RodFrame::sample(s, FrameWant::ALL) (the full frame)",
+    "fast_rod_new": "FastRod::new (16 generic rods; N = 16 f32, 32 f64)",
+    "fast_position": "FastRod::position (per-rod Chebyshev path)",
+    "positions_grid_point": "Rod::positions_grid, 256 points, per point",
+    "fast_grid_point": "FastRod::positions_grid, 256 points, per point",
+    "piece_phase": "part of a rod point: period reduction + sn cn dn (Rod::phase)",
+    "piece_jacobi": "part: JacobiParam::sncndn alone at the rod's reduced w",
+    "piece_rd": "part: the z term's R_D(cn², dn², 1)",
+    "piece_rj": "part: the φ term's R_J(cn², dn², 1, n_c + n cn²)",
+    "piece_sin_cos_sqrt": "part: ρ = √u and sin_cos φ",
+}
+
+# ---- where a rod point goes ---------------------------------------------------------------
+# Categories of the call tree under `measured` in the rod_position profile. A function is in
+# the first category whose pattern matches its name; a strong category keeps everything below
+# it (exp inside the Jacobi series counts as Jacobi). Code inlined into a function of no or of
+# the weak category is assigned by its source file where that file belongs to a strong
+# category (the inlined wrappers of rd, rj and sncndn). The weak "reduction" (the rest of
+# Rod::phase_unchecked: the period reduction with rint) yields to everything strong.
+CATS = [
+    # (label, function-name pattern, source-file pattern, strong)
+    ("Jacobi sn cn dn (series, its exp/expm1/scalbn)", r"elastica_elliptic::jacobi::|^libm::math::scalbn",
+     r"kernels/elliptic/src/jacobi", True),
+    ("φ term: R_J (Carlson, incl. its atan)", r"carlson_rj::", r"kernels/elliptic/src/carlson_rj", True),
+    ("z term: R_D (Carlson)", r"carlson_rd::", r"kernels/elliptic/src/carlson_rd", True),
+    ("Cartesian step: libm sin_cos φ", r"^libm::math::sincos", r"$^", True),
+    ("reduction by whole periods (rint, two_prod) + phase glue", r"phase_unchecked|^libm::math::rint", r"$^", False),
+]
+REST = "rest: u, √u, sn³, coefficient products, k·z(s_per), k·φ(s_per), loop, Result"
+
+
+def breakdown(path):
+    selfc, edges, totals = parse(path)
+    kids = collections.defaultdict(list)
+    incl = collections.Counter()
+    files = collections.defaultdict(list)
+    for (f, fi), c in selfc.items():
+        incl[f] += c
+        files[f].append((fi or "", c))
+    for (a, b), c in edges.items():
+        if a != b:
+            kids[a].append((b, c))
+            incl[a] += c
+
+    def cat(f, pat_index):
+        for i, cat_ in enumerate(CATS):
+            if f and re.search(cat_[pat_index], f):
+                return i
+        return None
+
+    acc = collections.Counter()
+
+    def walk(f, scale, inherited, depth):
+        i = cat(f, 1)
+        here = inherited
+        if not (inherited is not None and CATS[inherited][3]):
+            here = i if i is not None else inherited
+        for fi, c in files.get(f, []):
+            where = here
+            if where is None or not CATS[where][3]:
+                j = cat(fi, 2)
+                if j is not None and CATS[j][3]:
+                    where = j
+            acc[where] += c * scale
+        if depth > 50:
+            return
+        for g, c in kids.get(f, []):
+            if incl[g]:
+                walk(g, scale * c / incl[g], here, depth + 1)
+
+    root = next(f for f in incl if f and f.startswith("callgrind_calls::measured"))
+    walk(root, 1.0, None, 0)
+    return acc, totals
+
+
+def section():
+    rows = []
+    for p in ("f32", "f64"):
+        c = f"{p}/rod_position"
+        if c not in res:
+            return ""
+        acc, tot = breakdown(f"{out}/{c.replace('/', '_')}.out")
+        rows.append((p, acc, tot, res[c][0]))
+    piece = {
+        0: "piece_jacobi",
+        1: "piece_rj",
+        2: "piece_rd",
+        3: "piece_sin_cos_sqrt",
+    }
+    L = []
+    L.append("## Where a rod point goes\n")
+    L.append(
+        "`Rod::position` (positions only) on the rod (λ, tP, a) = (0.3, 0.7, 2.5) (m ≈ 0.80, "
+        "n ≈ 0.82), 256 arcs over ±10 periods. The first columns split the callgrind profile of "
+        "the `rod_position` case by function (inclusive costs along the call tree below "
+        "`callgrind_calls::measured`, each function's self cost assigned to the part it belongs "
+        "to; code inlined into a caller counts for the caller). The `alone` columns are the "
+        "`piece_*` cases: the same part called by itself at the arguments the rod passes it "
+        "(its own call overhead and loop included), a cross-check that does not depend on "
+        "inlining. Instructions per point; × is the ratio to one libm sin_cos of the same "
+        "precision.\n"
+    )
+    L.append("| part | f32 | share | × sin_cos | f32 alone | f64 | share | × sin_cos | f64 alone |")
+    L.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    labels = [c[0] for c in CATS] + [REST]
+    for i, lab in enumerate(labels):
+        key = i if i < len(CATS) else None
+        cells = []
+        for p, acc, tot, calls in rows:
+            v = acc[key] / calls
+            alone = ""
+            if key in piece and f"{p}/{piece[key]}" in res:
+                alone = f"{res[f'{p}/{piece[key]}'][2]:,.0f}"
+            if key == 4 and f"{p}/piece_phase" in res and f"{p}/piece_jacobi" in res:
+                alone = f"{res[f'{p}/piece_phase'][2] - res[f'{p}/piece_jacobi'][2]:,.0f} (phase − jacobi)"
+            cells.append(f"{v:,.0f} | {100 * acc[key] / tot:.1f} % | {v / unit[p]:.2f} | {alone}")
+        L.append(f"| {lab} | " + " | ".join(cells) + " |")
+    cells = []
+    for p, acc, tot, calls in rows:
+        cells.append(f"**{tot / calls:,.0f}** | 100 % | **{tot / calls / unit[p]:.2f}** | ")
+    L.append("| **total (rod_position)** | " + " | ".join(cells) + " |")
+    L.append("")
+    # what limits the ratio
+    for p, acc, tot, calls in rows:
+        carl = acc[1] + acc[2]
+        L.append(
+            f"- {p}: the two Carlson integrals (R_J for φ, R_D for z) take "
+            f"{100 * carl / tot:.0f} % of a point ({carl / calls / unit[p]:.1f} sin_cos), "
+            f"Jacobi {100 * acc[0] / tot:.0f} %, the reduction {100 * acc[4] / tot:.0f} %, "
+            f"the Cartesian sin_cos {100 * acc[3] / tot:.0f} %, the rest "
+            f"{100 * acc[None] / tot:.0f} %."
+        )
+    carl = {p: (acc[1] + acc[2]) / calls / unit[p] for p, acc, tot, calls in rows}
+    if min(carl.values()) > 8:
+        L.append(
+            "- So the goal of ≤ 8× sin_cos per point (issue 8) is out of reach of the exact "
+            f"path while it calls R_J and R_D per point: those two alone cost "
+            f"{carl['f32']:.1f}× (f32) and {carl['f64']:.1f}× (f64) sin_cos in instructions, "
+            "with Jacobi, the reduction and the rest at zero cost. Reaching it needs the "
+            "per-rod expansions of the E and folded Π terms in w (DESIGN \"Where speed comes "
+            "from\"; what `FastRod` does, see its rows) or a cheaper R_J/R_D for the fixed "
+            "(m, n) of a rod."
+        )
+    else:
+        L.append(
+            f"- R_J + R_D together cost {carl['f32']:.1f}× (f32) and {carl['f64']:.1f}× (f64) "
+            "sin_cos in instructions, within the 8× goal of issue 8 on their own."
+        )
+    # The same parts timed (wall clock, this run).
+    def ns(p, c):
+        path = f"{out}/time_{p}_{c}"
+        if not os.path.exists(path):
+            return None
+        kv = dict(x.split("=") for x in open(path).read().split())
+        return float(kv["ns_per_pass"]) / int(kv["calls"])
+
+    if all(ns(p, "sin_cos") for p in ("f32", "f64")):
+        L.append(
+            "\nThe same parts timed (wall clock on this machine, this run: the fastest of 2000 "
+            "passes over the 256 points, `CALLGRIND_CALLS_TIME=2000 target/release/callgrind_calls "
+            "CASE`; a loaded machine moves these figures, never the counts above):\n"
+        )
+        L.append("| part (case) | f32 ns | share of a point | × sin_cos | f64 ns | share of a point | × sin_cos |")
+        L.append("|---|---:|---:|---:|---:|---:|---:|")
+        trows = [
+            ("Jacobi sn cn dn (piece_jacobi)", lambda p: ns(p, "piece_jacobi")),
+            ("reduction + glue (piece_phase − piece_jacobi)", lambda p: ns(p, "piece_phase") - ns(p, "piece_jacobi")),
+            ("φ term R_J (piece_rj)", lambda p: ns(p, "piece_rj")),
+            ("z term R_D (piece_rd)", lambda p: ns(p, "piece_rd")),
+            ("√u and sin_cos φ (piece_sin_cos_sqrt)", lambda p: ns(p, "piece_sin_cos_sqrt")),
+            ("sum of the parts", lambda p: sum(ns(p, c) for c in ("piece_phase", "piece_rj", "piece_rd", "piece_sin_cos_sqrt"))),
+            ("**one rod point (rod_position)**", lambda p: ns(p, "rod_position")),
+            ("FastRod point (fast_position)", lambda p: ns(p, "fast_position")),
+            ("libm sin_cos (sin_cos)", lambda p: ns(p, "sin_cos")),
+        ]
+        for lab, fn_ in trows:
+            cells = []
+            for p in ("f32", "f64"):
+                v, pt, u = fn_(p), ns(p, "rod_position"), ns(p, "sin_cos")
+                cells.append(f"{v:.1f} | {100 * v / pt:.0f} % | {v / u:.1f}")
+            L.append(f"| {lab} | " + " | ".join(cells) + " |")
+        L.append("")
+
+    # Instructions against time: the "× sin_cos" column of the speed report, if present.
+    timed = {}
+    if os.path.exists("docs/report.md"):
+        for line in open("docs/report.md"):
+            cols = [x.strip() for x in line.split("|")]
+            if len(cols) > 7 and cols[3] == "**elastica**" and cols[1] in ("rod position", "rod position (FastRod, Chebyshev)"):
+                try:
+                    timed[(cols[1], cols[2])] = float(cols[6])
+                except ValueError:
+                    pass
+    parts = []
+    for (kernel, case_) in (("rod position", "rod_position"), ("rod position (FastRod, Chebyshev)", "fast_position")):
+        for p in ("f32", "f64"):
+            c = f"{p}/{case_}"
+            if (kernel, p) in timed and c in res:
+                parts.append(f"{case_} {p}: {res[c][2] / unit[p]:.1f}× in instructions, "
+                             f"{timed[(kernel, p)]:.1f}× in time")
+    here = []
+    for case_ in ("rod_position", "fast_position"):
+        for p in ("f32", "f64"):
+            c = f"{p}/{case_}"
+            if ns(p, case_) and c in res:
+                here.append(f"{case_} {p}: {res[c][2] / unit[p]:.1f}× in instructions, "
+                            f"{ns(p, case_) / ns(p, 'sin_cos'):.1f}× in time")
+    if here:
+        L.append("- Instructions are not time. This run: " + "; ".join(here) + ".")
+    if parts:
+        L.append(
+            "- The speed report `docs/report.md` (`cargo run --release -- report`, its own run "
+            "and machine load; its rods and arcs differ, and its FastRod row averages over many "
+            "rods, some on the exact fallback): " + "; ".join(parts) + "."
+        )
+    L.append(
+        "- libm sin_cos retires more instructions per ns than a rod point, so a ratio to "
+        "sin_cos in time is larger than the same ratio in instructions; the timed parts show "
+        "whether one part is slower per instruction than the rest (compare their shares of "
+        "the time with their shares of the instructions)."
+    )
+    L.append("\nReproduce (the profile of one case, by function, inclusive):\n")
+    L.append("```text")
+    L.append("cargo build --release -p benches --bin callgrind_calls")
+    L.append("valgrind --tool=callgrind --collect-atstart=no '--toggle-collect=callgrind_calls::measured*' \\")
+    L.append("  --dump-instr=no --callgrind-out-file=/tmp/rod.out target/release/callgrind_calls f64/rod_position")
+    L.append("callgrind_annotate --inclusive=yes /tmp/rod.out | head -60")
+    L.append("```")
+    L.append(
+        "\n(`callgrind_annotate` lists inlined code under its source file, so one function "
+        "appears on several lines; the table above sums them per function.)"
+    )
+    return "\n".join(L) + "\n"
+
+
+if full:
+    D = []
+    D.append("# Instruction counts under callgrind (issue 8)\n")
+    D.append(
+        "Generated by `bash scripts/callgrind.sh` (which also checks the committed baseline "
+        "`docs/callgrind-baseline.tsv`; `--update` rewrites it). Do not edit by hand.\n"
+    )
+    D.append(f"- Measured at: {commit}")
+    D.append(f"- Toolchain: {rustc_v}, {valgrind_v}, release profile, x86-64 (host target)")
+    D.append(
+        "- Method: each case of `benches/src/bin/callgrind_calls.rs` evaluates its point set "
+        "once as a warm-up, then once inside the never-inlined `callgrind_calls::measured`; "
+        "valgrind runs with `--collect-atstart=no --toggle-collect='callgrind_calls::measured*'`, "
+        "so only the instructions executed inside it (callees included) are counted. "
+        "Instructions per call = Ir / number of calls. Inputs are the point sets of the "
+        "criterion benches (256 points, `benches::elliptic`; rods: 256 arcs over ±10 periods), "
+        "passed through `std::hint::black_box`, results stored through it. The counts are "
+        "exact and repeat run to run; they change only when the code or the compiler does "
+        "(and, by a few instructions in millions, with the stack alignment that glibc's "
+        "memcpy sees inside the constructors: `fast_rod_new` moved by 0.005 % with the size "
+        "of the environment)."
+    )
+    D.append(
+        f"- Regression check: a case fails when it costs more than {margin:g} % above its "
+        "baseline (see the header of scripts/callgrind.sh for why 5 %)."
+    )
+    D.append(
+        "- × sin_cos: the ratio to the `sin_cos` case of the same precision (libm sincos / "
+        "sincosf), the unit the goals of issue 8 are stated in. Every row includes the loop "
+        "overhead of the `empty` row.\n"
+    )
+    D.append("| case | what | f32 instr/call | f32 × sin_cos | f64 instr/call | f64 × sin_cos |")
+    D.append("|---|---|---:|---:|---:|---:|")
+    for n in names:
+        D.append(f"| {n} | {WHAT.get(n, '')} | {cell('f32/' + n)} | {cell('f64/' + n)} |")
+    D.append("")
+    D.append(section())
+    open(doc_path, "w").write("\n".join(D))
+    print(f"wrote {doc_path}")
+
+print(f"{'case':28s} {'instr/call':>12s} {'baseline':>12s} {'change':>8s}")
+for c, (calls, ir, per) in res.items():
+    b = base.get(c)
+    ch = f"{100 * (per / b - 1):+.1f}%" if b else "new"
+    bs = f"{b:,.1f}" if b else "-"
+    print(f"{c:28s} {per:12,.1f} {bs:>12s} {ch:>8s}")
+
+for c, b, per, d in improved:
+    print(f"improved: {c}: {b:,.1f} -> {per:,.1f} instr/call ({d:+.1f} %); run with --update to lock it in")
+for c in new:
+    print(f"new case (not in the baseline): {c}")
+for c in missing:
+    print(f"missing: {c} is in the baseline but was not run")
+
+if update:
+    if not full:
+        sys.exit("--update needs a full run (no case names)")
+    with open(base_path, "w") as f:
+        f.write("# Instruction-count baseline of scripts/callgrind.sh (callgrind Ir inside callgrind_calls::measured)\n")
+        f.write(f"# commit: {commit}\n# rustc: {rustc_v}\n# valgrind: {valgrind_v}\n")
+        f.write("case\tcalls\tIr\tinstr_per_call\n")
+        for c, (calls, ir, per) in res.items():
+            f.write(f"{c}\t{calls}\t{ir}\t{per:.2f}\n")
+    print(f"wrote {base_path} ({len(res)} cases)")
+    sys.exit(0)
+
+if regressions or missing:
+    for c, b, per, d in regressions:
+        print(f"REGRESSION: {c}: {b:,.1f} -> {per:,.1f} instr/call ({d:+.1f} % > {margin:g} %)")
+    if base_rustc and base_rustc != rustc_v:
+        print(f"note: the baseline was recorded with {base_rustc}, this run uses {rustc_v}; "
+              "if the change is the compiler's, rerun with --update")
+    print(f"callgrind.sh: FAILED ({len(regressions)} regressions, {len(missing)} missing cases)")
+    sys.exit(1)
+if not base:
+    print("callgrind.sh: no baseline yet (docs/callgrind-baseline.tsv); run with --update")
+    sys.exit(1)
+print(f"callgrind.sh: OK ({len(res)} cases within {margin:g} % of the baseline)")
+EOF
