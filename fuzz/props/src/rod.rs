@@ -260,9 +260,53 @@ pub fn check(c: &RodCase) -> Result<(), String> {
     check_all(c).map_err(|m| format!("{m} [{:?}, eps = {:e}: {}]", c.set, c.eps(), describe(c)))
 }
 
+/// The f32-exact roots (u1, u2, u3) of a `from_roots` case (`None` for the (λ, tP, a) sets).
+fn roots_of(c: &RodCase) -> Option<[f64; 3]> {
+    let e = c.eps();
+    let [b0, b1, b2] = c.b.map(unit);
+    let t = |x: f64| x as f32 as f64;
+    match c.set {
+        Singular::N1 => {
+            let u3 = 0.01 + 1.99 * b1;
+            Some([t(-4.0 * b0), t(e * u3), t(u3)])
+        }
+        Singular::M1 => {
+            let u3 = 0.01 + 1.99 * b1;
+            Some([t(-e.abs() * b2), t(e * (1.0 - b2)), t(u3)])
+        }
+        Singular::U3Zero => Some([t(-4.0 * b0), t(e * b1), t(e)]),
+        Singular::U2U3 => {
+            let u3 = 0.01 + 1.99 * b1;
+            Some([t(-4.0 * b0), t(u3 * (1.0 - e)), t(u3)])
+        }
+        Singular::LambdaTp | Singular::Kappa0 => None,
+    }
+}
+
+/// Whether a `from_roots` branch index names the same rod in f32 and f64. It does not where
+/// the two precisions find a different number of branches: the quartic in λ of
+/// `roots_params` has a nearly double root whose depth |Q(λc)| lies below f32's rounding bound
+/// (64 eps_f32² times the terms of Q, c0's before their cancellation) but above f64's, so f32
+/// merges two rods into one double root (or drops a near-touching pair) and every later index
+/// shifts. That is the conditioning of the branch label in f32 inputs, not an evaluation error
+/// (fuzz: roots (−3.9999998, 1.1920928e−7, 1.1920929e−7) have λ ≈ ±1.19189e−7, ±1.19230e−7,
+/// 4e−11 apart around a critical point, depth 3e−21 against an f32 bound of 3e−11). The
+/// f32-vs-f64 comparison is skipped there; every other property is still checked.
+fn branch_labels_agree(c: &RodCase) -> bool {
+    let Some([u1, u2, u3]) = roots_of(c) else {
+        return true;
+    };
+    let n64 = elastica::roots_params(u1, u2, u3).map(|v| v.len());
+    let n32 = elastica::roots_params(u1 as f32, u2 as f32, u3 as f32).map(|v| v.len());
+    n64 == n32
+}
+
 fn check_all(c: &RodCase) -> Result<(), String> {
     let r64 = check_prec::<f64>(c).map_err(|m| format!("f64: {m}"))?;
     let r32 = check_prec::<f32>(c).map_err(|m| format!("f32: {m}"))?;
+    if !branch_labels_agree(c) {
+        return Ok(());
+    }
     if let (Some((p64, _)), Some((p32, sc))) = (r64, r32) {
         let d = (0..3)
             .map(|i| (p32[i] - p64[i]).powi(2))

@@ -160,8 +160,10 @@ fn envelope_branch<T: Real>(
 #[derive(Clone, Copy)]
 struct Quartic<T> {
     c2: Dd<T>,
-    c1: T,
+    c1: Dd<T>,
     c0: Dd<T>,
+    /// S1² + 4|S2| + 16: the size of the terms that cancel in c0.
+    c0_terms: T,
 }
 
 impl<T: Real> Quartic<T> {
@@ -170,17 +172,18 @@ impl<T: Real> Quartic<T> {
         Dd::prod(x, x)
             .add(self.c2)
             .mul_t(x)
-            .add_t(self.c1)
+            .add(self.c1)
             .mul_t(x)
             .add(self.c0)
     }
-    /// Bound on the error of Q(x) as a function of the true roots: c1 = −8q' carries the
-    /// rounding of q' = ±√P (≤ 2 eps relative), everything else is double-word (eps² of the
-    /// terms' magnitudes).
+    /// Bound on the error of Q(x) against the Q of the exact roots: every coefficient is a
+    /// double-word value (c1 = −8q' with q' = ±√(−u1)√u2√u3 to a few eps² relative; c0 to eps²
+    /// of the terms S1², 4|S2|, 16 that cancel in it), so the error is a small multiple of eps²
+    /// times the magnitude of the terms, c0's counted before its cancellation.
     fn tol(&self, x: T) -> T {
         let ax = x.abs();
-        let mag = ((ax * ax + self.c2.hi.abs()) * ax + self.c1.abs()) * ax + self.c0.hi.abs();
-        T::c(4.0) * T::EPS * self.c1.abs() * ax + T::c(64.0) * T::EPS * T::EPS * mag
+        let mag = ((ax * ax + self.c2.hi.abs()) * ax + self.c1.hi.abs()) * ax + self.c0_terms;
+        T::c(64.0) * T::EPS * T::EPS * mag
     }
 }
 
@@ -189,7 +192,8 @@ impl<T: Real> Quartic<T> {
 /// |Q| is within [`Quartic::tol`] of zero is a double root (one entry): the decision follows the
 /// rounding of the inputs, not a fixed fraction of the coefficients' size, so roots that are
 /// clearly not realisable are rejected in f32 as in f64 (fuzz: f32 accepted
-/// (−3.99963, 0, 1.0045), whose Q has its minimum 0.07 above zero).
+/// (−3.99963, 0, 1.0045), whose Q has its minimum 0.07 above zero, within its old tolerance
+/// 64 eps·bound⁴).
 fn depressed_quartic_roots<T: Real>(qd: &Quartic<T>) -> heapless::Vec<T, 4> {
     let sign = |x: T| -> i8 {
         let v = qd.eval(x);
@@ -202,7 +206,7 @@ fn depressed_quartic_roots<T: Real>(qd: &Quartic<T>) -> heapless::Vec<T, 4> {
         }
     };
     let mut out: heapless::Vec<T, 4> = heapless::Vec::new();
-    let (c2, c1, c0) = (qd.c2.t(), qd.c1, qd.c0.t());
+    let (c2, c1, c0) = (qd.c2.t(), qd.c1.t(), qd.c0.t());
     let bound = T::ONE + c2.abs().max(c1.abs()).max(c0.abs());
     let mut pts: heapless::Vec<T, 5> = heapless::Vec::new();
     let _ = pts.push(-bound);
@@ -261,6 +265,18 @@ fn depressed_quartic_roots<T: Real>(qd: &Quartic<T>) -> heapless::Vec<T, 4> {
     out
 }
 
+/// √x in double-word for a working-precision x ≥ 0 (one correction step on the rounded root).
+fn sqrt_dd<T: Real>(x: T) -> Dd<T> {
+    let r = x.sqrt();
+    if !(r > T::ZERO) || !r.is_finite() {
+        return Dd::new(r);
+    }
+    let (p, e) = r.two_prod(r);
+    let lo = ((x - p) - e) / (T::TWO * r);
+    let (hi, lo) = r.two_sum(lo);
+    Dd { hi, lo }
+}
+
 /// One branch of [`roots_params`]: (λ, tP, a) and q = 2tP − λa = −q', exact in sign and
 /// accurate to 2 eps from the roots (q' = ±√(−u1)√u2√u3), never recomputed from the rounded
 /// (λ, tP, a) (near m = 1 and n = 1 at once q is below the rounding of 2tP − λa and its sign
@@ -294,11 +310,16 @@ fn roots_branches<T: Real>(
     // S1 = u1 + u2 + u3, S2 = u1u2 + u1u3 + u2u3 in double-word (exact inputs)
     let s1 = Dd::new(u1).add_t(u2).add_t(u3);
     let s2 = Dd::prod(u1, u2).add(Dd::prod(u1, u3)).add(Dd::prod(u2, u3));
-    // √P = √(−u1 u2 u3) as a product of square roots (no underflow of the product)
-    let qp = (-u1).sqrt() * u2.sqrt() * u3.sqrt();
+    // √P = √(−u1 u2 u3) as a product of square roots in double-word (no underflow of the
+    // product; q' to eps² so that close λ pairs are resolved in f32 too: fuzz, roots
+    // (−3.9999998, 1.1920928e−7, 1.1920929e−7) have λ ≈ 1.19189e−7 and 1.19230e−7 straddling
+    // a critical point, which a q' rounded to f32 merged into one double root)
+    let qpd = sqrt_dd(-u1).mul(sqrt_dd(u2)).mul(sqrt_dd(u3));
+    let qp = qpd.t();
     let four = T::c(4.0);
     // c0 = S1² − 4 S2 − 16 = (S1 − 4)(S1 + 4) − 4 S2: no cancellation against 16
     let c0 = s1.add_t(-four).mul(s1.add_t(four)).sub(s2.scale(four));
+    let c0_terms = s1.hi * s1.hi + four * s2.hi.abs() + T::c(16.0);
     let mut out: heapless::Vec<Branch<T>, 8> = heapless::Vec::new();
     for sign in [T::ONE, -T::ONE] {
         let q = sign * qp;
@@ -307,8 +328,9 @@ fn roots_branches<T: Real>(
         }
         let qd = Quartic {
             c2: s1.scale(T::TWO),
-            c1: T::c(-8.0) * q,
+            c1: qpd.scale(T::c(-8.0) * sign),
             c0,
+            c0_terms,
         };
         for lambda in depressed_quartic_roots(&qd) {
             let a = s1.add(Dd::prod(lambda, lambda)).t() * T::HALF;

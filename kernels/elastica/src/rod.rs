@@ -208,8 +208,10 @@ impl<T: Real> Rod<T> {
         } else {
             z
         };
+        // √(−u1 n_c) as a product of square roots: −u1·n_c underflows in f32 near m = 1 and
+        // n = 1 at once (fuzz: u1 = −1.7e−18, n_c = 2e−28 lost the φ turn)
         let root = if r.u1 < z && nc > z {
-            (-r.u1 * nc).sqrt()
+            (-r.u1).sqrt() * nc.sqrt()
         } else {
             z
         };
@@ -289,7 +291,7 @@ impl<T: Real> Rod<T> {
             sing,
             jac: JacobiParam::new(mc).ok(),
             q_half_13: if r.u1 < z && r.u3 > z {
-                sigma * (-r.u1 * r.u3).sqrt() * T::HALF
+                sigma * (-r.u1).sqrt() * r.u3.sqrt() * T::HALF
             } else {
                 z
             },

@@ -279,6 +279,14 @@ pub(crate) fn p3_roots<T: Real>(lambda: T, tp: T, a: T) -> RootsOutcome<T> {
             Some(x) => x,
             None => return RootsOutcome::Outside,
         };
+        // The local minimum of f lies in [u2, u3] ⊂ [0, ∞) on every rod (ε0 = −u1u2u3 ≥ 0
+        // forbids u1 ≤ u2 < 0 < u3), so a clearly negative cc means no rod: all three roots
+        // are negative or complex. Without this test a near-triple negative root (fuzz:
+        // λ = tP = −2.90934, a = 1, roots ≈ −2.15 three times, a < a_Min = 2) sent the
+        // straddle's degenerate quadratic (g2 ≈ g1 ≈ 0) to a spurious u3 = 14.2.
+        if cc < -T::c(8.0) * T::EPS * (e2.abs() + e1.abs().sqrt() + T::ONE) {
+            return RootsOutcome::Outside;
+        }
         let g0 = f_dd(&c, cc).t();
         if g0 > T::ZERO {
             // local minimum of f above zero: complex pair (Δ < 0)
@@ -299,13 +307,20 @@ pub(crate) fn p3_roots<T: Real>(lambda: T, tp: T, a: T) -> RootsOutcome<T> {
         let mut u1 = polish_dd(&c, a1);
         let u2;
         let u2c = cc + t2;
+        // The pair must not straddle 0 by more than its rounding (ε0 ≥ 0 forbids
+        // u1 ≤ u2 < 0 < u3): such roots belong to no rod. Fuzz: f32 (λ, tP, a) =
+        // (−3.9999995, 4.0000014, −2.000001), where f32's a_Min rounds to a but f64's is
+        // −1.99998 (a double root of Δ at tP = −λ), gave u2c = −1.9e−7 and then u2 > u3.
+        if u2c < -T::c(8.0) * T::EPS * (cc.abs() + t2.abs() + t3.abs()) {
+            return RootsOutcome::Outside;
+        }
         if -u1 >= u2c {
             u2 = e0 / (-u1 * u3);
         } else {
             u2 = u2c;
             u1 = -e0 / (u2 * u3);
         }
-        if !(u1 < T::ZERO) || !(u2 >= T::ZERO) || !u1.is_finite() || !u2.is_finite() {
+        if !(u1 < T::ZERO) || !(u2 >= T::ZERO) || !u1.is_finite() || !u2.is_finite() || u2 > u3 {
             return RootsOutcome::Outside;
         }
         let d23 = t3 - t2;
@@ -325,7 +340,13 @@ pub(crate) fn p3_roots<T: Real>(lambda: T, tp: T, a: T) -> RootsOutcome<T> {
             v1,
         })
     } else {
-        // Pair (u1, u2) about 0 (homoclinics, n → 1); u3 isolated.
+        // Pair (u1, u2) about 0 (homoclinics, n → 1); u3 isolated. Same test on the local
+        // minimum as above: Newton from a3 near a negative triple root jumps far right.
+        if let Some(cc) = critical_hi(e2, e1) {
+            if cc < -T::c(8.0) * T::EPS * (e2.abs() + e1.abs().sqrt() + T::ONE) {
+                return RootsOutcome::Outside;
+            }
+        }
         let u3 = polish_dd(&c, a3);
         if !(u3 > T::ZERO) {
             return RootsOutcome::Outside;
