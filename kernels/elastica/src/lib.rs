@@ -84,6 +84,7 @@ mod glam_ext;
 mod loading;
 mod rod;
 mod roots;
+mod world;
 
 /// The README's code, compiled and run as a doctest so it cannot drift from the API.
 #[cfg(doctest)]
@@ -103,6 +104,7 @@ pub use glam_ext::GlamReal;
 pub use loading::{FrameSample, FrameWant, Loading, Units};
 pub use rod::{Constants, Kind, Rod, Singular};
 pub use roots::RootData;
+pub use world::{Stiffness, WorldError, WorldRod, WorldState};
 
 impl core::error::Error for DomainError {}
 impl core::error::Error for EvalError {}

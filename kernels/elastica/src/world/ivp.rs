@@ -1,0 +1,387 @@
+//! The elastic world rod (F ≠ 0): initial-value map to the canonical rod (eq. 2.15–2.17), the
+//! abscissa s* (eq. 2.34a inverted, DLMF 19.25.5), the rigid transform, and evaluation.
+use super::vec::{combine, cross, dot, norm, scale, sub};
+use super::WorldError;
+use crate::domain::{a_min, param_limit};
+use crate::error::DomainError;
+use crate::frame::RodFrame;
+use crate::rod::Rod;
+use crate::roots::RootData;
+use crate::FrameWant;
+use elastica_elliptic::raw;
+use elastica_real::Real;
+
+/// The canonical rod with its frame, placed in the world.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Elastic<T> {
+    /// The canonical rod and its frame (K0/K3, φE(0) = 0).
+    frame: RodFrame<T>,
+    /// μ̃ = √(K0/F).
+    pub(crate) mu: T,
+    /// s* (dimensionless).
+    pub(crate) s_star: T,
+    /// r_c(s*) (canonical, dimensionless).
+    rc0: [T; 3],
+    /// World images of the canonical e_i, e_j, e_k (the columns of R).
+    ei: [T; 3],
+    ej: [T; 3],
+    ek: [T; 3],
+    /// cos δ, sin δ: the turn about d3 from the canonical d1 (φE(0) = 0) to the given d1.
+    cd: T,
+    sd: T,
+    /// The force-free rod from the same state, used for positions at |σ| ≤ σ_x (see
+    /// [`Elastic::sigma_x`]); `None` when |M|/K0 overflows.
+    ff: Option<super::force_free::ForceFree<T>>,
+    /// σ_p = μ̃ (6 ε max(1, √u3))^(1/3): force-free positions for |σ| ≤ σ_p.
+    sigma_p: T,
+    /// σ_f = μ̃ (2 ε max(1, u3))^(1/2): force-free frames for |σ| ≤ σ_f.
+    sigma_f: T,
+}
+
+/// (λ, tP, a, u0, u̇, in-plane world r⊥ and t⊥ in the basis (b1, b2)) of a state.
+struct Dimless<T> {
+    lambda: T,
+    tp: T,
+    a: T,
+    u0: T,
+    /// u̇ = 2 r⊥·t
+    udot: T,
+    /// r⊥ = m⊥ × e_k in (b1, b2): (m·b2, −m·b1)
+    r_perp: (T, T),
+    /// t⊥ in (b1, b2)
+    t_perp: (T, T),
+}
+
+/// Rod::new with the documented clamp of a up to a_Min (module docs of `world`).
+fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, WorldError> {
+    match Rod::new(lambda, tp, a) {
+        Ok(r) => Ok(r),
+        Err(DomainError::BelowMinimum { .. }) => {
+            let am = a_min(lambda, tp)?;
+            let scale = T::c(4.0) + u0 + lambda * lambda + tp * tp;
+            let tol = T::c(64.0) * T::EPS * scale;
+            if !(a >= am - tol) {
+                return Err(WorldError::Domain(DomainError::BelowMinimum {
+                    a_min: am.to_f64(),
+                }));
+            }
+            // a_Min itself, then a few ulp-sized steps above it (Δ's sign at fl(a_Min) is
+            // decided by rounding); at most 8 tries.
+            let mut step = T::EPS * am.abs().max(T::ONE);
+            let mut at = am;
+            for _ in 0..8 {
+                if let Ok(r) = Rod::new(lambda, tp, at) {
+                    return Ok(r);
+                }
+                at = am + step;
+                step = step * T::TWO;
+            }
+            Err(WorldError::Domain(DomainError::BelowMinimum {
+                a_min: am.to_f64(),
+            }))
+        }
+        Err(e) => Err(WorldError::Domain(e)),
+    }
+}
+
+/// The straight rod u ≡ 0 at a = 2, tP = λ (coexisting with the homoclinic for |λ| < 2,
+/// ERRATA C5): all roots 0 (only u3 = 0 is used: r(s) = (0, 0, s), frame turning about e_k).
+fn straight_rod<T: Real>(lambda: T, tp: T, a: T) -> Rod<T> {
+    let z = T::ZERO;
+    let r = RootData {
+        u1: z,
+        u2: z,
+        u3: z,
+        d21: z,
+        d23: z,
+        d31: z,
+        v1: a,
+    };
+    Rod::from_parts(lambda, tp, a, r, z)
+}
+
+/// s* from the state (module docs of `world`): sn, cn, dn of the reduced phase from u0 and u̇,
+/// then F(Ψ | m) = sn R_F(cn², dn², 1) (DLMF 19.25.5). `None` when it is infinite (the
+/// homoclinic at the axis, cn = dn = 0).
+fn s_star<T: Real>(rod: &Rod<T>, u0: T, udot: T) -> Option<T> {
+    let z = T::ZERO;
+    let one = T::ONE;
+    let r = &rod.r;
+    if rod.sing.straight || rod.sing.helix || !(r.d23 > z) || !(rod.c_psi > z) {
+        return Some(z);
+    }
+    let (m, mc) = (rod.m, rod.mc);
+    let clamp01 = |x: T| x.max(z).min(one);
+    let s2 = clamp01((r.u3 - u0) / r.d23);
+    let c2 = clamp01((u0 - r.u2) / r.d23);
+    // p = sn cn dn = −u̇/(2 c_Ψ (u3 − u2))  (u̇ = −2 c_Ψ (u3 − u2) sn cn dn, eq. 2.34a)
+    let p = -udot / (T::TWO * rod.c_psi * r.d23);
+    let (sn, cn2) = if s2 <= c2 {
+        // near s = 0 (u ≈ u3): sn from p, cn dn ≥ 1/2 there
+        let cd = (c2 * (mc + m * c2)).sqrt();
+        let sn = if cd > z { p / cd } else { z };
+        let sn = sn.max(-one).min(one);
+        (sn, one - sn * sn)
+    } else {
+        // near s = ±K/c_Ψ (u ≈ u2): cn² from p² = sn² cn² dn² = sn² cn² (m_c + m cn²)
+        let q = p * p / s2;
+        let den = mc + (mc * mc + T::c(4.0) * m * q).sqrt();
+        let cn2 = if den > z {
+            clamp01(T::TWO * q / den)
+        } else {
+            z
+        };
+        let sn = (one - cn2).sqrt();
+        (if p < z { -sn } else { sn }, cn2)
+    };
+    let dn2 = mc + m * cn2;
+    if !(cn2 > z || dn2 > z) {
+        return None;
+    }
+    let f = sn * raw::carlson_rf(cn2, dn2, one);
+    let s = f / rod.c_psi;
+    if s.is_finite() {
+        Some(s)
+    } else {
+        None
+    }
+}
+
+impl<T: Real> Elastic<T> {
+    /// The elastic world rod, or `None` when the force-free form applies (F = 0, μ̃ not
+    /// finite, or parameters beyond [`param_limit`]).
+    pub(crate) fn new(
+        k0: T,
+        k3: T,
+        frame0: [[T; 3]; 3],
+        force: [T; 3],
+        moment: [T; 3],
+    ) -> Result<Option<Self>, WorldError> {
+        let z = T::ZERO;
+        let f = norm(force);
+        if !(f > z) {
+            return Ok(None);
+        }
+        let mu = {
+            let q = k0 / f;
+            if q.is_finite() && q >= T::MIN_POSITIVE {
+                q.sqrt()
+            } else {
+                k0.sqrt() / f.sqrt()
+            }
+        };
+        let muf = {
+            let q = k0 * f;
+            if q.is_finite() && q >= T::MIN_POSITIVE {
+                q.sqrt()
+            } else {
+                k0.sqrt() * f.sqrt()
+            }
+        };
+        if !(mu.is_finite() && muf.is_finite()) {
+            return Ok(None);
+        }
+        if !(mu >= T::MIN_POSITIVE) {
+            // F so large against K0 that μ̃ underflows: σ/μ̃ is not representable.
+            return Err(WorldError::Domain(DomainError::TooLarge {
+                limit: param_limit::<T>().to_f64(),
+            }));
+        }
+        let ek = scale(T::ONE / f, force);
+        let ek = scale(T::ONE / norm(ek), ek);
+        let b1 = super::vec::perpendicular(ek);
+        let b2 = cross(ek, b1);
+        let [d1, _, t] = frame0;
+        let m = scale(T::ONE / muf, moment);
+        let Some(dl) = Self::dimless(m, t, ek, b1, b2) else {
+            return Ok(None);
+        };
+        let lim = param_limit::<T>();
+        if !(dl.lambda * dl.lambda <= lim && dl.tp.abs() <= lim && dl.a.abs() <= lim) {
+            return Ok(None);
+        }
+        let mut rod = canonical_rod(dl.lambda, dl.tp, dl.a, dl.u0)?;
+        let s_star = match s_star(&rod, dl.u0, dl.udot) {
+            Some(s) => s,
+            None => {
+                // the homoclinic would need s* = ±∞: the state is on the coexisting straight rod
+                let (l, tp, a) = rod.params();
+                rod = straight_rod(l, tp, a);
+                z
+            }
+        };
+        let fr = rod.with_frame(k0 / k3, z)?;
+        let smp = fr.sample(s_star, FrameWant::ORIENTATION)?;
+        let rc0 = smp.position;
+        let [dc1, _, tc] = smp.orientation.d;
+        // 2D Kabsch about e_k on r⊥ and t⊥ (canonical (x, y) against world (b1, b2))
+        let [rx, ry, _] = rc0;
+        let [tx, ty, _] = tc;
+        let (wrx, wry) = dl.r_perp;
+        let (wtx, wty) = dl.t_perp;
+        let cr = (rx * wry - ry * wrx) + (tx * wty - ty * wtx);
+        let dt = (rx * wrx + ry * wry) + (tx * wtx + ty * wty);
+        let h = cr.hypot(dt);
+        let (ca, sa) = if h > z && h.is_finite() {
+            (dt / h, cr / h)
+        } else {
+            (T::ONE, z)
+        };
+        let ei = super::vec::add(scale(ca, b1), scale(sa, b2));
+        let ej = sub(scale(ca, b2), scale(sa, b1));
+        // φE(0): the turn about t from the canonical d1 (turned by R) to the given d1
+        let w1 = combine(dc1, ei, ej, ek);
+        let w3 = combine(tc, ei, ej, ek);
+        let w2 = cross(w3, w1);
+        let (x, y) = (dot(d1, w1), dot(d1, w2));
+        let hd = x.hypot(y);
+        let (cd, sd) = if hd > z && hd.is_finite() {
+            (x / hd, y / hd)
+        } else {
+            (T::ONE, z)
+        };
+        let u3 = fr.rod().r.u3;
+        let sigma_p = mu * (T::c(6.0) * T::EPS * u3.sqrt().max(T::ONE)).cbrt();
+        let sigma_f = mu * (T::TWO * T::EPS * u3.max(T::ONE)).sqrt();
+        let ff = super::force_free::ForceFree::new(k0, k3, frame0, moment).ok();
+        Ok(Some(Elastic {
+            ff,
+            sigma_p,
+            sigma_f,
+            frame: fr,
+            mu,
+            s_star,
+            rc0,
+            ei,
+            ej,
+            ek,
+            cd,
+            sd,
+        }))
+    }
+
+    fn dimless(m: [T; 3], t: [T; 3], ek: [T; 3], b1: [T; 3], b2: [T; 3]) -> Option<Dimless<T>> {
+        let lambda = dot(m, ek);
+        let (mb1, mb2) = (dot(m, b1), dot(m, b2));
+        let u0 = mb1 * mb1 + mb2 * mb2;
+        let tz = dot(t, ek);
+        let (tb1, tb2) = (dot(t, b1), dot(t, b2));
+        let tp = dot(m, t);
+        let a = T::TWO * tz + u0;
+        // r⊥ = m⊥ × e_k = (m·b2) b1 − (m·b1) b2
+        let udot = T::TWO * (mb2 * tb1 - mb1 * tb2);
+        let all = lambda.is_finite() && tp.is_finite() && a.is_finite() && udot.is_finite();
+        if !all {
+            return None;
+        }
+        Some(Dimless {
+            lambda,
+            tp,
+            a,
+            u0,
+            udot,
+            r_perp: (mb2, -mb1),
+            t_perp: (tb1, tb2),
+        })
+    }
+
+    pub(crate) fn params(&self) -> (T, T, T) {
+        self.frame.rod().params()
+    }
+
+    /// s* + σ/μ̃
+    fn s_of(&self, sigma: T) -> Result<T, WorldError> {
+        let s = self.s_star + sigma / self.mu;
+        if s.is_finite() {
+            Ok(s)
+        } else {
+            Err(WorldError::Eval(crate::EvalError::NotFinite))
+        }
+    }
+
+    fn rotate(&self, v: [T; 3]) -> [T; 3] {
+        combine(v, self.ei, self.ej, self.ek)
+    }
+
+    fn disp_from(&self, sigma: T, rc: [T; 3]) -> [T; 3] {
+        if sigma == T::ZERO {
+            return [T::ZERO; 3];
+        }
+        scale(self.mu, self.rotate(sub(rc, self.rc0)))
+    }
+
+    fn frame_from(&self, d: [[T; 3]; 3]) -> [[T; 3]; 3] {
+        let [a, b, t] = d;
+        let (a, b, t) = (self.rotate(a), self.rotate(b), self.rotate(t));
+        // turn by δ about d3: d1 ← cos δ d1 + sin δ d2, d2 ← cos δ d2 − sin δ d1
+        let d1 = super::vec::add(scale(self.cd, a), scale(self.sd, b));
+        let d2 = sub(scale(self.cd, b), scale(self.sd, a));
+        [d1, d2, t]
+    }
+
+    /// The force-free displacement where it is the more accurate one. Error models: the
+    /// elastic form's position error is about ε μ̃ max(1, √u3) (differences of canonical points
+    /// of size √u3; measured ≈ 0.1–1 of that at u3 = 1e8 in the unit test
+    /// `near_force_free_agrees`), the neglect of F costs F|σ|³/(6K0) = |σ|³/(6μ̃²): they cross
+    /// at σ_p.
+    fn near(&self, sigma: T) -> Option<[T; 3]> {
+        match &self.ff {
+            Some(f) if sigma.abs() <= self.sigma_p => Some(f.displacement(sigma)),
+            _ => None,
+        }
+    }
+
+    /// The force-free frame where it is the more accurate one: elastic frame error about
+    /// ε max(1, u3) (measured 0.36 ε u3 for the tangent at s* at u3 = 3.8e10), neglect of F
+    /// about F σ²/(2K0) = σ²/(2μ̃²): they cross at σ_f.
+    fn near_frame(&self, sigma: T) -> Option<[[T; 3]; 3]> {
+        match &self.ff {
+            Some(f) if sigma.abs() <= self.sigma_f => Some(f.frame(sigma)),
+            _ => None,
+        }
+    }
+
+    pub(crate) fn displacement(&self, sigma: T) -> Result<[T; 3], WorldError> {
+        if let Some(d) = self.near(sigma) {
+            return Ok(d);
+        }
+        self.displacement_elastic(sigma)
+    }
+
+    /// The closed-form displacement only (no near-σ switch).
+    pub(crate) fn displacement_elastic(&self, sigma: T) -> Result<[T; 3], WorldError> {
+        let s = self.s_of(sigma)?;
+        let rc = self.frame.rod().position(s)?;
+        Ok(self.disp_from(sigma, rc))
+    }
+
+    pub(crate) fn tangent(&self, sigma: T) -> Result<[T; 3], WorldError> {
+        if let Some([_, _, t]) = self.near_frame(sigma) {
+            return Ok(t);
+        }
+        let s = self.s_of(sigma)?;
+        Ok(self.rotate(self.frame.rod().tangent(s)?))
+    }
+
+    pub(crate) fn frame(&self, sigma: T) -> Result<[[T; 3]; 3], WorldError> {
+        if let Some(d) = self.near_frame(sigma) {
+            return Ok(d);
+        }
+        let s = self.s_of(sigma)?;
+        Ok(self.frame_from(self.frame.orientation(s)?.d))
+    }
+
+    pub(crate) fn displacement_frame(&self, sigma: T) -> Result<([T; 3], [[T; 3]; 3]), WorldError> {
+        match (self.near(sigma), self.near_frame(sigma)) {
+            (Some(d), Some(f)) => return Ok((d, f)),
+            (Some(d), None) => return Ok((d, self.frame(sigma)?)),
+            _ => {}
+        }
+        let s = self.s_of(sigma)?;
+        let smp = self.frame.sample(s, FrameWant::ORIENTATION)?;
+        Ok((
+            self.disp_from(sigma, smp.position),
+            self.frame_from(smp.orientation.d),
+        ))
+    }
+}

@@ -1,0 +1,525 @@
+//! In-crate checks of the world rod: state(0) reproduces the input, the Kirchhoff equations hold
+//! along the rod (central differences, independent of the closed form), the round trip from a
+//! placed canonical rod, straight / force-free special cases, typed errors.
+#![allow(clippy::indexing_slicing, clippy::unwrap_used, clippy::panic)]
+extern crate std;
+use super::vec::{add, cross, dot, norm, scale, sub};
+use super::*;
+use crate::{FrameWant, Rod};
+
+/// xorshift64*: deterministic, no std.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let v = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
+        (v >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.next()
+    }
+    fn vec(&mut self, r: f64) -> [f64; 3] {
+        [self.range(-r, r), self.range(-r, r), self.range(-r, r)]
+    }
+    fn unit(&mut self) -> [f64; 3] {
+        loop {
+            let v = self.vec(1.0);
+            let n = norm(v);
+            if n > 0.1 && n < 1.0 {
+                return scale(1.0 / n, v);
+            }
+        }
+    }
+}
+
+fn c3<T: Real>(v: [f64; 3]) -> [T; 3] {
+    let [x, y, z] = v;
+    [T::c(x), T::c(y), T::c(z)]
+}
+
+fn f3<T: Real>(v: [T; 3]) -> [f64; 3] {
+    let [x, y, z] = v;
+    [x.to_f64(), y.to_f64(), z.to_f64()]
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    norm(sub(a, b))
+}
+
+/// A random state: (K, r0, t, d1, F, M).
+type State = (
+    Stiffness<f64>,
+    [f64; 3],
+    [f64; 3],
+    [f64; 3],
+    [f64; 3],
+    [f64; 3],
+);
+
+fn random_state(g: &mut Rng) -> State {
+    let k = Stiffness {
+        k0: g.range(0.5, 2.0),
+        k3: g.range(0.5, 2.0),
+    };
+    let t = g.unit();
+    let d = g.unit();
+    let d1 = scale(1.0 / norm(cross(t, d)), cross(t, d));
+    (k, g.vec(1.0), t, d1, g.vec(2.0), g.vec(2.0))
+}
+
+/// state(0) gives back the input, in f64 and f32 (position and loads exactly, the frame to a
+/// few ε).
+fn state0_reproduces<T: Real>() -> f64 {
+    let mut g = Rng(0x9E37_79B9_7F4A_7C15);
+    let mut worst = 0.0f64;
+    for _ in 0..300 {
+        let (k, r0, t, d1, f, m) = random_state(&mut g);
+        let kt = Stiffness {
+            k0: T::c(k.k0),
+            k3: T::c(k.k3),
+        };
+        let (r0, t, d1, f, m) = (c3::<T>(r0), c3::<T>(t), c3::<T>(d1), c3::<T>(f), c3::<T>(m));
+        let rod = WorldRod::from_state(kt, r0, t, Some(d1), f, m).unwrap();
+        let s = rod.state(T::ZERO).unwrap();
+        assert_eq!(s.position, r0);
+        assert_eq!(s.force, f);
+        assert_eq!(s.moment, m);
+        let [e1, e2, e3] = s.frame;
+        let want2 = cross(f3(t), f3(d1));
+        let err = dist(f3(e1), f3(d1))
+            .max(dist(f3(e2), want2))
+            .max(dist(f3(e3), f3(t)));
+        worst = worst.max(err / T::EPS.to_f64());
+    }
+    worst
+}
+
+#[test]
+fn state0_reproduces_input() {
+    let e64 = state0_reproduces::<f64>();
+    let e32 = state0_reproduces::<f32>();
+    // measured: see the report (≈ 10 ε); the budget of issue 9 is 64 ε
+    assert!(e64 < 64.0, "f64 frame at σ = 0: {e64} eps");
+    assert!(e32 < 64.0, "f32 frame at σ = 0: {e32} eps");
+}
+
+/// Central differences of the world rod against the Kirchhoff equations r' = t,
+/// t' = (M × t)/K0, d1' = Ω × d1, Ω = M/K0 + (M·t)(1/K3 − 1/K0) t, M' = F × t: independent of
+/// the closed form. Returns the worst residual over σ.
+fn kirchhoff_residual(rod: &WorldRod<f64>, k: Stiffness<f64>, span: f64) -> f64 {
+    let h = 1e-4 * span.max(1.0);
+    let mut worst = 0.0f64;
+    for i in 0..=16 {
+        let s = -span + 2.0 * span * f64::from(i) / 16.0;
+        let p = rod.state(s).unwrap();
+        let a = rod.state(s + h).unwrap();
+        let b = rod.state(s - h).unwrap();
+        let d = |x: [f64; 3], y: [f64; 3]| scale(0.5 / h, sub(x, y));
+        let t = p.frame[2];
+        let m = p.moment;
+        let om = add(
+            scale(1.0 / k.k0, m),
+            scale(dot(m, t) * (1.0 / k.k3 - 1.0 / k.k0), t),
+        );
+        let r1 = dist(d(a.position, b.position), t);
+        let r2 = dist(d(a.frame[2], b.frame[2]), scale(1.0 / k.k0, cross(m, t)));
+        let r3 = dist(d(a.frame[0], b.frame[0]), cross(om, p.frame[0]));
+        let r4 = dist(d(a.moment, b.moment), cross(p.force, t));
+        worst = worst.max(r1).max(r2).max(r3).max(r4);
+    }
+    worst
+}
+
+#[test]
+fn kirchhoff_equations_hold_along_random_rods() {
+    let mut g = Rng(0x1234_5678_9ABC_DEF1);
+    for i in 0..60 {
+        let (k, r0, t, d1, f, m) = random_state(&mut g);
+        let rod = WorldRod::from_state(k, r0, t, Some(d1), f, m).unwrap();
+        // residual O(h²) with h = 1e-4·span: curvature scale |M|/K0 ≲ 7
+        let res = kirchhoff_residual(&rod, k, 3.0);
+        assert!(
+            res < 1e-5,
+            "state {i}: residual {res:e} ({:?})",
+            rod.params()
+        );
+    }
+}
+
+#[test]
+fn kirchhoff_holds_on_singular_states() {
+    let k = Stiffness { k0: 1.3, k3: 0.7 };
+    let ez = [0.0, 0.0, 1.0];
+    let states: [([f64; 3], [f64; 3], [f64; 3]); 7] = [
+        // force nearly along the tangent, small moment
+        (ez, [0.0, 1e-9, 1.0], [1e-3, 0.0, 0.2]),
+        // moment nearly along the force
+        ([0.6, 0.0, 0.8], [0.0, 0.0, 2.0], [1e-10, 0.0, 0.5]),
+        // zero twist (M ⟂ t)
+        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.4, 0.3]),
+        // on the axis, tangent across it (planar inflexional rod through the axis)
+        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]),
+        // compression along the tangent with a small moment (t = −e_k)
+        ([0.0, 0.0, -1.0], [0.0, 0.0, 1.0], [0.01, 0.0, 0.3]),
+        // tension exactly along the tangent, moment along it (straight, coexistence a = 2)
+        (ez, [0.0, 0.0, 1.0], [0.0, 0.0, 0.5]),
+        // nearly force-free
+        ([0.0, 1.0, 0.0], [1e-12, 0.0, 0.0], [0.3, 0.1, 0.2]),
+    ];
+    for (i, (t, f, m)) in states.iter().enumerate() {
+        let rod = WorldRod::from_state(k, [0.1, 0.2, 0.3], *t, None, *f, *m).unwrap();
+        let res = kirchhoff_residual(&rod, k, 3.0);
+        assert!(
+            res < 1e-5,
+            "state {i}: residual {res:e} ({:?})",
+            rod.params()
+        );
+        let s0 = rod.state(0.0).unwrap();
+        let e0 = dist(s0.frame[2], *t).max(dist(s0.frame[0], rod.frame(0.0).unwrap()[0]));
+        std::println!("state {i}: t(0) err {e0:e} params {:?}", rod.params());
+        assert!(dist(s0.frame[2], *t) < 1e-14, "state {i}: t(0)");
+    }
+}
+
+/// A canonical rod placed in the world by a random rigid motion: the world rod built from its
+/// state at s0 must reproduce it everywhere (round trip through s*, R, φE(0)).
+fn round_trip<T: Real>(lambda: f64, tp: f64, a: f64, s0: f64, g: &mut Rng) -> f64 {
+    let rod = Rod::<T>::new(T::c(lambda), T::c(tp), T::c(a)).unwrap();
+    let (k0, k3, f) = (g.range(0.5, 2.0), g.range(0.5, 2.0), g.range(0.3, 3.0));
+    let fr = rod
+        .with_frame(T::c(k0 / k3), T::c(g.range(-3.0, 3.0)))
+        .unwrap();
+    let mu = (k0 / f).sqrt();
+    // random rotation Q (columns q1 q2 q3), translation
+    let q1 = g.unit();
+    let q2 = {
+        let v = cross(q1, g.unit());
+        scale(1.0 / norm(v), v)
+    };
+    let q3 = cross(q1, q2);
+    let qv = |v: [f64; 3]| add(add(scale(v[0], q1), scale(v[1], q2)), scale(v[2], q3));
+    let shift = g.vec(2.0);
+    let place = |s: f64| {
+        let p = fr.sample(T::c(s), FrameWant::ORIENTATION).unwrap();
+        let d = p.orientation.d;
+        (
+            add(shift, scale(mu, qv(f3(p.position)))),
+            [qv(f3(d[0])), qv(f3(d[1])), qv(f3(d[2]))],
+            f3(p.position),
+        )
+    };
+    let (r0, d0, rc) = place(s0);
+    let mc = [-rc[1], rc[0], lambda];
+    let kt = Stiffness {
+        k0: T::c(k0),
+        k3: T::c(k3),
+    };
+    let w = WorldRod::from_state(
+        kt,
+        c3::<T>(r0),
+        c3::<T>(d0[2]),
+        Some(c3::<T>(d0[0])),
+        c3::<T>(scale(f, q3)),
+        c3::<T>(scale(mu * f, qv(mc))),
+    )
+    .unwrap();
+    let u3 = rod.constants().u3.to_f64();
+    let mut worst = 0.0f64;
+    for i in 0..=20 {
+        let ds = -6.0 + 12.0 * f64::from(i) / 20.0;
+        let (want, dw, _) = place(s0 + ds);
+        let st = w.state(T::c(ds * mu)).unwrap();
+        let scale_pos = T::EPS.to_f64() * mu * 1f64.max((s0 + ds).abs()).max(u3.sqrt());
+        let ep = dist(f3(st.position), want) / scale_pos;
+        let scale_fr = T::EPS.to_f64() * 1f64.max((s0 + ds).abs()).max(u3.sqrt());
+        let ef = (0..3)
+            .map(|j| dist(f3(st.frame[j]), dw[j]))
+            .fold(0.0, f64::max)
+            / scale_fr;
+        worst = worst.max(ep).max(ef);
+    }
+    worst
+}
+
+#[test]
+fn round_trip_placed_canonical_rods() {
+    let mut g = Rng(42);
+    // (λ, tP, a, s0): generic, 2D elastica, axis crossing (n = 1), homoclinic, helix,
+    // θ = π set (λ = −tP), θ = 0 set (λ = tP), inflexion family, near-straight
+    let rods: [(f64, f64, f64); 8] = [
+        (0.3, 0.2, 1.5),
+        (0.0, 0.0, 0.5),
+        (0.75, 0.375, 1.0),
+        (0.5, 0.5, 2.0),
+        (1.0, 1.0, 1.0),
+        (0.4, -0.4, 0.3),
+        (0.6, 0.6, 1.2),
+        (0.25, 0.5, 1.1875),
+    ];
+    let mut worst64 = 0.0f64;
+    let mut worst32 = 0.0f64;
+    let mut helix = 0.0f64;
+    let mut tail = 0.0f64;
+    for (l, t, a) in rods {
+        for s0 in [0.0, 0.37, -1.3, 2.9, 11.0] {
+            let e64 = round_trip::<f64>(l, t, a, s0, &mut g);
+            let e32 = round_trip::<f32>(l, t, a, s0, &mut g);
+            if (l, t, a) == (1.0, 1.0, 1.0) {
+                // exact circle: (λ, tP, a) rounded from the state are ε off the helix set, where
+                // the root gap is √ε-sensitive (a − a_Min ∝ (state − helix state)²)
+                helix = helix
+                    .max(e64 * f64::EPSILON)
+                    .max(e32 * f64::from(f32::EPSILON));
+            } else if (l, t, a) == (0.5, 0.5, 2.0) && s0 > 10.0 {
+                // homoclinic tail: the state is e^(−c_Ψ s0) from the axis, and the ODE itself
+                // amplifies a perturbation by e^(c_Ψ s0) ≈ 4e4 on the way back to s = 0
+                tail = tail.max(e64).max(e32);
+            } else {
+                worst64 = worst64.max(e64);
+                worst32 = worst32.max(e32);
+            }
+        }
+    }
+    std::println!("round trip: f64 {worst64:.1}, f32 {worst32:.1}, circle {helix:e} (abs), homoclinic tail {tail:.0}");
+    assert!(
+        helix < 4.0 * f64::from(f32::EPSILON).sqrt(),
+        "circle: {helix:e}"
+    );
+    assert!(tail < 4e5, "homoclinic tail {tail}");
+    // in eps · μ̃ · max(1, |s|, √u3) (positions) and eps · max(1, |s|, √u3) (frames)
+    assert!(worst64 < 256.0, "f64 round trip {worst64}");
+    assert!(worst32 < 256.0, "f32 round trip {worst32}");
+}
+
+#[test]
+fn straight_rods() {
+    let k = Stiffness { k0: 1.0, k3: 0.5 };
+    // tension along t, moment along t, |λ| < 2 (a = 2, tP = λ: straight, not the homoclinic)
+    for (t, lam_expected) in [([0.0, 0.0, 1.0], 0.5), ([0.0, 0.0, -1.0], -0.5)] {
+        let rod = WorldRod::from_state(
+            k,
+            [1.0, 2.0, 3.0],
+            t,
+            Some([1.0, 0.0, 0.0]),
+            [0.0, 0.0, 1.0],
+            [0.0, 0.0, 0.5],
+        )
+        .unwrap();
+        let (l, tp, a) = rod.params().unwrap();
+        assert_eq!(l, 0.5);
+        assert_eq!(tp, lam_expected);
+        assert_eq!(a, 2.0 * t[2]);
+        for s in [-2.0, 0.5, 7.0] {
+            let p = rod.position(s).unwrap();
+            assert!(dist(p, add([1.0, 2.0, 3.0], scale(s, t))) < 1e-14 * s.abs().max(1.0));
+            // twist rate M·t/K3 about t
+            let [d1, _, _] = rod.frame(s).unwrap();
+            let ang = 0.5 * t[2] / 0.5 * s;
+            let want = [ang.cos(), ang.sin() * t[2], 0.0];
+            assert!(dist(d1, want) < 1e-14 * s.abs().max(1.0), "{d1:?} {want:?}");
+        }
+    }
+    // |λ| > 2: Rod::new gives the straight rod itself
+    let rod = WorldRod::from_state(
+        k,
+        [0.0; 3],
+        [0.0, 0.0, 1.0],
+        None,
+        [0.0, 0.0, 1.0],
+        [0.0, 0.0, 3.0],
+    )
+    .unwrap();
+    let p = rod.position(2.0).unwrap();
+    assert!(dist(p, [0.0, 0.0, 2.0]) < 1e-14);
+}
+
+#[test]
+fn force_free_rods() {
+    let k = Stiffness { k0: 2.0, k3: 1.0 };
+    // M = 0: straight line, frame fixed
+    let rod = WorldRod::from_state(
+        k,
+        [1.0, 0.0, 0.0],
+        [0.0, 0.6, 0.8],
+        None,
+        [0.0; 3],
+        [0.0; 3],
+    )
+    .unwrap();
+    assert!(rod.params().is_none() && rod.unit_length().is_none() && rod.s_offset().is_none());
+    let p = rod.position(5.0).unwrap();
+    assert!(dist(p, [1.0, 3.0, 4.0]) < 1e-15);
+    assert_eq!(rod.frame(5.0).unwrap(), rod.frame(0.0).unwrap());
+    // helix about M: radius |t⊥|/ω, pitch 2π c/ω; curvature ω|t⊥|
+    let m = [0.0, 0.0, 1.0];
+    let rod = WorldRod::from_state(k, [0.0; 3], [0.6, 0.0, 0.8], None, [0.0; 3], m).unwrap();
+    let omega = 0.5;
+    let period = 2.0 * core::f64::consts::PI / omega;
+    let p = rod.position(period).unwrap();
+    assert!(dist(p, [0.0, 0.0, 0.8 * period]) < 1e-14 * period);
+    let res = kirchhoff_residual(&rod, k, 5.0);
+    assert!(res < 1e-6, "{res}");
+    // exact zero force below any threshold, also the f32 path
+    let kf = Stiffness {
+        k0: 2.0f32,
+        k3: 1.0,
+    };
+    let rod = WorldRod::from_state(
+        kf,
+        [0.0; 3],
+        [0.6, 0.0, 0.8],
+        None,
+        [0.0; 3],
+        [0.0, 0.0, 1.0],
+    )
+    .unwrap();
+    let p = rod.position(period as f32).unwrap();
+    assert!(dist(f3(p), [0.0, 0.0, 0.8 * period]) < 1e-5 * period);
+}
+
+/// Near F → 0 the elliptic rod and the force-free rod agree to O(F σ³/K0) plus the elastic
+/// form's rounding (about ε μ̃ √u3, which grows as F → 0): |Δr| ≤ 1.5 F σ³/(6K0) + 4 ε μ̃ √a at
+/// F = 1e-9, 1e-6, 1e-4 K0/L², σ ∈ [−L, L] (elastic closed form only, no near-σ switch).
+#[test]
+fn near_force_free_agrees() {
+    let k = Stiffness { k0: 1.5, k3: 1.0 };
+    let (t, m) = ([0.0, 0.6, 0.8], [0.2, -0.3, 0.4]);
+    let free = WorldRod::from_state(k, [0.0; 3], t, None, [0.0; 3], m).unwrap();
+    let l = 1.0;
+    for eps_f in [1e-9, 1e-6, 1e-4] {
+        let fmag = eps_f * k.k0 / (l * l);
+        let f = scale(fmag, [0.3, -0.8, 0.52]);
+        let rod = WorldRod::from_state(k, [0.0; 3], t, None, f, m).unwrap();
+        let Shape::Elastic(el) = &rod.shape else {
+            panic!("elastic form expected at F = {fmag:e}");
+        };
+        let mu = rod.unit_length().unwrap();
+        let (_, _, a) = rod.params().unwrap();
+        let round = 4.0 * f64::EPSILON * mu * a.max(1.0).sqrt();
+        let mut worst = 0.0f64;
+        let mut worst_f = 0.0f64;
+        for i in 1..=8 {
+            for s in [l * f64::from(i) / 8.0, -l * f64::from(i) / 8.0] {
+                let d = dist(
+                    el.displacement_elastic(s).unwrap(),
+                    free.position(s).unwrap(),
+                );
+                let ft = norm(f) * s.abs().powi(3) / (6.0 * k.k0);
+                worst = worst.max(d / (1.5 * ft + round));
+                worst_f = worst_f.max(d / ft);
+            }
+        }
+        std::println!(
+            "F = {fmag:e}: |Δr|/(Fσ³/6K0) ≤ {worst_f:.3}, bound use {worst:.3}, ε μ̃ √a = {:e}",
+            round / 4.0
+        );
+        assert!(worst <= 1.0, "F = {fmag:e}: {worst}");
+        if eps_f >= 1e-6 {
+            // the F term dominates there: the agreement is O(F σ³/K0), not better, not worse
+            assert!(worst_f > 0.05 && worst_f < 1.5, "F = {fmag:e}: {worst_f}");
+        }
+    }
+}
+
+#[test]
+fn typed_errors() {
+    let k = Stiffness { k0: 1.0, k3: 1.0 };
+    let t = [0.0, 0.0, 1.0];
+    let e = |k: Stiffness<f64>, t: [f64; 3], d: Option<[f64; 3]>, f: [f64; 3], m: [f64; 3]| {
+        WorldRod::from_state(k, [0.0; 3], t, d, f, m).err()
+    };
+    let z = [0.0; 3];
+    assert_eq!(
+        e(k, [f64::NAN, 0.0, 1.0], None, z, z),
+        Some(WorldError::NotFinite)
+    );
+    assert_eq!(
+        e(k, t, None, [f64::INFINITY, 0.0, 0.0], z),
+        Some(WorldError::NotFinite)
+    );
+    assert_eq!(
+        e(k, t, Some([f64::NAN; 3]), z, z),
+        Some(WorldError::NotFinite)
+    );
+    assert_eq!(
+        e(Stiffness { k0: 0.0, k3: 1.0 }, t, None, z, z),
+        Some(WorldError::NonPositiveStiffness)
+    );
+    assert_eq!(
+        e(Stiffness { k0: 1.0, k3: -1.0 }, t, None, z, z),
+        Some(WorldError::NonPositiveStiffness)
+    );
+    assert_eq!(e(k, [0.0; 3], None, z, z), Some(WorldError::ZeroTangent));
+    assert_eq!(
+        e(k, [1e-10, 0.0, 0.0], None, z, z),
+        Some(WorldError::ZeroTangent)
+    );
+    assert_eq!(
+        e(k, [0.0, 0.0, 1.001], None, z, z),
+        Some(WorldError::NonUnitTangent)
+    );
+    assert_eq!(
+        e(k, t, Some([0.0, 0.1, 1.0]), z, z),
+        Some(WorldError::NonOrthonormalFrame)
+    );
+    assert_eq!(
+        e(k, t, Some([0.0, 2.0, 0.0]), z, z),
+        Some(WorldError::NonOrthonormalFrame)
+    );
+    // within TOL = √ε: normalized
+    let r = WorldRod::from_state(
+        k,
+        z,
+        [0.0, 0.0, 1.0 + 1e-9],
+        Some([1.0 + 1e-9, 0.0, 1e-9]),
+        z,
+        z,
+    )
+    .unwrap();
+    let [d1, _, d3] = r.frame(0.0).unwrap();
+    assert!(dist(d1, [1.0, 0.0, 0.0]) < 1e-15 && dist(d3, t) < 1e-15);
+    // σ not finite
+    let r = WorldRod::from_state(k, z, t, None, [0.0, 1.0, 0.0], [0.1, 0.0, 0.0]).unwrap();
+    assert_eq!(r.position(f64::NAN).err(), Some(WorldError::NotFinite));
+    assert_eq!(r.state(f64::INFINITY).err(), Some(WorldError::NotFinite));
+    // K0/K3 overflows
+    let kk = Stiffness {
+        k0: 1e300,
+        k3: 1e-300,
+    };
+    assert_eq!(
+        e(kk, t, None, [0.0, 1.0, 0.0], [0.1, 0.0, 0.0]),
+        Some(WorldError::Frame(crate::FrameError::NotFinite))
+    );
+}
+
+/// s* sign convention: the canonical rod at s* has u = u0 and u̇ with the world's sign.
+#[test]
+fn s_star_matches_u_and_sign() {
+    let mut g = Rng(7);
+    for _ in 0..200 {
+        let (k, r0, t, d1, f, m) = random_state(&mut g);
+        let rod = WorldRod::from_state(k, r0, t, Some(d1), f, m).unwrap();
+        let (l, tp, a) = rod.params().unwrap();
+        let s = rod.s_offset().unwrap();
+        let c = Rod::new(l, tp, a).unwrap();
+        let fm = norm(f);
+        let ek = scale(1.0 / fm, f);
+        let mm = scale(1.0 / (k.k0 * fm).sqrt(), m);
+        let rperp = cross(sub(mm, scale(dot(mm, ek), ek)), ek);
+        let u0 = dot(rperp, rperp);
+        let udot = 2.0 * dot(rperp, t);
+        let cyl = c.cylindrical(s).unwrap();
+        let scale_u = 1f64.max(c.constants().u3);
+        assert!((cyl.u - u0).abs() < 1e-12 * scale_u, "u {} vs {u0}", cyl.u);
+        let tc = c.tangent(s).unwrap();
+        let pc = c.position(s).unwrap();
+        let udot_c = 2.0 * (pc[0] * tc[0] + pc[1] * tc[1]);
+        assert!(
+            (udot_c - udot).abs() < 1e-9 * scale_u,
+            "u̇ {udot_c} vs {udot}"
+        );
+    }
+}
