@@ -246,10 +246,55 @@ fn exercise_geometry<T: Real>() -> T {
     acc
 }
 
+/// Rods in the world (issue 9): the initial-value constructor (elastic, straight and
+/// force-free paths) and every evaluation.
+fn exercise_world<T: Real>() -> T {
+    use elastica::{Stiffness, WorldRod};
+    let k = Stiffness {
+        k0: black_box(T::c(1.3)),
+        k3: black_box(T::c(0.9)),
+    };
+    let s = black_box(T::c(0.75));
+    let r0 = [black_box(T::c(0.1)), T::ZERO, black_box(T::c(-0.2))];
+    let t = [black_box(T::c(0.6)), T::ZERO, black_box(T::c(0.8))];
+    let d1 = Some([black_box(T::c(0.8)), T::ZERO, black_box(T::c(-0.6))]);
+    let f = [black_box(T::c(0.3)), black_box(T::c(-0.4)), black_box(T::c(1.1))];
+    let m = [black_box(T::c(0.2)), black_box(T::c(0.5)), black_box(T::c(-0.1))];
+    let z = [black_box(T::ZERO); 3];
+    let mut acc = T::ZERO;
+    for (ff, dd) in [(f, d1), (z, None), (f, None)] {
+        if let Ok(rod) = WorldRod::from_state(k, r0, t, dd, ff, m) {
+            if let Some((l, tp, a)) = rod.params() {
+                acc = acc + l + tp + a;
+            }
+            acc = acc + rod.unit_length().unwrap_or(T::ZERO) + rod.s_offset().unwrap_or(T::ZERO);
+            if let Ok(p) = rod.position(s) {
+                acc = acc + p[0];
+            }
+            if let Ok(p) = rod.tangent(s) {
+                acc = acc + p[1];
+            }
+            if let Ok(fr) = rod.frame(s) {
+                acc = acc + fr[0][2];
+            }
+            if let Ok(st) = rod.state(s) {
+                acc = acc + st.position[2] + st.frame[1][1] + st.moment[0] + st.force[2];
+            }
+        }
+    }
+    acc
+}
+
 #[entry]
 fn main() -> ! {
-    let a = exercise::<f32>() + exercise_glam::<f32>() + exercise_geometry::<f32>();
-    let b = exercise::<f64>() + exercise_glam::<f64>() + exercise_geometry::<f64>();
+    let a = exercise::<f32>()
+        + exercise_glam::<f32>()
+        + exercise_geometry::<f32>()
+        + exercise_world::<f32>();
+    let b = exercise::<f64>()
+        + exercise_glam::<f64>()
+        + exercise_geometry::<f64>()
+        + exercise_world::<f64>();
     black_box((a, b));
     loop {
         black_box(());
