@@ -258,8 +258,16 @@ fn exercise_world<T: Real>() -> T {
     let r0 = [black_box(T::c(0.1)), T::ZERO, black_box(T::c(-0.2))];
     let t = [black_box(T::c(0.6)), T::ZERO, black_box(T::c(0.8))];
     let d1 = Some([black_box(T::c(0.8)), T::ZERO, black_box(T::c(-0.6))]);
-    let f = [black_box(T::c(0.3)), black_box(T::c(-0.4)), black_box(T::c(1.1))];
-    let m = [black_box(T::c(0.2)), black_box(T::c(0.5)), black_box(T::c(-0.1))];
+    let f = [
+        black_box(T::c(0.3)),
+        black_box(T::c(-0.4)),
+        black_box(T::c(1.1)),
+    ];
+    let m = [
+        black_box(T::c(0.2)),
+        black_box(T::c(0.5)),
+        black_box(T::c(-0.1)),
+    ];
     let z = [black_box(T::ZERO); 3];
     let mut acc = T::ZERO;
     for (ff, dd) in [(f, d1), (z, None), (f, None)] {
