@@ -9,8 +9,9 @@
 //! ```
 //!
 //! `classify` prints `{"class", "closed", "a_min", "a_low", "rho_h", "rho_g", "c_phi", "c_z",
-//! "p_h", "p_g", "s_h", "s_g", "s_p"}`; `p_g` (eq. 5.12) is `null` (not implemented yet), as
-//! is `p_h` where c_φ = 0. `envelope` prints the four rods k = 1..4 of (ρH, ρG, a) as
+//! "p_h", "p_g", "s_h", "s_g", "s_p"}`; `p_h` is `null` where c_φ = 0, `p_g` (eq. 5.12,
+//! `Rod::p_g`) is `null` where undefined (straight rods, helices, homoclinics, rods that meet
+//! their core helix), and `s_g` = sign(p_G) (sign(g) of eq. 5.14, verified). `envelope` prints the four rods k = 1..4 of (ρH, ρG, a) as
 //! `[{"lambda", "tp", "a", "p_h"}, …]` with `null` for a branch that does not exist. `helix` and
 //! `from-z` print `{"lambda", "tp", "a"}`.
 use elastica::Rod;
@@ -68,7 +69,7 @@ pub fn classify_json<T: Real>(rod: &Rod<T>) -> String {
     let c = rod.chirality();
     format!(
         "{{\"class\":\"{}\", \"closed\":{}, \"a_min\":{}, \"a_low\":{}, \"rho_h\":{}, \
-         \"rho_g\":{}, \"c_phi\":{}, \"c_z\":{}, \"p_h\":{}, \"p_g\":null, \"s_h\":{}, \
+         \"rho_g\":{}, \"c_phi\":{}, \"c_z\":{}, \"p_h\":{}, \"p_g\":{}, \"s_h\":{}, \
          \"s_g\":{}, \"s_p\":{}}}",
         rod.class().as_str(),
         rod.is_closed(),
@@ -79,6 +80,7 @@ pub fn classify_json<T: Real>(rod: &Rod<T>) -> String {
         num(h.c_phi),
         num(h.c_z),
         opt(h.p_h),
+        opt(rod.p_g()),
         c.s_h,
         c.s_g,
         c.s_p

@@ -45,9 +45,14 @@ impl Class {
 pub struct Chirality {
     /// S_H = sign(p_H) = sign(c_φ c_z): handedness of the core helix (0 where c_φ c_z = 0).
     pub s_h: i8,
-    /// S_G = sign(p_G): handedness of the winding around the core helix, from the crossing
-    /// function [`Frontiers::g`] (eq. 5.13–5.14, ERRATA B9); 0 on the crossing surface and
-    /// where undefined (straight rods, helices).
+    /// S_G = sign(p_G) (eq. 5.12, [`Rod::p_g`]): handedness of the winding of the rod around
+    /// its core helix, = sign(g) of the crossing function [`Frontiers::g`] (eq. 5.14 with the
+    /// k = 0 member of ERRATA B9's crossing set). Verified against the unwrapped winding angle
+    /// φ_F of the projection on the core helix ([`Rod::phi_f`]) on 3500 rods, including
+    /// |g| > π|c_z| where reducing g modulo 2π c_z would give the wrong sign (host-tests
+    /// `rod_geometry`, `s_g_sign_rule`). 0 on the crossing surface g = 0 and where undefined
+    /// (straight rods, helices). On homoclinics (infinite period, p_G undefined) it is still
+    /// sign(g), the sense in which φ_F turns.
     pub s_g: i8,
     /// S_P = sign(tP): sign of the torsional moment M·t.
     pub s_p: i8,
@@ -64,8 +69,14 @@ pub struct Frontiers<T> {
     /// eq. 2.28c, 2tP − λa = ±√(−u1u2u3) changes sign across u2 = 0.
     pub u2_signed: T,
     /// g = c_z φ(s0) − c_φ z(s0), s0 = F(arcsin √((u3 − ρH²)/(u3 − u2)), m)/c_Ψ (eq. 5.13,
-    /// ERRATA B9: the first s > 0 with ρ(s) = ρH). The rod meets its core helix iff
-    /// g ∈ 2π c_z ℤ; S_G = sign(g). `None` on straight rods and helices (s0 undefined).
+    /// ERRATA B9: the first s > 0 with ρ(s) = ρH). The rod point r(s0) lies on the core
+    /// helix iff g ∈ 2π c_z ℤ, but only g = 0 is a chirality frontier: there it meets the
+    /// helix at its own projection s_H⊥(s0) ([`Rod::s_h_perp`], the continuous branch with
+    /// |φ − c_φ s_H| ≤ π/2), φ_F is undefined and S_G changes sign. The members k ≠ 0 meet a
+    /// neighbouring turn of the helix and leave the winding of that branch unchanged
+    /// (measured). So g itself (not reduced) is the frontier function: S_G = sign(g), and
+    /// bisection on g finds the S_G frontier. `None` on straight rods and helices (s0
+    /// undefined).
     pub g: Option<T>,
 }
 

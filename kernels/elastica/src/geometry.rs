@@ -16,6 +16,7 @@
 //! `rod_geometry`): see [`CoreHelix`].
 
 mod envelope;
+mod pitch_g;
 mod solve;
 
 pub use envelope::{envelope_asymptote, envelope_p_h};
