@@ -9,6 +9,7 @@ mod classify;
 mod ellip;
 mod eval;
 mod figure;
+mod ivp;
 mod poly;
 mod report;
 
@@ -22,6 +23,7 @@ fn usage() -> &'static str {
        envelope --rho-h H --rho-g G --a A  the four rods of an envelope (JSON)\n  \
        helix --rho0 R --pz P --sg S  helix (λ, tP, a) (JSON)\n  \
        from-z --z1 .. --z2 .. --z3 .. --sg1 S --sg2 S  Appendix C (λ, tP, a) (JSON)\n  \
+       ivp --k0 K0 --k3 K3 --force F --moment M --tangent T [--position P] [--d1 D] --sigma s1,...  world rod from a state (JSON)\n  \
        figure NAME --out FILE.svg    draw a figure (domain, helix-maps, p-h, chirality, rod)\n  \
        report [--quick] [--out DIR]  speed against error of every kernel and its peers (table + SVG)\n  \
        help                          this text"
@@ -39,6 +41,7 @@ fn main() -> ExitCode {
         "eval" => eval::run(rest),
         "classify" | "envelope" | "helix" | "from-z" => classify::run(cmd, rest),
         "figure" => figure::run(rest),
+        "ivp" => ivp::run(rest),
         "report" => report::run(rest),
         "demo" => eval::demo(),
         "help" | "--help" | "-h" => {
