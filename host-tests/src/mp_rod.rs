@@ -11,6 +11,8 @@
 //! - [`closed`]: the trajectory r(s) = (ρ cos φ, ρ sin φ, z) of eq. 2.32–2.37, with φ(s) and z(s)
 //!   obtained by quadrature of the rates φ̇ = (tP − (a − u)λ/2)/u and ż = (a − u)/2 (eq. 2.25) along
 //!   s, with u(s) = u3 − (u3 − u2) sn²(c_Ψ s | m); no Legendre/Carlson integrals are used.
+//! - [`from_roots`]: rods given by their roots (as `Rod::from_roots`): the branches (λ, tP, a)
+//!   from the quartic of eq. 2.28 read backwards, isolated in MPFR, then the quadrature of `closed`.
 //! - [`ode`]: a Taylor-series integrator (order 100) of r'' = M × r', M = e_k × r + λ e_k
 //!   (ERRATA B20), and the equilibrium residual of eq. 2.22 from 6th-order central differences.
 //!
@@ -21,12 +23,14 @@
 //! correction). Near them the generic path is used; its quadrature resolves the near-singular scale.
 
 pub mod closed;
+pub mod from_roots;
 pub mod jacobi;
 pub mod ode;
 pub mod quad;
 pub mod roots;
 
 pub use closed::{RefPoint, RefRod, RodKind};
+pub use from_roots::{roots_branches, RootsBranch};
 pub use ode::{integrate, residual, OdeState};
 pub use roots::{a_min, p3_roots, p3_roots_mp, P3Roots, RefError};
 

@@ -15,9 +15,11 @@
 mod rod_common;
 
 use elastica_real::Real;
-use host_tests::mp_rod::a_min;
+use host_tests::mp_rod::{a_min, RefRod, RP};
 use host_tests::rng::Rng;
+use host_tests::stats::Stats;
 use rod_common::*;
+use rug::Float;
 
 fn n1<T: Real>() {
     let mut rng = Rng::new(101);
@@ -138,4 +140,114 @@ fn below_a_min_f64() {
 #[test]
 fn below_a_min_f32() {
     below_a_min::<f32>();
+}
+
+/// Fuzz findings (issue 7, fuzz/regressions/rod) of `Rod::from_roots` near m = 1 and n = 1 at
+/// once (ERRATA C1, C4), against the MPFR reference built from the same exact roots
+/// (`RefRod::from_roots`: branches from the quartic of eq. 2.28 in MPFR, trajectory by
+/// quadrature). Before the fix, f32 rounded q = 2tP − λa to 0 (or took its sign from rounded
+/// (λ, tP, a)) and dropped the φ turn C·Π of about ±1.05 rad per period; f64 was right there.
+/// Budget: 32 eps · max(1, |s|, √u3), both precisions; the kernel's branch must be the
+/// reference's (same index, same λ).
+fn from_roots_near_m1_n1<T: Real>() -> Stats {
+    let cases: [([f32; 3], usize); 6] = [
+        ([-8.881848e-16, 2.664529e-15, 1.9949907], 1), // crash-005f63e0, s = 40
+        ([-1.5604079e-15, 5.5450195e-15, 1.9922363], 0), // twin order (a > 0)
+        ([-1.7347235e-18, 4.038968e-28, 1.9999847], 3), // −u1·n_c underflowed in f32
+        ([-1.0842022e-19, 6.0584518e-28, 0.33648437], 0),
+        ([-1.2136949e-12, 6.0529446e-13, 1.9999999], 1),
+        ([-1.3599731e-7, 1.19207506e-7, 1.9999701], 1), // n → 1 side
+    ];
+    let mut errs = Vec::new();
+    let mut worst = (0.0, String::new());
+    for ([u1, u2, u3], br) in cases {
+        let (u1, u2, u3) = (f64::from(u1), f64::from(u2), f64::from(u3));
+        let rr = RefRod::from_roots(u1, u2, u3, br).expect("reference branch");
+        let kr = elastica::Rod::<T>::from_roots(T::c(u1), T::c(u2), T::c(u3), br)
+            .expect("kernel accepts the roots");
+        let (kl, _, _) = kr.params();
+        let dl = (Float::with_val(RP, kl.to_f64()) - &rr.lambda)
+            .abs()
+            .to_f64();
+        assert!(
+            dl <= 64.0 * T::EPS.to_f64() * rr.lambda.to_f64().abs().max(1.0),
+            "branch {br} of {u1:e} {u2:e} {u3:e}: kernel λ = {kl:?}, reference {}",
+            rr.lambda.to_f64()
+        );
+        let sp = rr.s_per.as_ref().map(|x| x.to_f64()).unwrap_or(50.0);
+        let mut ss: Vec<f64> = vec![40.0, -40.0, 0.3 * sp, 0.5 * sp - 1.0, 0.5 * sp + 1.0];
+        ss.extend([3.0 * sp + 7.0, -7.0 * sp - 2.5, 255.0, 1000.0]);
+        let ss: Vec<f64> = ss.into_iter().map(|s| T::c(s).to_f64()).collect();
+        let sf: Vec<Float> = ss.iter().map(|&s| Float::with_val(RP, s)).collect();
+        let refs = rr.eval_many(&sf);
+        let scale_u = rr.u3().to_f64().sqrt();
+        for (s, p) in ss.iter().zip(refs.iter()) {
+            let k = kr.position(T::c(*s)).expect("position");
+            let mut d2 = Float::with_val(RP, 0);
+            for i in 0..3 {
+                let d = Float::with_val(RP, k[i].to_f64()) - &p.r[i];
+                d2 += Float::with_val(RP, d.square_ref());
+            }
+            let e = d2.sqrt().to_f64() / (T::EPS.to_f64() * 1f64.max(s.abs()).max(scale_u));
+            if e > worst.0 {
+                worst = (
+                    e,
+                    format!("roots ({u1:e}, {u2:e}, {u3:e}) branch {br} s = {s}"),
+                );
+            }
+            errs.push(e);
+        }
+    }
+    let st = Stats::of(&errs);
+    println!(
+        "from_roots near m = n = 1 {}: {} points, max/p99/mean = {:.2}/{:.2}/{:.2} eps·scale; worst at {}",
+        prec_name::<T>(),
+        errs.len(),
+        st.max,
+        st.p99,
+        st.mean,
+        worst.1
+    );
+    assert!(
+        st.max <= BUDGET,
+        "over budget: {:.2} at {}",
+        st.max,
+        worst.1
+    );
+    st
+}
+#[test]
+fn from_roots_near_m1_n1_f64() {
+    from_roots_near_m1_n1::<f64>();
+}
+#[test]
+fn from_roots_near_m1_n1_f32() {
+    from_roots_near_m1_n1::<f32>();
+}
+
+/// Fuzz findings (issue 7) that the kernel accepted with garbage roots and must reject, as the
+/// reference does: a near-triple negative root of f (λ = tP = −2.90934, a = 1 < a_Min = 2),
+/// and an f32 a rounded onto f32's a_Min at tP ≈ −λ, below the true a_Min (the reference and
+/// f64 reject it). f32 inputs, both precisions.
+#[test]
+fn fuzz_out_of_domain_rejected() {
+    for (l, t, a) in [
+        (-2.90934f32, -2.90934f32, 1.0f32),
+        (-3.9999995, 4.0000014, -2.000001),
+        (-3.9999974, 3.9999983, -2.0000005),
+    ] {
+        let (l64, t64, a64) = (f64::from(l), f64::from(t), f64::from(a));
+        assert!(
+            RefRod::new(l64, t64, a64).is_err(),
+            "reference accepts {l} {t} {a}"
+        );
+        assert!(
+            elastica::Rod::new(l64, t64, a64).is_err(),
+            "f64 kernel accepts {l} {t} {a}"
+        );
+        assert!(
+            elastica::Rod::new(l, t, a).is_err(),
+            "f32 kernel accepts {l} {t} {a}"
+        );
+    }
 }

@@ -103,12 +103,19 @@ impl RefRod {
     /// Build the reference rod for binary64 (λ, tP, a). Err outside the domain of eq. 3.2.
     pub fn new(lambda: f64, tp: f64, a: f64) -> Result<RefRod, RefError> {
         let roots = p3_roots(lambda, tp, a)?;
-        let [u1, u2, u3] = &roots.u;
         let (l, t, aa) = (
             Float::with_val(P, lambda),
             Float::with_val(P, tp),
             Float::with_val(P, a),
         );
+        Ok(Self::from_parts(l, t, aa, roots))
+    }
+
+    /// The reference rod for parameters given in MPFR together with their roots (which the
+    /// caller guarantees are the roots of p3 for (λ, tP, a) to [`super::RP`] bits; used by
+    /// [`super::from_roots`], where the roots are the exact inputs and (λ, tP, a) follow).
+    pub fn from_parts(l: Float, t: Float, aa: Float, roots: P3Roots) -> RefRod {
+        let [u1, u2, u3] = &roots.u;
         let c0 = Float::with_val(P, &t - Float::with_val(P, &aa * &l) / 2u32);
         let nan = Float::with_val(P, f64::NAN);
         let kind = if u3.is_zero() {
@@ -196,7 +203,7 @@ impl RefRod {
             }
             _ => {}
         }
-        Ok(rod)
+        rod
     }
 
     /// u3 (the rod's squared maximal radius).
