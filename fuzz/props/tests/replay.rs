@@ -135,6 +135,13 @@ fn replay_rod_dir() {
             if let Err(m) = rod::check(&case) {
                 bad += 1;
                 println!("FAIL {}: {m}", p.display());
+            } else if std::env::var_os("FUZZ_REPLAY_ALL").is_some() {
+                println!(
+                    "PASS {}: [{:?}] {}",
+                    p.display(),
+                    case.set,
+                    rod::describe(&case)
+                );
             }
         }
     }
