@@ -490,8 +490,18 @@ impl<T: Real> Rod<T> {
         Ok(Rod::from_parts(lambda, tp, a, r, q))
     }
 
-    /// The rod on branch `branch` (index into [`roots_params`], ascending λ) with the roots
-    /// (u1, u2, u3) kept as given.
+    /// The rod on branch `branch` (index into [`roots_params`], ascending λ, mirror twins in
+    /// their true order) with the roots (u1, u2, u3) kept as given and q = 2tP − λa taken from
+    /// the branch, −q' = ∓√(−u1)√u2√u3, not recomputed from the rounded (λ, tP, a): its sign
+    /// is the direction of the φ turn, and near m = n = 1 it lies below the rounding of
+    /// 2tP − λa (ERRATA C1, C4; host-tests `rod_singular` checks these rods against MPFR).
+    ///
+    /// Conditioning: where the quartic of [`roots_params`] has a nearly double λ closer than
+    /// the rounding bound of the precision in use, that precision merges the two (or drops a
+    /// near-touching pair), so f32 and f64 can list a different number of branches and an
+    /// index then names different rods in the two precisions.
+    ///
+    /// Errors: `NotFinite`, `InvalidRoots` (unordered roots, or no such branch), `TooLarge`.
     ///
     /// ```
     /// // roots of the circle λ = tP = a = 1 are (−1, 1, 1); it is one of the branches
