@@ -1,5 +1,6 @@
 //! Incomplete elliptic integral of the second kind E(φ|m) (DLMF 19.2.5), in Carlson form
 //! without cancellation.
+use crate::carlson_legendre::{rf_rd3_legendre, w_min};
 use crate::carlson_rd::rd;
 use crate::carlson_rf::rf;
 use crate::ellip_e::e_m_mc;
@@ -71,6 +72,14 @@ pub(crate) fn einc_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
     let c2 = c * c;
     let d2 = delta2(s, c, m, mc);
     let s3 = s * s * s;
+    if m > T::ZERO && mc > T::ZERO {
+        // fast path: one duplication loop for R_F and R_D, first step in closed form
+        let d = d2.sqrt();
+        if c + d >= w_min::<T>() {
+            let (f, rd3) = rf_rd3_legendre(c, d);
+            return mc * s * f + m * mc * s3 * rd3 + m * s * c / d;
+        }
+    }
     if m <= T::ZERO {
         s * rf(c2, d2, T::ONE) - m / T::THREE * s3 * rd(c2, d2, T::ONE)
     } else if mc == T::ZERO {

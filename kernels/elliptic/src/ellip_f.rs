@@ -1,5 +1,6 @@
 //! Incomplete elliptic integral of the first kind F(φ|m) (DLMF 19.2.4), via
 //! F = sin φ R_F(cos²φ, 1 − m sin²φ, 1) (DLMF 19.25.5).
+use crate::carlson_legendre::{rf_legendre, w_min};
 use crate::carlson_rf::rf;
 use crate::ellip_k::k_mc;
 use crate::legendre_reduce::{delta2, reduce};
@@ -88,5 +89,13 @@ pub(crate) fn f_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
 /// F(r|m) for the reduced amplitude given by (sin r, cos r ≥ 0).
 #[inline(always)]
 pub(crate) fn f_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
-    s * rf(c * c, delta2(s, c, m, mc), T::ONE)
+    let d2 = delta2(s, c, m, mc);
+    if m >= T::ZERO {
+        // fast path: Δ² = m_c + m c² ∈ [c², 1], first duplication step in closed form
+        let d = d2.sqrt();
+        if c + d >= w_min::<T>() {
+            return s * rf_legendre(c, d);
+        }
+    }
+    s * rf(c * c, d2, T::ONE)
 }

@@ -17,6 +17,7 @@ pub use error::{Error, Result};
 
 mod agm;
 mod carlson_common;
+mod carlson_legendre;
 mod carlson_series;
 mod legendre_reduce;
 pub use agm::agm;

@@ -1,0 +1,227 @@
+//! Carlson's R_F and R_D on the Legendre arguments (cos²φ, Δ², 1), Δ² = 1 − m sin²φ,
+//! 0 ≤ m ≤ 1: the fast path of F(φ|m) and E(φ|m).
+//!
+//! Three savings over the general kernels ([`crate::carlson_rf`], [`crate::carlson_rd`]):
+//! - The first duplication step (DLMF 19.26.18) is done in closed form: the square roots of
+//!   the arguments are c = cos φ, Δ and 1, so λ₀ = cΔ + c + Δ and the new arguments factor
+//!   without cancellation, c² + λ₀ = (1 + c)(c + Δ), Δ² + λ₀ = (1 + Δ)(c + Δ),
+//!   1 + λ₀ = (1 + c)(1 + Δ) (this is the half-argument transformation of sn cn dn,
+//!   Fukushima 2010). One square root (Δ) instead of three, and no rounding of c².
+//! - E(φ|m) needs R_F and R_D of the same triple: one duplication loop serves both
+//!   (R_D adds its sum Σ 4^-k / (√z_k (z_k + λ_k)), DLMF 19.26.20's R_D form).
+//! - The series (DLMF 19.36.1–2, to the higher degrees of [`crate::carlson_series`]) is
+//!   expanded about A′ = 1/ρ² with ρ = fl(1/fl(√A)) for the rounded mean A, so that
+//!   A′^(−1/2) = ρ holds exactly and no compensated reciprocal square root is needed; the
+//!   mean of the Z_j = 1 − x_j ρ² is then O(ε) instead of 0, and enters through the exact
+//!   first-order term (E₁/6 for R_F, 3E₁/10 for R_D).
+//!
+//! Arguments stay in (0, 4], so no power-of-4 scaling is needed. Worst case of the loop (after
+//! the closed-form step), at the smallest c + Δ the callers let through ([`w_min`]): 6
+//! duplications for F and 7 for E in `f64`, 6 and 6 in `f32` (unit test
+//! `legendre_fast_path_iterations`); on the bench set (φ < π/2, m < 0.999) 0.8 / 1.1 on
+//! average in `f64`, 0.3 / 0.5 in `f32`.
+use crate::carlson_rd::rj_q;
+use crate::carlson_rf::{rf_q, series_f_t};
+use crate::carlson_series::{rf_t11, rf_t9, rj_t7, rj_t9};
+use elastica_real::Real;
+
+/// Smallest c + Δ (= cos φ + √(1 − m sin²φ)) the fast path accepts: 2^-60 (normal in `f32`
+/// and `f64`). Below it (m = 1 − O(2^-120) and φ within O(2^-60) of π/2) the callers use the
+/// general kernels with their logarithmic limit forms.
+#[inline(always)]
+pub(crate) fn w_min<T: Real>() -> T {
+    T::c(8.673617379884035e-19)
+}
+
+/// The arguments after the closed-form first step, scaled by 4 (R_F(4x) = R_F(x)/2,
+/// R_D(4x) = R_D(x)/8): (x, y, z) = ((1 + c)(c + Δ), (1 + c)(1 + Δ), (1 + Δ)(c + Δ)), with z
+/// the one that descends from Δ² (the distinguished argument of R_D(c², 1, Δ²)).
+#[inline(always)]
+fn first_step<T: Real>(c: T, d: T) -> (T, T, T) {
+    let p = T::ONE + c;
+    let q = T::ONE + d;
+    let w = c + d;
+    (p * w, p * q, q * w)
+}
+
+/// R_F(c², Δ², 1) for 0 ≤ c ≤ Δ ≤ 1, c + Δ ≥ [`w_min`] (c = cos φ, Δ = √(1 − m sin²φ),
+/// 0 ≤ m ≤ 1), given c and Δ.
+#[inline(always)]
+pub(crate) fn rf_legendre<T: Real>(c: T, d: T) -> T {
+    let (x, y, z) = first_step(c, d);
+    let (x, y, z, _, _, _) = duplicate::<T, false>(x, y, z, rf_q::<T>());
+    // R_F(c², Δ², 1) = 2 R_F(x, y, z) (the factor 4 of the first step)
+    T::TWO * rf_series::<T, false>(x, y, z)
+}
+
+/// (R_F(c², 1, Δ²), R_D(c², 1, Δ²)/3) for 0 ≤ c ≤ Δ ≤ 1, c + Δ ≥ [`w_min`], Δ > 0, from
+/// one duplication loop (DLMF 19.26.18; R_D by its sum form). The loop runs to the R_D
+/// tolerance ([`rj_q`]), where lower-degree series suffice for both tails.
+#[inline(always)]
+pub(crate) fn rf_rd3_legendre<T: Real>(c: T, d: T) -> (T, T) {
+    let (x, y, z) = first_step(c, d);
+    // R_D(c², 1, Δ²) = 3/(√z₀ (z₀ + λ₀)) + R_D(x₁, y₁, z₁)/4 with √z₀ = Δ,
+    // z₀ + λ₀ = (1 + Δ)(c + Δ) = z (unscaled), and R_D(x₁…) = 8 R_D(x, y, z)
+    let head = T::ONE / (d * z);
+    let (x, y, z, sum, fac, _) = duplicate::<T, true>(x, y, z, rj_q::<T>());
+    let f = T::TWO * rf_series::<T, true>(x, y, z);
+    // R_D(x, y, z)/3 = Σ_k 4^-k/(√z_k (z_k + λ_k)) + 4^-n R_D(x_n, y_n, z_n)/3
+    let dtail = sum + fac * rd3_series(x, y, z);
+    (f, head + T::TWO * dtail)
+}
+
+/// Duplication (DLMF 19.26.18) of (x, y, z) until every |1 − x_j/A_n| ≤ 1/`qf` (the bound
+/// 4^-n · qf · max|A₀ − x_j| < A_n), capped at `T::CARLSON_ITERS`. With `RD`, also the R_D
+/// sum Σ 4^-k/(√z_k (z_k + λ_k)) and 4^-n. Returns (x_n, y_n, z_n, sum, 4^-n, n).
+#[inline(always)]
+fn duplicate<T: Real, const RD: bool>(mut x: T, mut y: T, mut z: T, qf: T) -> (T, T, T, T, T, u32) {
+    let quarter = T::c(0.25);
+    let third = T::c(1.0 / 3.0);
+    let mut a = (x + y + z) * third;
+    let mut q = qf * (a - x).abs().max((a - y).abs()).max((a - z).abs());
+    let mut sum = T::ZERO;
+    let mut fac = T::ONE;
+    let mut n = 0;
+    while n < T::CARLSON_ITERS && q >= a {
+        let (sx, sy, sz) = (x.sqrt(), y.sqrt(), z.sqrt());
+        let lam = sx * (sy + sz) + sy * sz;
+        if RD {
+            sum = sum + fac / (sz * (z + lam));
+        }
+        fac = fac * quarter;
+        x = (x + lam) * quarter;
+        y = (y + lam) * quarter;
+        z = (z + lam) * quarter;
+        a = (a + lam) * quarter;
+        q = q * quarter;
+        n += 1;
+    }
+    (x, y, z, sum, fac, n)
+}
+
+/// R_F(x, y, z) by its series about A′ = 1/ρ², ρ = fl(1/fl(√A)) (A the rounded mean), for
+/// arguments within the series' radius: R_F = ρ (1 + E₁/6 + T(E₂, E₃)), Z_j = 1 − x_j ρ².
+/// Degree 13 (`f64`) / 11 (`f32`) after the R_F tolerance; with `TIGHT` (after the R_D
+/// tolerance, every |Z_j| ≤ 0.044 / 0.17) degree 11 / 9, truncation < 5e-19 / 3e-10.
+#[inline(always)]
+fn rf_series<T: Real, const TIGHT: bool>(x: T, y: T, z: T) -> T {
+    let a = (x + y + z) * T::c(1.0 / 3.0);
+    let rho = T::ONE / a.sqrt();
+    let r2 = rho * rho;
+    let xx = T::ONE - x * r2;
+    let yy = T::ONE - y * r2;
+    let zz = T::ONE - z * r2;
+    let e1 = (xx + yy) + zz;
+    let xy = xx * yy;
+    let e2 = xy - zz * zz;
+    let e3 = xy * zz;
+    let t = if !TIGHT {
+        series_f_t(e2, e3)
+    } else if T::MANTISSA_DIGITS > 24 {
+        rf_t11(e2, e3)
+    } else {
+        rf_t9(e2, e3)
+    };
+    let t = t + e1 * T::c(1.0 / 6.0);
+    rho + rho * t
+}
+
+/// R_D(x, y, z)/3 by its series about A′ = 1/ρ², ρ = fl(1/fl(√A)), A ≈ (x + y + 3z)/5:
+/// R_D = ρ³ (1 + 3E₁/10 + T(E₂…E₅)) with E₁ = X + Y + 3Z = O(ε) (DLMF 19.36.2 extended).
+/// Used only for the tail of the duplication, whose weight in E(φ|m) is below 6 % (and
+/// 4^-n of that after n further steps), after the R_D tolerance (|Z_j| ≤ 0.044 / 0.17):
+/// degree 9 (`f64`, truncation < 2e-15 of the tail) / 7 (`f32`, < 7e-8).
+#[inline(always)]
+fn rd3_series<T: Real>(x: T, y: T, z: T) -> T {
+    let a = (x + y + T::THREE * z) * T::c(0.2);
+    let rho = T::ONE / a.sqrt();
+    let r2 = rho * rho;
+    let xx = T::ONE - x * r2;
+    let yy = T::ONE - y * r2;
+    let zz = T::ONE - z * r2;
+    let e1 = (xx + yy) + T::THREE * zz;
+    let xy = xx * yy;
+    let z2 = zz * zz;
+    let e2 = xy - T::c(6.0) * z2;
+    let e3 = (T::THREE * xy - T::c(8.0) * z2) * zz;
+    let e4 = T::THREE * (xy - z2) * z2;
+    let e5 = xy * z2 * zz;
+    let t = if T::MANTISSA_DIGITS > 24 {
+        rj_t9(e2, e3, e4, e5)
+    } else {
+        rj_t7(e2, e3, e4, e5)
+    };
+    let t = t + e1 * T::c(0.3);
+    let r3 = r2 * rho * T::c(1.0 / 3.0);
+    r3 + r3 * t
+}
+
+/// Number of duplications of the fast path (for the unit test of the worst case).
+#[cfg(test)]
+pub(crate) fn legendre_iterations<T: Real>(c: T, d: T, rd: bool) -> u32 {
+    let (x, y, z) = first_step(c, d);
+    if rd {
+        duplicate::<T, true>(x, y, z, rj_q::<T>()).5
+    } else {
+        duplicate::<T, false>(x, y, z, rf_q::<T>()).5
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Worst-case duplication count of the fast path over c, Δ on log grids down to the
+    /// smallest c + Δ it accepts (W_MIN), for both loops and precisions: the documented
+    /// figures, far below the cap `T::CARLSON_ITERS`.
+    fn worst<T: Real>(rd: bool) -> u32 {
+        let mut worst = 0;
+        let mut c = T::ONE;
+        while c > w_min::<T>() * T::c(0.25) {
+            let mut d = T::ONE;
+            while d >= c {
+                if c + d >= w_min::<T>() {
+                    worst = worst.max(legendre_iterations(c, d, rd));
+                }
+                d = d * T::c(0.7);
+            }
+            c = c * T::c(0.7);
+        }
+        worst
+    }
+
+    #[test]
+    fn legendre_fast_path_iterations() {
+        let w = [
+            worst::<f64>(false),
+            worst::<f64>(true),
+            worst::<f32>(false),
+            worst::<f32>(true),
+        ];
+        assert_eq!(w, [6, 7, 6, 6]);
+        assert!(w[1] < f64::CARLSON_ITERS && w[3] < f32::CARLSON_ITERS);
+    }
+
+    /// The fast path against the general kernels (the accuracy tests in host-tests compare
+    /// both with MPFR; this is a quick consistency check).
+    #[test]
+    fn legendre_fast_path_matches_general_kernels() {
+        for i in 0..=40 {
+            let phi = core::f64::consts::FRAC_PI_2 * i as f64 / 40.0;
+            for m in [0.0, 1e-9, 0.3, 0.5, 0.9, 0.999, 1.0 - 1e-12] {
+                let (s, c) = libm::sincos(phi);
+                let d2 = (1.0 - m) + m * c * c;
+                let d = libm::sqrt(d2);
+                let f = rf_legendre(c, d);
+                let g = crate::carlson_rf::rf(c * c, d2, 1.0);
+                assert!((f - g).abs() <= 8e-16 * g, "R_F {phi} {m}: {f} {g}");
+                if d > 0.0 && s > 0.0 {
+                    let (f2, rd3) = rf_rd3_legendre(c, d);
+                    let g2 = crate::carlson_rd::rd(c * c, 1.0, d2) / 3.0;
+                    assert!((f2 - g).abs() <= 8e-16 * g, "R_F(E) {phi} {m}: {f2} {g}");
+                    assert!((rd3 - g2).abs() <= 2e-15 * g2, "R_D {phi} {m}: {rd3} {g2}");
+                }
+            }
+        }
+    }
+}
