@@ -335,94 +335,98 @@ fn helix_radius_pitch_and_inverse() {
 
 // ---------------------------------------------------------------- S_G sign rule (ERRATA B9)
 
-/// Winding of the rod around its core helix over one period, counted independently of eq.
-/// 5.13–5.14: project r(s) orthogonally on the core helix (solve the corrected 5.10c of ERRATA
-/// B8 by Newton from the previous abscissa), take (−r_n, −r_b) of 5.10–5.11 and unwrap its
-/// angle φ_F. S_G = sign(p_G) = sign(Δφ_F over s ∈ [0, s_per]) since s_H⊥(s_per) = s_per.
-fn winding_sign(rod: &Rod<f64>) -> Option<i8> {
-    let h = rod.core_helix();
-    let sp = rod.constants().s_per?;
-    let l = h.speed();
-    let n = 2000;
-    let mut sh = 0.0f64;
-    let mut prev: Option<f64> = None;
-    let mut total = 0.0;
-    for i in 0..=n {
-        let s = sp * i as f64 / n as f64;
-        let c = rod.cylindrical(s).ok()?;
-        let phi = c.phi?;
-        let rho = c.rho;
-        for _ in 0..50 {
-            let d = phi - h.c_phi * sh;
-            let f = h.c_phi * h.rho_h * rho * d.sin() + (c.z - h.c_z * sh) * h.c_z;
-            let fp = -h.c_phi * h.c_phi * h.rho_h * rho * d.cos() - h.c_z * h.c_z;
-            let step = f / fp;
-            sh -= step;
-            if step.abs() < 1e-15 * (1.0 + sh.abs()) {
-                break;
-            }
-        }
-        let d = phi - h.c_phi * sh;
-        let rn = h.rho_h - rho * d.cos();
-        let rb = (-h.c_z * rho * d.sin() + (c.z - h.c_z * sh) * h.c_phi * h.rho_h) / l;
-        let ang = (-rb).atan2(-rn);
-        if let Some(p) = prev {
-            let mut da = ang - p;
-            while da > std::f64::consts::PI {
-                da -= std::f64::consts::TAU;
-            }
-            while da < -std::f64::consts::PI {
-                da += std::f64::consts::TAU;
-            }
-            total += da;
-        }
-        prev = Some(ang);
-    }
-    if ((sh - sp) / sp).abs() > 1e-6 {
-        return None; // projection did not follow the helix: not a tube-like rod
-    }
-    let w = total / std::f64::consts::TAU;
-    if (w.abs() - 1.0).abs() < 1e-3 {
-        Some(if w > 0.0 { 1 } else { -1 })
-    } else {
-        Some(0)
-    }
-}
-
+/// S_G = sign(p_G) checked against the winding of φ_F over one period, counted independently of
+/// eq. 5.13–5.14 by the adaptive continuation of the projection (`continuation` below: Newton on
+/// the corrected 5.10c of ERRATA B8 from s_H(0) = 0, unwrapped angle of (−r_n, −r_b) of
+/// 5.10–5.11). Random rods, including |g| > π|c_z| (where reducing g modulo 2π c_z, the other
+/// reading of B9, flips the sign), plus rods at 1e-2 … 1e-5 in a from the crossing surface g = 0
+/// found by bisection on `Frontiers::g`.
 #[test]
 fn s_g_sign_rule() {
     let mut rng = Rng::new(99);
-    let (mut agree, mut disagree, mut skipped) = (0, 0, 0);
-    let mut combos = std::collections::BTreeSet::new();
-    for _ in 0..300 {
+    let mut pts = Vec::new();
+    for _ in 0..1000 {
         let l = rng.uniform(-2.5, 2.5);
         let t = rng.uniform(-2.5, 2.5);
         let a = elastica::a_min(l, t).unwrap() + rng.uniform(0.02, 3.0);
-        let rod = Rod::new(l, t, a).unwrap();
-        let f = rod.frontiers();
-        let Some(g) = f.g else { continue };
-        // away from the crossing surface (g = 0 mod 2π c_z) so the count is unambiguous
-        let per = (std::f64::consts::TAU * f.c_z).abs();
-        if g.abs() < 1e-3 || (per > 0.0 && g.abs() > per / 2.0) {
-            skipped += 1;
-            continue;
-        }
-        match winding_sign(&rod) {
-            Some(w) if w != 0 => {
-                let sg = rod.chirality().s_g;
-                combos.insert((f.c_phi > 0.0, f.c_z > 0.0, sg));
-                if w == sg {
-                    agree += 1;
-                } else {
-                    disagree += 1;
-                    println!("S_G mismatch at ({l}, {t}, {a}): g={g} winding={w}");
+        pts.push((l, t, a));
+    }
+    // near the crossing surface
+    let mut near = 0;
+    for _ in 0..300 {
+        let l = rng.uniform(-2.5, 2.5);
+        let t = rng.uniform(-2.5, 2.5);
+        let am = elastica::a_min(l, t).unwrap();
+        let g = |a: f64| Rod::new(l, t, a).ok().and_then(|r| r.frontiers().g);
+        let mut prev: Option<(f64, f64)> = None;
+        for j in 0..30 {
+            let a = am + 0.02 + 3.0 * j as f64 / 30.0;
+            let Some(gv) = g(a) else { continue };
+            if let Some((pa, pg)) = prev {
+                if (pg > 0.0) != (gv > 0.0) && (pg - gv).abs() < 0.5 {
+                    if let Ok(r) = elastica::bisect(g, pa, a) {
+                        for e in [1e-2, 1e-3, 1e-5, -1e-2, -1e-3, -1e-5] {
+                            pts.push((l, t, r + e));
+                            near += 1;
+                        }
+                    }
                 }
             }
-            _ => skipped += 1,
+            prev = Some((a, gv));
         }
     }
-    println!("S_G sign rule: agree {agree}, disagree {disagree}, skipped {skipped}, sign combos {combos:?}");
-    assert!(agree >= 100, "too few decided cases: {agree}");
+    let (mut agree, mut disagree, mut beyond, mut reduced_wrong, mut undecided) = (0, 0, 0, 0, 0);
+    let mut combos = std::collections::BTreeSet::new();
+    for (l, t, a) in pts {
+        let Ok(rod) = Rod::new(l, t, a) else { continue };
+        let f = rod.frontiers();
+        let Some(g) = f.g else { continue };
+        let Some(sp) = rod.constants().s_per else {
+            continue;
+        };
+        let Some(c) = continuation(&rod, sp, 400) else {
+            undecided += 1;
+            continue;
+        };
+        let turns = c.phi_f / std::f64::consts::TAU;
+        if (turns.abs() - 1.0).abs() > 1e-6 {
+            undecided += 1;
+            println!("no single turn at ({l}, {t}, {a}): {turns}");
+            continue;
+        }
+        let w = turns.signum() as i8;
+        let sg = rod.chirality().s_g;
+        let pg = rod.p_g().map(|p| p.signum() as i8);
+        combos.insert((f.c_phi > 0.0, f.c_z > 0.0, sg));
+        let per = std::f64::consts::TAU * f.c_z.abs();
+        if g.abs() > per / 2.0 {
+            beyond += 1;
+            let gr = g - per * (g / per).round();
+            if (gr > 0.0) != (w > 0) {
+                reduced_wrong += 1;
+            }
+        }
+        if w == sg && pg == Some(w) {
+            agree += 1;
+        } else {
+            disagree += 1;
+            println!("S_G mismatch at ({l}, {t}, {a}): g={g} winding={w} s_g={sg} p_g={pg:?}");
+        }
+    }
+    println!(
+        "S_G sign rule: agree {agree}, disagree {disagree}, undecided {undecided}; \
+         near the crossing {near}; |g| > π|c_z| {beyond}, of which the mod-2πc_z reading gets \
+         {reduced_wrong} wrong; sign combos {combos:?}"
+    );
+    assert!(
+        agree >= 1000 && near >= 100,
+        "too few decided cases: {agree}"
+    );
+    assert!(
+        beyond >= 40 && reduced_wrong > 0,
+        "the |g| > π|c_z| cases must be covered: {beyond}"
+    );
+    assert_eq!(undecided, 0);
     assert_eq!(disagree, 0);
 }
 
@@ -630,4 +634,432 @@ fn round_trips_f64() {
 #[test]
 fn round_trips_f32() {
     round_trips::<f32>("f32");
+}
+
+// ---------------------------------------------------------------- p_G, s_H⊥, φ_F (eq. 5.10–5.12)
+//
+// Reference, independent of the kernel's solver and of its trajectory formulas:
+// - the branch is chosen by continuation from s_H(0) = 0 along s (the paper's definition: φ_F
+//   continuous, φ_F(0) = 0), Newton on the Cartesian projection condition
+//   f(s_H) = (r − r_H)·r_H' = ρH c_φ (y cos α − x sin α) + (z − c_z s_H) c_z, α = c_φ s_H,
+//   with f64 positions (it only selects the root);
+// - the root is then polished by Newton at 320 bits on the MPFR reference rod's position r(s)
+//   (quadrature of the rates, `mp_rod`) with the MPFR core-helix constants (`ref_helix`);
+// - φ_F = arg(−r_n − i r_b) with r_n = (r − r_H)·n_H, r_b = (r − r_H)·b_H (eq. 5.10a–b) at the
+//   polished root, on the branch of the continuation's unwrapped angle;
+// - |p_G| = L s_per (L = √(c_z² + c_φ²ρH²)) with the sign of the continuation's winding over
+//   one period (not the kernel's sign rule).
+
+struct Cont {
+    s_h: f64,
+    phi_f: f64,
+}
+
+/// Projection root by Newton from sh0 at the f64 position xyz; `None` unless it converges
+/// to a local minimum of the distance (f' < 0).
+fn newton_proj(h: &elastica::CoreHelix<f64>, xyz: [f64; 3], sh0: f64) -> Option<f64> {
+    let [x, y, z] = xyz;
+    let mut sh = sh0;
+    for _ in 0..40 {
+        let (sa, ca) = (h.c_phi * sh).sin_cos();
+        let f = h.rho_h * h.c_phi * (y * ca - x * sa) + (z - h.c_z * sh) * h.c_z;
+        let fp = h.rho_h * h.c_phi * h.c_phi * (-y * sa - x * ca) - h.c_z * h.c_z;
+        if fp.is_nan() || fp >= 0.0 {
+            return None;
+        }
+        let step = f / fp;
+        sh -= step;
+        if step.abs() <= 1e-14 * (1.0 + sh.abs()) {
+            return Some(sh);
+        }
+    }
+    None
+}
+
+fn frenet_angle(h: &elastica::CoreHelix<f64>, xyz: [f64; 3], sh: f64) -> f64 {
+    let [x, y, z] = xyz;
+    let (sa, ca) = (h.c_phi * sh).sin_cos();
+    let (dx, dy, dz) = (x - h.rho_h * ca, y - h.rho_h * sa, z - h.c_z * sh);
+    let rn = -(dx * ca + dy * sa);
+    let rb = (h.c_z * (dx * sa - dy * ca) + dz * h.rho_h * h.c_phi) / h.speed();
+    (-rb).atan2(-rn)
+}
+
+/// Continuation of the projection from s = 0 to s1 on the f64 rod in n base steps, each halved
+/// as often as needed until Newton from the previous root converges to a distance minimum
+/// (f' < 0) with |Δs_H| ≤ 0.02·max(1, s_per) and |Δφ_F| ≤ 0.2 (so no branch is skipped).
+fn continuation(rod: &Rod<f64>, s1: f64, n: usize) -> Option<Cont> {
+    let h = rod.core_helix();
+    let sp = rod.constants().s_per?;
+    let dsh_max = 0.02 * sp.max(1.0);
+    let x0 = rod.position(0.0).ok()?;
+    let (mut s, mut sh, mut ang) = (0.0f64, 0.0f64, frenet_angle(&h, x0, 0.0));
+    let mut prev = ang;
+    let base = s1 / n as f64;
+    let mut ds = base;
+    let mut guard = 0u64;
+    while (s1 > 0.0 && s < s1) || (s1 < 0.0 && s > s1) {
+        guard += 1;
+        if guard > 50_000_000 || ds.abs() < 1e-13 * sp {
+            return None;
+        }
+        let sn = if (s1 > 0.0 && s + ds > s1) || (s1 < 0.0 && s + ds < s1) {
+            s1
+        } else {
+            s + ds
+        };
+        let xyz = rod.position(sn).ok()?;
+        let ok = newton_proj(&h, xyz, sh).and_then(|shn| {
+            let a = frenet_angle(&h, xyz, shn);
+            let mut da = a - prev;
+            while da > std::f64::consts::PI {
+                da -= std::f64::consts::TAU;
+            }
+            while da < -std::f64::consts::PI {
+                da += std::f64::consts::TAU;
+            }
+            ((shn - sh).abs() <= dsh_max && da.abs() <= 0.2).then_some((shn, a, da))
+        });
+        match ok {
+            Some((shn, a, da)) => {
+                s = sn;
+                sh = shn;
+                ang += da;
+                prev = a;
+                if ds.abs() < base.abs() {
+                    ds *= 2.0;
+                }
+            }
+            None => ds *= 0.5,
+        }
+    }
+    Some(Cont {
+        s_h: sh,
+        phi_f: ang,
+    })
+}
+
+/// MPFR polish of the projection root at s (reference rod rr, reference helix rh) from s_h0;
+/// returns (s_H, φ_F on the branch nearest phi0).
+fn mp_projection(rr: &RefRod, rh: &RefHelix, s: f64, s_h0: f64, phi0: f64) -> (Float, Float) {
+    let p = rr.eval_f64(s);
+    let [x, y, z] = &p.r;
+    let w = Float::with_val(P, &rh.rho_h * &rh.c_phi);
+    let cz2 = Float::with_val(P, rh.c_z.square_ref());
+    let mut sh = fl(s_h0);
+    for _ in 0..8 {
+        let al = Float::with_val(P, &rh.c_phi * &sh);
+        let (sa, ca) = al.sin_cos(Float::new(P));
+        let f = Float::with_val(
+            P,
+            &w * Float::with_val(P, Float::with_val(P, y * &ca) - Float::with_val(P, x * &sa)),
+        ) + Float::with_val(
+            P,
+            Float::with_val(P, z - Float::with_val(P, &rh.c_z * &sh)) * &rh.c_z,
+        );
+        let fp = Float::with_val(
+            P,
+            Float::with_val(P, &w * &rh.c_phi)
+                * Float::with_val(
+                    P,
+                    -Float::with_val(P, y * &sa) - Float::with_val(P, x * &ca),
+                ),
+        ) - &cz2;
+        sh -= Float::with_val(P, f / fp);
+    }
+    let al = Float::with_val(P, &rh.c_phi * &sh);
+    let (sa, ca) = al.sin_cos(Float::new(P));
+    let dx = Float::with_val(P, x - Float::with_val(P, &rh.rho_h * &ca));
+    let dy = Float::with_val(P, y - Float::with_val(P, &rh.rho_h * &sa));
+    let dz = Float::with_val(P, z - Float::with_val(P, &rh.c_z * &sh));
+    let l = Float::with_val(P, Float::with_val(P, w.square_ref()) + &cz2).sqrt();
+    let rn = -Float::with_val(
+        P,
+        Float::with_val(P, &dx * &ca) + Float::with_val(P, &dy * &sa),
+    );
+    let rb = Float::with_val(
+        P,
+        Float::with_val(
+            P,
+            &rh.c_z
+                * Float::with_val(
+                    P,
+                    Float::with_val(P, &dx * &sa) - Float::with_val(P, &dy * &ca),
+                ),
+        ) + Float::with_val(P, &dz * &w),
+    ) / &l;
+    let a = Float::with_val(P, (-rb).atan2(&-rn));
+    let tau = Float::with_val(P, host_tests::mp_rod::pi(P) * 2u32);
+    let k = ((phi0 - a.to_f64()) / std::f64::consts::TAU).round();
+    let phi = Float::with_val(P, a + Float::with_val(P, &tau * k));
+    (sh, phi)
+}
+
+/// Rods for the p_G tests: generic, plus frontier neighbourhoods (near u2 = 0, near a helix,
+/// near c_z = 0 (ERRATA B7 closed point), near c_φ = 0 (Fig. 9 asymptote, branch 3)).
+fn pg_rods() -> Vec<(f64, f64, f64)> {
+    let mut v = generic_pts(71, 14);
+    v.push((0.75, -1.25 * 0.75 / 2.0 + 1e-6, -1.25));
+    v.push((1.0, 0.5 - 1e-9, 1.0));
+    v.push((1.0, 0.5 + 1e-3, 1.0));
+    let am = elastica::a_min(0.3, 0.9).unwrap();
+    v.push((0.3, 0.9, am + 1e-4));
+    v.push((0.3, 0.2, 1.2769));
+    v.push((1.6381171556724029881, 0.60311551615362168303, 1.8521364));
+    v
+}
+
+#[derive(Default)]
+struct PgErrs {
+    s_h: Vec<f64>,
+    s_h_raw: Vec<f64>,
+    phi_f: Vec<f64>,
+    p_g: Vec<f64>,
+    resid: Vec<f64>,
+    per: Vec<f64>,
+}
+
+fn run_p_g<T: Real>(name: &str) {
+    let mut e = PgErrs::default();
+    let (mut defined, mut sign_ok) = (0, 0);
+    for (l, t, a) in pg_rods() {
+        let (lt, tt, at) = (T::c(l), T::c(t), T::c(a));
+        let Ok(rod) = Rod::new(lt, tt, at) else {
+            continue;
+        };
+        let (l64, t64, a64) = (lt.to_f64(), tt.to_f64(), at.to_f64());
+        let rod64 = Rod::new(l64, t64, a64).unwrap();
+        let Some(sp) = rod64.constants().s_per else {
+            continue;
+        };
+        if rod64.core_helix().rho_g == 0.0 {
+            continue;
+        }
+        let Ok(rr) = RefRod::new(l64, t64, a64) else {
+            continue;
+        };
+        let rh = ref_helix(&rr);
+        // winding over one period, independent of the kernel's sign rule
+        let c1 = continuation(&rod64, sp, 400).unwrap();
+        let turns = c1.phi_f / std::f64::consts::TAU;
+        assert!(
+            (turns.abs() - 1.0).abs() < 1e-6,
+            "one turn per period ({l},{t},{a}): {turns}"
+        );
+        assert!(
+            (c1.s_h - sp).abs() <= 1e-9 * sp,
+            "s_H(s_per) = s_per: {} vs {sp}",
+            c1.s_h
+        );
+        let w = turns.signum();
+        // p_G (eq. 5.12)
+        let lref = Float::with_val(
+            P,
+            Float::with_val(P, Float::with_val(P, &rh.rho_h * &rh.c_phi).square_ref())
+                + Float::with_val(P, rh.c_z.square_ref()),
+        )
+        .sqrt();
+        let pref = Float::with_val(P, lref * rr.s_per.as_ref().unwrap()) * w;
+        if let Some(pg) = rod.p_g() {
+            defined += 1;
+            if pg.to_f64().signum() == w {
+                sign_ok += 1;
+            }
+            e.p_g.push(ulp_error(pg, &pref));
+        }
+        // s_H⊥(s_per) = s_per and φ_F(s_per) = ±2π in the kernel
+        let spt = T::c(sp);
+        let shk = rod.s_h_perp(spt).unwrap().to_f64();
+        e.per
+            .push((shk - spt.to_f64()).abs() / (T::EPS.to_f64() * sp));
+        if let Ok(pf) = rod.phi_f(spt) {
+            e.per
+                .push((pf.to_f64() - w * std::f64::consts::TAU).abs() / (T::EPS.to_f64() * 8.0));
+        }
+        for frac in [0.0, 0.17, -0.17, 0.5, -0.5, 0.83, 1.0, -1.0, 1.37, 2.5] {
+            let s = T::c(frac * sp);
+            let sf = s.to_f64();
+            let n = ((sf.abs() / sp) * 200.0) as usize + 20;
+            let c = continuation(&rod64, sf, n).unwrap();
+            let (shr, phr) = mp_projection(&rr, &rh, sf, c.s_h, c.phi_f);
+            let shk = rod.s_h_perp(s).unwrap();
+            let scale = 1f64.max(sf.abs()).max(sp);
+            // conditioning of the root: |f'| at the root against the size of f's terms
+            let fpr = {
+                let h64 = rod64.core_helix();
+                let [x, y, _] = rod64.position(sf).unwrap();
+                let (sa, ca) = (h64.c_phi * shr.to_f64()).sin_cos();
+                (h64.rho_h * h64.c_phi * h64.c_phi * (-y * sa - x * ca) - h64.c_z * h64.c_z).abs()
+            };
+            let raw = eps_error(shk, &shr, scale);
+            e.s_h_raw.push(raw);
+            // the B8 residual at the kernel's root, with the reference rod and helix
+            let p = rr.eval_f64(sf);
+            let [x, y, z] = &p.r;
+            let shf = fl(shk.to_f64());
+            let al = Float::with_val(P, &rh.c_phi * &shf);
+            let (sa, ca) = al.sin_cos(Float::new(P));
+            let wv = Float::with_val(P, &rh.rho_h * &rh.c_phi);
+            let f = Float::with_val(
+                P,
+                &wv * Float::with_val(P, Float::with_val(P, y * &ca) - Float::with_val(P, x * &sa)),
+            ) + Float::with_val(
+                P,
+                Float::with_val(P, z - Float::with_val(P, &rh.c_z * &shf)) * &rh.c_z,
+            );
+            let fs = wv.to_f64().abs() * rr.u3().to_f64().sqrt()
+                + rh.c_z.to_f64().abs() * (1.0 + z.to_f64().abs());
+            e.resid
+                .push(f.to_f64().abs() / (T::EPS.to_f64() * fs.max(1e-300) * scale));
+            // forward error of s_H in units of the root's conditioning eps·|terms|/|f'|
+            e.s_h.push(raw * fpr / fs.max(1e-300));
+            if raw > 100.0 {
+                println!("s_H cond ({l},{t},{a}) s={frac}·s_per: raw {raw:.1} eps, |f'|/|terms| = {:.2e}", fpr / fs);
+            }
+            if let Ok(pf) = rod.phi_f(s) {
+                // the angle of (−r_n, −r_b) is conditioned by √u3/ρ_F (ρ_F → 0 near a helix
+                // and where the rod meets its core helix)
+                let (rn, rb) = rod64.core_frame_coords(sf).unwrap();
+                let cond = (rr.u3().to_f64().sqrt() / rn.hypot(rb)).max(1.0);
+                let ep = eps_error(pf, &phr, 1f64.max(phr.to_f64().abs()) * cond);
+                if ep > 30.0 {
+                    println!(
+                        "phi_F ({l},{t},{a}) s={frac}·s_per: {ep:.1} eps (g = {:?})",
+                        rod64.frontiers().g
+                    );
+                }
+                e.phi_f.push(ep);
+            }
+        }
+    }
+    report(
+        "s_h_perp_raw",
+        name,
+        "pg_rods",
+        "eps*max(1,|s|,s_per)",
+        &e.s_h_raw,
+    );
+    let sh = report(
+        "s_h_perp",
+        name,
+        "pg_rods",
+        "eps*max(1,|s|,s_per)*|terms|/|f'|",
+        &e.s_h,
+    );
+    let rs = report(
+        "b8_residual",
+        name,
+        "pg_rods",
+        "eps*|terms|*max(1,|s|,s_per)",
+        &e.resid,
+    );
+    let pf = report(
+        "phi_f",
+        name,
+        "pg_rods",
+        "eps*max(1,|phi_F|)*max(1,sqrt(u3)/rho_F)",
+        &e.phi_f,
+    );
+    let pg = report("p_g", name, "pg_rods", "ulp", &e.p_g);
+    let pe = report(
+        "s_h_perp(s_per)-s_per,phi_f(s_per)-2pi",
+        name,
+        "pg_rods",
+        "eps*s_per | eps*8",
+        &e.per,
+    );
+    println!("p_G defined on {defined} rods, sign = continuation winding on {sign_ok}");
+    assert!(defined >= 15 && sign_ok == defined);
+    assert!(sh.n >= 150);
+    // measured max (f64 / f32): s_H (conditioned) 1.04 / 0.58, B8 residual 1.04 / 0.58,
+    // φ_F 4.9 / 36.8 (the f32 max is the exact axis crossing, tP rounds to aλ/2), p_G 6.9 /
+    // 11.7 ulp (from c_φ's cancellation near c_φ = 0), s_H⊥(s_per) − s_per and φ_F(s_per) −
+    // 2π S_G 0 / 0.68. Raw s_H errors reach 3.2e3 / 1.6e4 eps at the near-axis rods, where
+    // |f'| is 4e-5 / 8e-6 of f's terms (the projection swings by half a helix turn as the rod
+    // passes the axis).
+    assert!(sh.max <= 16.0, "{sh}");
+    assert!(rs.max <= 16.0, "{rs}");
+    assert!(pf.max <= 64.0, "{pf}");
+    assert!(pg.max <= 16.0, "{pg}");
+    assert!(pe.max <= 4.0, "{pe}");
+}
+
+#[test]
+fn p_g_f64() {
+    run_p_g::<f64>("f64");
+}
+#[test]
+fn p_g_f32() {
+    run_p_g::<f32>("f32");
+}
+
+// ---------------------------------------------------------------- a_Low near tP = −2, λ = −0.5
+
+/// The "jump" of a_Low seen at tP = −2, λ ≈ −0.5 is a steep but continuous branch switch of
+/// eq. 3.6: a_Low = λ²/2 for (tP − 1/λ − 3λ³/16)λ ≥ 0, else λ² − √(4 − 4λtP + λ⁴) (ERRATA A,
+/// B11). The switch is at tP = 1/λ + 3λ³/16 (λ ≈ −0.5069 for tP = −2), where both branches equal
+/// λ²/2; past it the second branch falls with slope ≈ −30 (through 0 at λ = −0.5). Checked:
+/// the kernel against the printed branch form at 320 bits; continuity (bounded difference
+/// quotient on a 1e-5 grid through the switch); a3 < a_Low < a4 (MPFR roots of Δ(a), eq. D1),
+/// so the switch cannot move the domain bound; a_Min smooth there.
+#[test]
+fn a_low_branch_switch_tp_minus_2() {
+    let tp = -2.0f64;
+    let mp = |l: f64| -> Float {
+        let (lf, tf) = (fl(l), fl(tp));
+        let l2 = Float::with_val(P, lf.square_ref());
+        let c = Float::with_val(
+            P,
+            Float::with_val(P, &tf - Float::with_val(P, 1.0 / &lf))
+                - Float::with_val(P, Float::with_val(P, &l2 * &lf) * 3u32) / 16u32,
+        ) * &lf;
+        if c < 0 {
+            let r2 = Float::with_val(P, 4u32 - Float::with_val(P, &lf * &tf) * 4u32)
+                + Float::with_val(P, l2.square_ref());
+            Float::with_val(P, &l2 - r2.sqrt())
+        } else {
+            Float::with_val(P, &l2 / 2u32)
+        }
+    };
+    let (lo, hi, n) = (-0.53f64, -0.47f64, 6000usize);
+    let h = (hi - lo) / n as f64;
+    let (mut errs, mut max_slope, mut at) = (Vec::new(), 0f64, 0f64);
+    let (mut prev_low, mut prev_min): (Option<f64>, Option<f64>) = (None, None);
+    let mut max_min_slope = 0f64;
+    for i in 0..=n {
+        let l = lo + h * i as f64;
+        let a = elastica::a_low(l, tp).unwrap();
+        errs.push(eps_error(a, &mp(l), 1f64.max(l * l)));
+        let am = elastica::a_min(l, tp).unwrap();
+        if let (Some(p), Some(pm)) = (prev_low, prev_min) {
+            let sl = ((a - p) / h).abs();
+            if sl > max_slope {
+                max_slope = sl;
+                at = l;
+            }
+            max_min_slope = max_min_slope.max(((am - pm) / h).abs());
+        }
+        prev_low = Some(a);
+        prev_min = Some(am);
+        if i % 200 == 0 {
+            let q = host_tests::mp_rod::roots::delta_quartic(l, tp);
+            let r = host_tests::mp_rod::roots::real_roots_distinct(&q);
+            let r: Vec<f64> = r.iter().map(|x| x.to_f64()).collect();
+            // the two largest real roots a3 < a4 bracket a_Low
+            assert!(r.len() >= 2, "{r:?}");
+            let (a3, a4) = (r[r.len() - 2], r[r.len() - 1]);
+            assert!(a3 < a && a < a4, "a3 {a3} < a_Low {a} < a4 {a4} at λ = {l}");
+            assert!((am - a4).abs() <= 1e-12 * a4.abs(), "a_Min {am} = a4 {a4}");
+        }
+    }
+    let st = report("a_low", "f64", "tp=-2 switch", "eps*max(1,lambda^2)", &errs);
+    println!(
+        "a_Low max |difference quotient| {max_slope:.2} at λ = {at:.5}; a_Min {max_min_slope:.3}"
+    );
+    assert!(st.max <= 4.0, "{st}");
+    assert!(
+        max_slope <= 40.0,
+        "a_Low continuous with bounded slope: {max_slope}"
+    );
+    assert!(max_min_slope <= 1.0, "a_Min smooth: {max_min_slope}");
 }
