@@ -1,0 +1,134 @@
+//! criterion benches of the world rod (issue 9): the initial-value constructor
+//! `WorldRod::from_state` (roots, rod and frame precompute, s*, the rigid transform), and one
+//! world-rod point (position; full frame; full state with the moment), in f32 and f64, beside the
+//! canonical `Rod::position` / `RodFrame::orientation` on the same arcs for the overhead.
+//! 256 arc lengths spread over ±5 unit lengths μ̃.
+//!
+//!   cargo bench -p benches --bench world
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use elastica::{Stiffness, WorldRod};
+use elastica_real::Real;
+use std::hint::black_box;
+use std::time::Duration;
+
+/// A generic controller-style state: (K0, K3, tangent, d1, F, M).
+type State = (f64, f64, [f64; 3], [f64; 3], [f64; 3], [f64; 3]);
+const STATE: State = (
+    1.3,
+    0.9,
+    [0.6, 0.0, 0.8],
+    [0.8, 0.0, -0.6],
+    [0.3, -0.4, 1.1],
+    [0.2, 0.5, -0.1],
+);
+
+fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
+    let (k0, k3, t, d1, f, m) = STATE;
+    let c3 = |v: [f64; 3]| v.map(T::c);
+    let k = Stiffness {
+        k0: T::c(k0),
+        k3: T::c(k3),
+    };
+    let r0 = [T::ZERO; 3];
+    let Ok(rod) = WorldRod::from_state(k, r0, c3(t), Some(c3(d1)), c3(f), c3(m)) else {
+        return;
+    };
+    let (Some((l, tp, a)), Some(mu), Some(s_star)) =
+        (rod.params(), rod.unit_length(), rod.s_offset())
+    else {
+        return;
+    };
+    let Ok(canon) = elastica::Rod::new(l, tp, a) else {
+        return;
+    };
+    let Ok(canon_frame) = canon.with_frame(k.k0 / k.k3, T::ZERO) else {
+        return;
+    };
+    let span = 5.0 * mu.to_f64();
+    let sig: Vec<T> = (0..256)
+        .map(|i| T::c(-span + 2.0 * span * ((i as f64 * 0.618_033_988_75) % 1.0)))
+        .collect();
+    let s_can: Vec<T> = sig.iter().map(|&x| s_star + x / mu).collect();
+    let mut g = c.benchmark_group(format!("world/{prec}"));
+    g.bench_function("from_state", |b| {
+        b.iter(|| {
+            black_box(
+                WorldRod::from_state(
+                    black_box(k),
+                    r0,
+                    black_box(c3(t)),
+                    Some(c3(d1)),
+                    black_box(c3(f)),
+                    black_box(c3(m)),
+                )
+                .ok(),
+            )
+        })
+    });
+    g.bench_function("from_state_force_free", |b| {
+        b.iter(|| {
+            black_box(
+                WorldRod::from_state(
+                    black_box(k),
+                    r0,
+                    black_box(c3(t)),
+                    Some(c3(d1)),
+                    [T::ZERO; 3],
+                    black_box(c3(m)),
+                )
+                .ok(),
+            )
+        })
+    });
+    g.bench_function(BenchmarkId::new("world_position", 256), |b| {
+        b.iter(|| {
+            for &x in &sig {
+                black_box(rod.position(black_box(x)).ok());
+            }
+        })
+    });
+    g.bench_function(BenchmarkId::new("canonical_position", 256), |b| {
+        b.iter(|| {
+            for &x in &s_can {
+                black_box(canon.position(black_box(x)).ok());
+            }
+        })
+    });
+    g.bench_function(BenchmarkId::new("world_frame", 256), |b| {
+        b.iter(|| {
+            for &x in &sig {
+                black_box(rod.frame(black_box(x)).ok());
+            }
+        })
+    });
+    g.bench_function(BenchmarkId::new("canonical_orientation", 256), |b| {
+        b.iter(|| {
+            for &x in &s_can {
+                black_box(canon_frame.orientation(black_box(x)).ok());
+            }
+        })
+    });
+    g.bench_function(BenchmarkId::new("world_state", 256), |b| {
+        b.iter(|| {
+            for &x in &sig {
+                black_box(rod.state(black_box(x)).ok());
+            }
+        })
+    });
+    g.finish();
+}
+
+fn world(c: &mut Criterion) {
+    bench_prec::<f32>(c, "f32");
+    bench_prec::<f64>(c, "f64");
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1))
+        .sample_size(30);
+    targets = world
+}
+criterion_main!(benches);
