@@ -6,12 +6,13 @@
 #
 #   bash scripts/callgrind.sh            # build, count, write docs/callgrind.md, check the baseline
 #   bash scripts/callgrind.sh --update   # the same, then rewrite the baseline from this run
+#   bash scripts/callgrind.sh --check    # CI: count and check only (no docs, no timing)
 #   bash scripts/callgrind.sh f64/ellip_k f32/rod_position   # only these cases (no docs written)
 #
 # Exit status: 0 when no case costs more than MARGIN percent (default 5) above its baseline,
 # 1 when one does (the culprits are printed), 0 with a "skipped" message when valgrind is
-# missing. About 30 s on 2 cores with a warm target dir (a fresh release build of the bin adds
-# the kernels' compile time, about a minute).
+# missing. About 30-60 s on 2 cores with a warm target dir (a fresh release build of the bin adds
+# the kernels' compile time, about 35 s; the workspace target dir is reused).
 #
 # Why 5 %: callgrind counts are exact (the same binary on the same input executes the same
 # instructions, run after run, on any x86-64 host), so the margin is not there for noise. It
@@ -25,10 +26,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 MARGIN=${CALLGRIND_MARGIN:-5}
 update=0
+check=0
 cases=()
 for a in "$@"; do
   case "$a" in
     --update) update=1 ;;
+    --check) check=1 ;;
     -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     *) cases+=("$a") ;;
   esac
@@ -61,7 +64,7 @@ printf '%s\n' "${cases[@]}" | xargs -P "${JOBS:-2}" -I{} bash -c '
 
 # Wall-clock companion of the breakdown (full runs only): the parts of a rod point timed
 # natively, one at a time after the valgrind runs, fastest of 2000 passes over the 256 points.
-if [ $full -eq 1 ]; then
+if [ $full -eq 1 ] && [ $check -eq 0 ]; then
   for p in f32 f64; do
     for c in sin_cos rod_position fast_position piece_phase piece_jacobi piece_rd piece_rj piece_sin_cos_sqrt; do
       CALLGRIND_CALLS_TIME=2000 "$bin" "$p/$c" >"$out/time_${p}_$c"
@@ -76,22 +79,28 @@ if [ -n "$dirty" ]; then
   ndirty=$(printf '%s\n' "$dirty" | wc -l)
   commit="$commit + $ndirty uncommitted files: $(printf '%s\n' "$dirty" | paste -sd, - | sed 's/,/, /g')"
 fi
-export commit full update MARGIN
+export commit full update check MARGIN
+export rod_info=$("$bin" rod_info)
 export rustc_v=$(rustc -V) valgrind_v=$(valgrind --version)
 python3 - "${cases[@]}" <<'EOF'
 import collections, os, re, sys
 
 out, full, update = os.environ["out"], os.environ["full"] == "1", os.environ["update"] == "1"
+check = os.environ["check"] == "1"
 margin = float(os.environ["MARGIN"])
 commit, rustc_v, valgrind_v = os.environ["commit"], os.environ["rustc_v"], os.environ["valgrind_v"]
 cases = sys.argv[1:]
 base_path, doc_path = "docs/callgrind-baseline.tsv", "docs/callgrind.md"
 
 
+ncalls = collections.Counter()  # call counts per edge of the last profile parsed
+
+
 def parse(path):
     """Self costs per (function, source file of the inlined code) and inclusive costs per
     call edge of a callgrind profile (--dump-instr=no, compressed names)."""
     names, selfc, edges = collections.defaultdict(dict), collections.Counter(), collections.Counter()
+    ncalls.clear()
     fn = cfn = fl = fi = None
     pending, totals = False, None
 
@@ -119,6 +128,7 @@ def parse(path):
             cfn = name("fn", line[4:])
         elif line.startswith("calls="):
             pending = True
+            ncalls[(fn, cfn)] += int(line[6:].split()[0])
         elif line.startswith("totals:"):
             totals = int(line.split()[1])
         elif line[:1] in "0123456789+-*":
@@ -239,7 +249,7 @@ CATS = [
 REST = "rest: u, √u, sn³, coefficient products, k·z(s_per), k·φ(s_per), loop, Result"
 
 
-def breakdown(path):
+def breakdown(path, CATS=CATS):
     selfc, edges, totals = parse(path)
     kids = collections.defaultdict(list)
     incl = collections.Counter()
@@ -299,12 +309,16 @@ def section():
     }
     L = []
     L.append("## Where a rod point goes\n")
+    ri = dict(x.split("=") for x in os.environ["rod_info"].split())
     L.append(
-        "`Rod::position` (positions only) on the rod (λ, tP, a) = (0.3, 0.7, 2.5) (m ≈ 0.80, "
-        "n ≈ 0.82), 256 arcs over ±10 periods. The first columns split the callgrind profile of "
+        f"`Rod::position` (positions only) on the rod (λ, tP, a) = ({ri['lambda']}, {ri['tp']}, "
+        f"{ri['a']}) (m = {ri['m']}, n = {ri['n']}, period s_per = {ri['s_per']}), 256 arcs over "
+        "±10 periods. The first columns split the callgrind profile of "
         "the `rod_position` case by function (inclusive costs along the call tree below "
         "`callgrind_calls::measured`, each function's self cost assigned to the part it belongs "
-        "to; code inlined into a caller counts for the caller). The `alone` columns are the "
+        "to; code inlined into a caller counts for the caller, except code from the kernels' "
+        "own files (`jacobi/`, `carlson_rd.rs`, `carlson_rj.rs`), which counts for that "
+        "kernel). The `alone` columns are the "
         "`piece_*` cases: the same part called by itself at the arguments the rod passes it "
         "(its own call overhead and loop included), a cross-check that does not depend on "
         "inlining. Instructions per point; × is the ratio to one libm sin_cos of the same "
@@ -429,6 +443,7 @@ def section():
         "whether one part is slower per instruction than the rest (compare their shares of "
         "the time with their shares of the instructions)."
     )
+    L.append(frame_section())
     L.append("\nReproduce (the profile of one case, by function, inclusive):\n")
     L.append("```text")
     L.append("cargo build --release -p benches --bin callgrind_calls")
@@ -443,7 +458,63 @@ def section():
     return "\n".join(L) + "\n"
 
 
-if full:
+FRAME_CATS = [
+    ("Jacobi sn cn dn", r"elastica_elliptic::jacobi::|^libm::math::scalbn", r"kernels/elliptic/src/jacobi", True),
+    ("position: R_J (φ) + R_D (z) and the rest of cyl_at", r"::cyl_at$", r"$^", True),
+    ("frame terms ψ±, ζ (frame::Term::at: R_J, R_C, their atan)", r"frame::Term", r"$^", True),
+    ("libm sin_cos (φ, the Euler angles) and atan2", r"^libm::math::(sincos|atan2)", r"$^", True),
+    ("reduction by whole periods + phase glue", r"phase_unchecked|^libm::math::rint", r"$^", False),
+]
+
+
+def carlson_calls(path, calls):
+    """Calls per point into each Carlson kernel (entries from outside that kernel's file).
+    Callgrind records call counts also while collection is off, so the counts include the
+    warm-up pass of the same points: one warm-up + one counted pass = 2 passes."""
+    parse(path)
+    n = collections.Counter()
+    for (a, b), k in ncalls.items():
+        for kern in ("rj", "rd", "rf", "rc"):
+            pat = f"elastica_elliptic::carlson_{kern}::"
+            if b and pat in b and not (a and pat in a):
+                n[kern] += k
+    return ", ".join(f"R_{k.upper()[1]} {n[k] / (2 * calls):g}" for k in ("rj", "rd", "rf", "rc") if n[k])
+
+
+def frame_section():
+    rows = []
+    for p in ("f32", "f64"):
+        c = f"{p}/frame_sample_all"
+        if c not in res or p not in unit:
+            return ""
+        acc, tot = breakdown(f"{out}/{c.replace('/', '_')}.out", FRAME_CATS)
+        rows.append((p, acc, tot, res[c][0]))
+    L = ["\n### The full frame, for comparison\n"]
+    L.append(
+        "`RodFrame::sample(s, FrameWant::ALL)` on the same rod and arcs (position, tangent, "
+        "frame, ζ, Frenet, loading), split the same way (issue 8's goal: ≤ 16× sin_cos):\n"
+    )
+    L.append("| part | f32 | share | × sin_cos | f64 | share | × sin_cos |")
+    L.append("|---|---:|---:|---:|---:|---:|---:|")
+    labels = [c[0] for c in FRAME_CATS] + ["rest: tangent, frame algebra, loading, loop"]
+    for i, lab in enumerate(labels):
+        key = i if i < len(FRAME_CATS) else None
+        cells = []
+        for p, acc, tot, calls in rows:
+            v = acc[key] / calls
+            cells.append(f"{v:,.0f} | {100 * acc[key] / tot:.1f} % | {v / unit[p]:.2f}")
+        L.append(f"| {lab} | " + " | ".join(cells) + " |")
+    cells = [f"**{tot / calls:,.0f}** | 100 % | **{tot / calls / unit[p]:.2f}**" for p, acc, tot, calls in rows]
+    L.append("| **total (frame_sample_all)** | " + " | ".join(cells) + " |")
+    L.append("")
+    for p, acc, tot, calls in rows:
+        L.append(f"- {p}: Carlson calls per point (callgrind call counts): "
+                 + carlson_calls(f"{out}/{p}_frame_sample_all.out", calls)
+                 + f"; positions only: " + carlson_calls(f"{out}/{p}_rod_position.out", calls) + ".")
+    return "\n".join(L) + "\n"
+
+
+if full and not check:
     D = []
     D.append("# Instruction counts under callgrind (issue 8)\n")
     D.append(

@@ -5,6 +5,7 @@
 //! ```text
 //! callgrind_calls list           # every case name, one a line (f32/NAME and f64/NAME)
 //! callgrind_calls f64/ellip_k    # run one case; prints `calls=N` (N kernel calls measured)
+//! callgrind_calls rod_info       # λ, tP, a, m, n, s_per of the rod of the per-point cases
 //! ```
 //!
 //! Method. Each case builds its inputs (the same deterministic point sets as the criterion
@@ -357,6 +358,22 @@ fn grid_step<T: Real>(rod: &Rod<T>) -> T {
 
 fn main() {
     let arg = std::env::args().nth(1).unwrap_or_default();
+    if arg == "rod_info" {
+        // The constants of the per-point rod, for the text of docs/callgrind.md.
+        if let Ok(rod) = Rod::<f64>::new(ROD.0, ROD.1, ROD.2) {
+            let c = rod.constants();
+            println!(
+                "lambda={} tp={} a={} m={:.4} n={:.4} s_per={:.4}",
+                ROD.0,
+                ROD.1,
+                ROD.2,
+                c.m,
+                c.n,
+                c.s_per.unwrap_or(f64::INFINITY)
+            );
+        }
+        return;
+    }
     if arg == "list" {
         for prec in ["f32", "f64"] {
             for c in CASES {
