@@ -13,11 +13,15 @@
 //! Sets: random states (random rotation and position, K0/K3 ∈ [0.5, 2], μ̃ from 1e-2 to 1e2, |F|
 //! over decades, dimensionless moment |M| μ̃/K0 ∈ [0.1, 3]); the singular neighbourhoods at distance
 //! ε ∈ {1e-2, …, 1e-12, 0}: force along the tangent, moment along the force (the point on the
-//! force's axis, m⊥ = 0), zero twist (M·t = 0), straight twisted rod (t ∥ F ∥ M); nearly force-free
+//! force's axis, m⊥ = 0), zero twist (M·t = 0), straight twisted rod (t ∥ F ∥ M; also with
+//! |M| = 3√(K0|F|), where the straight rod is stable); nearly force-free
 //! states (|F| = ε |M|²/K0, where μ̃ = K0/(|M| √ε) makes the scale lenient, so the
 //! informational line `…/L` also reports the errors with L = min(μ̃, K0/|M|) for μ̃); exactly
-//! force-free states (F = 0, no μ̃: scale L = K0/|M|, or 1 m for M = 0). Plus: `state(0)`
-//! reproduces the inputs; the typed errors.
+//! force-free states (F = 0, no μ̃: scale L = K0/|M|, or 1 m for M = 0). On the aligned and
+//! nearly force-free sets a second reference from inputs perturbed by relative ±eps gives the
+//! conditioning floor (`world position floor`), what any working-precision method faces. Plus:
+//! `state(0)` reproduces the inputs; (λ, tP, a) against eqs. 2.15–2.17 in MPFR; the typed errors.
+//! Sets over budget assert their measured figure (`SHORTFALLS`, with the cause).
 //!
 //! Run: `cargo test -p host-tests --test world_ivp -- --nocapture`
 //! (prints `ACCURACY|world position|…` lines and any `SHORTFALL` line).
@@ -52,9 +56,15 @@ const BUDGET: f64 = 64.0;
 ///   ε = 0 the kernel puts it on the homoclinic at s* = −21.4, |Δr| = 0.15 m at σ = 20 μ̃, where
 ///   the ODE stays within 3e-10 of the line). The floor there is itself up to 2.7e6 (f64) /
 ///   9.2e5 (f32): the straight rod under tension is unstable for |M|² < 4 K0 |F|, so no
-///   working-precision method meets 64 over 20 μ̃; the kernel is 1e3–1e8 above the floor. Fix
-///   direction: build the canonical rod from a − 2 = |m⊥|² − |t − e_k|² (no cancellation) and
-///   the roots of p3 (constructors from roots have exact differences), not from a rounded a.
+///   working-precision method meets 64 over 20 μ̃; the kernel is 1e3–1e8 above the floor.
+/// - "t, F, M aligned, |M|>2sqrt(K0F)" (the same, stable: the sleeping top): the problem is well
+///   conditioned (floor ≤ 1.5) but the kernel loses half the digits: |Δr| ≈ √eps |σ| (f64: 1.6e-7
+///   m at σ = −8.5, μ̃ = 3.0, ε = 1e-12), the signature of a double root of p3 (u1 = u2 = 0 → the
+///   rod radius is √(a − a_Min)-sensitive) built from a rounded (λ, tP, a).
+///   Fix direction for both: build the canonical rod from the state's roots of p3 (u0 = |m⊥|² is
+///   a point of the orbit, the other roots from p3/(u − u0); the roots constructors keep the
+///   differences exact, DESIGN "Roots of p3") and a − 2 = |m⊥|² − |t − e_k|² (no cancellation),
+///   not from a rounded a.
 /// - "nearly force-free" (|F| = ε|M|²/K0): the canonical axis lies at |M⊥|/|F| from the rod, so
 ///   r0 + μ̃ R (r_c(s* + σ/μ̃) − r_c(s*)) cancels about |m| = |M|/√(K0|F|) digits-worth
 ///   (|Δr| ≈ eps |m| μ̃): f64 is over budget for ε ≤ 1e-4 (|m| ≥ 1e2) up to the switch at
@@ -70,6 +80,12 @@ const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f32", "position", 3.0e6),  // measured 2.938e6
     ("t, F, M aligned", "f32", "frame", 1.5e6),     // measured 1.469e6
     ("t, F, M aligned", "f32", "moment", 7.5e5),    // measured 7.466e5
+    ("t, F, M aligned, |M|>2sqrt(K0F)", "f64", "position", 8.8e7), // measured 8.759e7
+    ("t, F, M aligned, |M|>2sqrt(K0F)", "f64", "frame", 1.21e8), // measured 1.209e8
+    ("t, F, M aligned, |M|>2sqrt(K0F)", "f64", "moment", 2.2e7), // measured 2.190e7
+    ("t, F, M aligned, |M|>2sqrt(K0F)", "f32", "position", 2.3e3), // measured 2253
+    ("t, F, M aligned, |M|>2sqrt(K0F)", "f32", "frame", 4.9e3), // measured 4846
+    ("t, F, M aligned, |M|>2sqrt(K0F)", "f32", "moment", 5.7e2), // measured 563.2
     ("nearly force-free", "f64", "position", 7.0e3), // measured 6979
     ("nearly force-free", "f64", "frame", 1.6e8),   // measured 1.581e8
     ("nearly force-free", "f32", "position", 120.0), // measured 119.09
@@ -264,6 +280,19 @@ fn straight_twisted(seed: u64) -> Vec<Case> {
             c.f = scale(fmag, add(scale(e.cos(), c.t0), scale(e.sin(), p)));
             c.m = scale(mmag, add(scale(e.cos(), c.t0), scale(e.sin(), q)));
             c.note = format!("t∥F∥M ε={e:e}");
+            c
+        })
+        .collect()
+}
+
+/// The same with a stable straight rod: |M| = 3 √(K0|F|) > 2 √(K0|F|) (the sleeping top).
+fn straight_stable(seed: u64) -> Vec<Case> {
+    straight_twisted(seed)
+        .into_iter()
+        .map(|mut c| {
+            let target = 3.0 * (c.k0 * norm(c.f)).sqrt();
+            c.m = scale(target / norm(c.m), c.m);
+            c.note = c.note.replace("t∥F∥M", "t∥F∥M stable");
             c
         })
         .collect()
@@ -608,6 +637,7 @@ sets! {
     moment_force, "M along F (on axis)", moment_along_force(93), 5, false;
     twist_zero, "M.t = 0", zero_twist(94), 7, false;
     straight, "t, F, M aligned", straight_twisted(95), 9, true;
+    straight_stable, "t, F, M aligned, |M|>2sqrt(K0F)", straight_stable(98), 15, true;
     nearly_ff, "nearly force-free", nearly_force_free(96), 11, true;
     ff, "force-free", force_free(97), 13, false;
 }
