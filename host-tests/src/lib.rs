@@ -13,6 +13,7 @@ pub mod ulp;
 pub const PREC: u32 = 320;
 
 pub mod mp_elliptic;
+pub mod mp_extreme;
 pub mod mp_frame;
 pub mod mp_jacobi;
 pub mod mp_kirchhoff;

@@ -18,16 +18,19 @@ const EINC_BUDGET: f64 = 4.0;
 const PIINC_BUDGET: f64 = 8.0;
 const PV_BUDGET: f64 = 32.0;
 
-/// Measured shortfalls against the issue-2 budgets, kernel at commit ef62214 (elastica-elliptic,
-/// 2026-12-12): each set listed asserts its measured max (rounded up to 0.1 ulp) instead of the
-/// issue budget, prints a `SHORTFALL` line, and is reported in the issue note. Delete an entry
-/// once the kernel meets the budget there (the `SHORTFALL` line shows the current figure).
+/// Measured shortfalls against the issue-2 budgets, kernel of 2026-12-13 (elastica-elliptic):
+/// each set listed asserts its measured max (rounded up to 0.1 ulp) instead of the issue
+/// budget, prints a `SHORTFALL` line, and is reported in the issue note. Delete an entry once
+/// the kernel meets the budget there (the `SHORTFALL` line shows the current figure).
+/// (n > 1 before the pole met its budget once 1 − n sin²φ took the exact double-word square
+/// of the smaller of sin φ, cos φ: 41.2 → 12.6 ulp.)
 const SHORTFALLS: &[Shortfall] = &[
-    ("ellip_piinc", "f64", "neg_n", 9.8), // budget 8, measured 9.760
-    // n > 1: 1 − n sin²φ small with cancellation in the kernel (κ = 1 here, a real loss).
-    ("ellip_piinc", "f64", "n>1:before_pole", 41.2), // budget 32, measured 41.161
-    ("ellip_piinc", "f64", "pv:large_phi", 58.3),    // budget 32, measured 58.265
-    ("ellip_piinc", "f64", "pv:n*sin2>1", 58.3),     // budget 32, measured 58.257
+    // N-transformation: three positive terms plus the period 2kΠ, ≈ 1 ulp each (was 9.76)
+    ("ellip_piinc", "f64", "neg_n", 8.8), // budget 8, measured 8.760
+    // Principal values that nearly cancel (κ ≈ 60–75 at the worst points, ≤ 1 ulp/κ):
+    // the rounding of sin φ alone moves Π by that many ulps (dΠ/dφ = 1/((1 − n sin²φ)Δ)).
+    ("ellip_piinc", "f64", "pv:large_phi", 50.3), // budget 32, measured 50.265
+    ("ellip_piinc", "f64", "pv:n*sin2>1", 58.3),  // budget 32, measured 58.257
 ];
 
 fn run_fe<T: Real>(n: usize, which: &str) -> Vec<(Outcome, f64)> {

@@ -203,7 +203,19 @@ pub(crate) fn rj_pos_n<T: Real>(x: T, y: T, z: T, p: T) -> (T, u32) {
         let (f, n) = crate::carlson_rf::rf_n(x, y, z);
         return (T::THREE * ((f - T::FRAC_PI_2 / p.sqrt()) / p), n);
     }
-    let j = scale_exp(nz_min(lo, p), hi.max(p), 2, 3);
+    let (l, h) = (nz_min(lo, p), hi.max(p));
+    // 2^±40: the range that needs no scaling (as in `scale_exp`)
+    let outside = !(h <= T::c(1099511627776.0) && l >= T::c(9.094947017729282e-13));
+    if outside && spread(l, h) > wide_spread::<T>() {
+        return (rj_wide(x, y, z, p), 0);
+    }
+    rj_fit(x, y, z, p, scale_exp(l, h, 2, 3))
+}
+
+/// R_J for p > 0 whose arguments fit the exponent range after the power-of-4 scaling `4^j`
+/// (`j` from [`scale_exp`]; 0: no scaling).
+#[inline]
+fn rj_fit<T: Real>(x: T, y: T, z: T, p: T, j: i32) -> (T, u32) {
     if j == 0 {
         rj_core(x, y, z, p)
     } else if let Some(r) = rj_limit(x, y, z, p) {
@@ -217,6 +229,155 @@ pub(crate) fn rj_pos_n<T: Real>(x: T, y: T, z: T, p: T) -> (T, u32) {
         );
         (r.scalbn(3 * j), n)
     }
+}
+
+/// Binary orders between the smallest nonzero value `lo` and the largest `hi`.
+#[inline(always)]
+fn spread<T: Real>(lo: T, hi: T) -> i32 {
+    hi.frexp().1 - lo.frexp().1
+}
+
+/// Spread of the arguments (in binary orders) beyond which no power-of-4 scaling keeps the
+/// smallest normal and the largest finite through the duplication: 1900 (`f64`, whose finite
+/// values span 2098 orders with subnormals), 220 (`f32`, 277).
+#[inline(always)]
+fn wide_spread<T: Real>() -> i32 {
+    if T::MANTISSA_DIGITS > 24 {
+        1900
+    } else {
+        220
+    }
+}
+
+/// x, y, z in ascending order.
+#[inline(always)]
+fn sort3<T: Real>(x: T, y: T, z: T) -> (T, T, T) {
+    let (a, b) = if x > y { (y, x) } else { (x, y) };
+    let (b, c) = if b > z { (z, b) } else { (b, z) };
+    let (a, b) = if a > b { (b, a) } else { (a, b) };
+    (a, b, c)
+}
+
+/// R_J (p > 0) for arguments spread wider than any scaling holds ([`wide_spread`]: from
+/// subnormal to near overflow). Sorted, the four values then have a gap of at least a third
+/// of the spread (≥ 2^633 in `f64`, 2^73 in `f32`) between two neighbours; the group S below
+/// it enters only through its limit, and each form below has a relative error of
+/// O(√(max S / min of the rest)) or less, far below ε (checked against MPFR in
+/// host-tests/tests/elliptic_extremes.rs). With a ≤ b ≤ c the sorted x, y, z (a zero always
+/// counts to S):
+/// - S = {a}: R_J(0, b, c, p);
+/// - S = {a, b}: (3/p)(R_F(a, b, c) − R_C(c, p)) with R_F = ln(4√c/(√a + √b))/√c;
+/// - S = {a, b, c}: (3/p)(R_F(a, b, c) − π/(2√p));
+/// - S = {p}: DLMF 19.20.14 with the pivot c at p → 0: p' = a + b(c − a)/c and
+///   R_J = [(p' − c) R_J(a, b, c, p') − 3R_F(a, b, c)]/c + (3/2) ln(4ab/(p p'))/√(abc)
+///   (R_C(ab, p p') in its logarithmic limit, ln p taken from the unscaled p);
+/// - S = {p, a}: 3 R_C(a, p)/√(bc);
+/// - S = {p, a, b}: c → ∞, √c R_J → (3/2)∫₀^∞ dt/((t+p)√((t+a)(t+b))) =
+///   3 R_C(U², V²), U = √(ab) + p, V = √p (√a + √b).
+#[cold]
+#[inline(never)]
+fn rj_wide<T: Real>(x: T, y: T, z: T, p: T) -> T {
+    let (a, b, c) = sort3(x, y, z);
+    let ex = |v: T| if v == T::ZERO { 0 } else { v.frexp().1 };
+    let (ea, eb, ec, ep) = (ex(a), ex(b), ex(c), ex(p));
+    // p's rank among the sorted four, and their exponents in ascending order
+    let rank = usize::from(a < p) + usize::from(b < p) + usize::from(c < p);
+    let [s0, s1, s2, s3] = match rank {
+        0 => [ep, ea, eb, ec],
+        1 => [ea, ep, eb, ec],
+        2 => [ea, eb, ep, ec],
+        _ => [ea, eb, ec, ep],
+    };
+    // the widest gap between neighbours (a zero a sits below every gap)
+    let g0 = if a == T::ZERO { i32::MIN } else { s1 - s0 };
+    let (g1, g2) = (s2 - s1, s3 - s2);
+    let k = if g0 >= g1 && g0 >= g2 {
+        1
+    } else if g1 >= g2 {
+        2
+    } else {
+        3
+    };
+    let p_in = rank < k;
+    match (k, p_in) {
+        (1, false) => {
+            let (lo, hi) = range3(T::ZERO, b, c);
+            rj_fit(T::ZERO, b, c, p, scale_exp(nz_min(lo, p), hi.max(p), 2, 3)).0
+        }
+        (2, false) => {
+            if p <= c * (T::EPS * T::EPS) {
+                // R_F − R_C(c, p) → ln(2√p/(√a+√b))/√c (see `rj_limit`)
+                let (sp, d) = (p.sqrt(), a.sqrt() + b.sqrt());
+                let r = sp / d;
+                let l = if r.is_finite() && r > T::ZERO {
+                    r.ln()
+                } else {
+                    sp.ln() - d.ln()
+                };
+                return T::THREE * (((l + T::LN_2) / p) / c.sqrt());
+            }
+            let sc = c.sqrt();
+            let f = (T::LN_2 + T::LN_2 + T::HALF * c.ln() - (a.sqrt() + b.sqrt()).ln()) / sc;
+            T::THREE * ((f - rc(c, p)) / p)
+        }
+        (_, false) => T::THREE * ((rf(a, b, c) - T::FRAC_PI_2 / p.sqrt()) / p),
+        (1, true) => {
+            // a > 0 here. Centre a..c on 1 (exact powers of 4; their spread fits), keep ln p.
+            let j = -((ea + ec) / 4);
+            let (a, b, c) = (a.scalbn(2 * j), b.scalbn(2 * j), c.scalbn(2 * j));
+            let lnp = p.ln() + T::from_i32(2 * j) * T::LN_2;
+            let q = a + b * ((c - a) / c);
+            let (lo, hi) = range3(a, b, c);
+            let rjq = rj_fit(a, b, c, q, scale_exp(nz_min(lo, q), hi.max(q), 2, 3)).0;
+            let t1 = -(((c - a) / c) * ((c - b) / c)) * rjq - T::THREE * (rf(a, b, c) / c);
+            let l = (T::LN_2 + T::LN_2) + a.ln() + b.ln() - lnp - q.ln();
+            let t3 = ((T::c(1.5) * l / a.sqrt()) / b.sqrt()) / c.sqrt();
+            (t3 + t1).scalbn(3 * j)
+        }
+        (2, true) => ((T::THREE * rc(a, p)) / b.sqrt()) / c.sqrt(),
+        (_, true) => {
+            // centre the nonzero values of {a, b, p} on 1
+            let elo = if a == T::ZERO { eb.min(ep) } else { ea.min(ep) };
+            let ehi = eb.max(ep);
+            let j = -((elo + ehi) / 4);
+            let (a, b, p) = (a.scalbn(2 * j), b.scalbn(2 * j), p.scalbn(2 * j));
+            let sp = p.sqrt();
+            let u = a.sqrt() * b.sqrt() + p;
+            let v = sp * (a.sqrt() + b.sqrt());
+            ((T::THREE * rc_sq(u, v)) / c.sqrt()).scalbn(2 * j)
+        }
+    }
+}
+
+/// R_C(u², v²) for u ≥ 0, v > 0 without forming the squares where they would leave the
+/// exponent range: the limits ln(2u/v)/u for v < τu and (π/2 − u/v)/v for u < τv (relative
+/// error ≤ τ²/2, τ = 2^-28 in `f64`, 2^-13 in `f32`), else R_C of the squares after an exact
+/// power-of-2 scaling of u and v (R_C(λ²x, λ²y) = R_C(x, y)/λ, DLMF 19.2.18–19).
+#[inline]
+pub(crate) fn rc_sq<T: Real>(u: T, v: T) -> T {
+    if u == T::ZERO {
+        return T::FRAC_PI_2 / v;
+    }
+    let tau = if T::MANTISSA_DIGITS > 24 {
+        T::c(3.725290298461914e-9)
+    } else {
+        T::c(1.220703125e-4)
+    };
+    if v < u * tau {
+        let r = u / v;
+        let l = if r.is_finite() {
+            (T::TWO * r).ln()
+        } else {
+            T::LN_2 + u.ln() - v.ln()
+        };
+        return l / u;
+    }
+    if u < v * tau {
+        return (T::FRAC_PI_2 - u / v) / v;
+    }
+    let e = u.max(v).frexp().1;
+    let (us, vs) = (u.scalbn(-e), v.scalbn(-e));
+    rc(us * us, vs * vs).scalbn(-e)
 }
 
 /// Two of the four arguments below ε³ × the others (no power-of-4 scaling holds all of them
@@ -324,4 +485,48 @@ fn rj_core<T: Real>(mut x: T, mut y: T, mut z: T, mut p: T) -> (T, u32) {
     let e5 = xyz * p2;
     let t = series_j_t(e2, e3, e4, e5) - T::c(1.5) * al * inv;
     (T::c(6.0) * sum + fac * rsqrt3_mul1p(a, t), n)
+}
+
+/// a·s³·R_J(x, y, z, p) (p < 0: principal value), also where R_J or s³ alone would
+/// under- or overflow while the product does not (the third-kind terms of Π at |n|, |m| up
+/// to the largest finite values, e.g. (m/n)·R_J(c², Δ², 1, 1 − (m/n) s²) with Δ² ≈ 1e262 and
+/// R_J ≈ 1e-326). Arguments within range: the plain product (a·s³)·R_J. Else the arguments
+/// are centred on 1 by an exact power of 4, R_J(4^j ·) = 8^-j R_J(·) (DLMF 19.20.x
+/// homogeneity), and the product is formed from the mantissas of a, s, R_J with one exact
+/// final scaling (so it rounds once, to a subnormal or infinity only if the true value does).
+#[inline]
+pub(crate) fn rj_mul_s3<T: Real>(a: T, s: T, x: T, y: T, z: T, p: T) -> T {
+    let r = rj(x, y, z, p);
+    let s3 = s * s * s;
+    let margin = if T::MANTISSA_DIGITS > 24 {
+        T::c(2.305843009213694e18) // 2^61
+    } else {
+        T::c(4294967296.0) // 2^32
+    };
+    let lim = T::MIN_POSITIVE * margin;
+    if r.is_finite() && r.abs() >= lim && r.abs() <= T::MAX / margin && s3.abs() >= lim {
+        return a * s3 * r;
+    }
+    rj_mul_s3_scaled(a, s, x, y, z, p)
+}
+
+#[cold]
+#[inline(never)]
+fn rj_mul_s3_scaled<T: Real>(a: T, s: T, x: T, y: T, z: T, p: T) -> T {
+    if a == T::ZERO || s == T::ZERO {
+        return T::ZERO;
+    }
+    let (lo, hi) = range3(x, y, z);
+    let (lo, hi) = (nz_min(lo, p.abs()), hi.max(p.abs()));
+    let j = -((lo.frexp().1 + hi.frexp().1) / 4);
+    let r = rj(
+        x.scalbn(2 * j),
+        y.scalbn(2 * j),
+        z.scalbn(2 * j),
+        p.scalbn(2 * j),
+    );
+    let (ma, ea) = a.frexp();
+    let (ms, es) = s.frexp();
+    let (mr, er) = r.frexp();
+    (ma * ms * ms * ms * mr).scalbn(ea + 3 * es + er + 3 * j)
 }

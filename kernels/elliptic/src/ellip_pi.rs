@@ -1,6 +1,6 @@
 //! Complete elliptic integral of the third kind Π(n|m) (DLMF 19.2.8), via
 //! Π = K + (n/3) R_J(0, m_c, 1, 1 − n) (DLMF 19.25.2) and cancellation-free rewrites.
-use crate::carlson_rj::rj;
+use crate::carlson_rj::rj_mul_s3;
 use crate::ellip_k::k_mc;
 use crate::{Error, Result};
 use elastica_real::Real;
@@ -14,9 +14,11 @@ use elastica_real::Real;
 ///
 /// Method (one R_J, no cancellation):
 /// - n < 1 (except below): Π = K + (n/3) R_J(0, m_c, 1, n_c) (DLMF 19.25.2);
-/// - n < min(m, −1/2): Π = K/(1−n) − n m_c/(3(1−n)²) R_J(0, m_c, 1, m_c/(1−n)), the
+/// - n < −1/2: Π = K/(1−n) − n m_c/(3(1−n)²) R_J(0, m_c, 1, m_c/(1−n)), the
 ///   complete case of the N = (m−n)/(1−n) transformation (DLMF 19.7.10 / Byrd & Friedman
-///   117.02), all terms positive (the direct form cancels like √|n| as n → −∞);
+///   117.02), both terms positive for every m (the direct form cancels like √|n| as n → −∞);
+/// - |n|, |m| up to the largest finite values: products formed from quotients, and the
+///   coefficient·R_J product through exact power-of-4 scaling (R_J alone may underflow);
 /// - n > 1: Π(n|m) = K − Π(m/n|m) (DLMF 19.6.5) = −(ν/3) R_J(0, m_c, 1, 1 − ν), ν = m/n.
 ///
 /// Accuracy: see the README table (budget ≤ 4 ulp, principal values ≤ 32).
@@ -81,16 +83,32 @@ pub(crate) fn pi_c<T: Real>(n: T, nc: T, m: T, mc: T) -> T {
             return T::ZERO;
         }
         let nu = m / n;
-        return -nu / T::THREE * rj(T::ZERO, mc, T::ONE, (mc - nc) / n);
+        // (m_c − n_c)/n = n/n − m/n; as two quotients where m_c − n_c would overflow
+        let d = mc - nc;
+        let q = if d.is_finite() {
+            d / n
+        } else {
+            mc / n - nc / n
+        };
+        return rj_mul_s3(-nu / T::THREE, T::ONE, T::ZERO, mc, T::ONE, q);
     }
-    if n < -T::HALF && n < m {
-        // N-transformation, complete case
+    if n < -T::HALF {
+        // N-transformation, complete case (DLMF 19.7.10 at φ = π/2, all terms positive for
+        // any m); the factor −n m_c/(1−n)² as (−n/(1−n))(m_c/(1−n)), no product overflows
         let omn = nc; // 1 − n > 0
         let big_nc = mc / omn;
-        return k_mc(mc) / omn - n * mc / (T::THREE * omn * omn) * rj(T::ZERO, mc, T::ONE, big_nc);
+        return k_mc(mc) / omn
+            + rj_mul_s3(
+                (-n / omn) * big_nc / T::THREE,
+                T::ONE,
+                T::ZERO,
+                mc,
+                T::ONE,
+                big_nc,
+            );
     }
     if n == T::ZERO {
         return k_mc(mc);
     }
-    k_mc(mc) + n / T::THREE * rj(T::ZERO, mc, T::ONE, nc)
+    k_mc(mc) + rj_mul_s3(n / T::THREE, T::ONE, T::ZERO, mc, T::ONE, nc)
 }

@@ -3,7 +3,7 @@
 //! n sin²φ > 1.
 use crate::carlson_rc::rc;
 use crate::carlson_rf::rf;
-use crate::carlson_rj::rj;
+use crate::carlson_rj::rj_mul_s3;
 use crate::ellip_pi::pi_c;
 use crate::legendre_reduce::{delta2, reduce};
 use crate::{Error, Result};
@@ -20,12 +20,20 @@ use elastica_real::Real;
 /// Method: reduce φ = kπ + r (two-term π); s = sin r, c = cos r, Δ² = 1 − m s² formed
 /// without cancellation, and
 /// - default: Π = s R_F(c², Δ², 1) + (n/3) s³ R_J(c², Δ², 1, p) with p = n_c + n c² (0 ≤ n ≤ 1),
-///   1 + |n| s² (n < 0) or 1 − n s² by one FMA (n > 1, n s² < 1) (DLMF 19.25.14);
-/// - n < min(m, −1/2): the N = (m−n)/(1−n) transformation (DLMF 19.7.10), written as
-///   Π = F/(1−n) − n m_c/(3(1−n)²) s³ R_J(c², Δ², 1, N_c + N c²) + g atan(g (m−n) s c/Δ),
-///   g = √(−n/((m−n)(1−n))), all terms ≥ 0 (the default form cancels like √|n|);
+///   1 + |n| s² (−1/2 ≤ n < 0), and for n > 1 (n s² < 1) p = 1 − n s² from the smaller of
+///   s and c with an exact double-word square and one FMA (DLMF 19.25.14);
+/// - n < −1/2: the N = (m−n)/(1−n) transformation (DLMF 19.7.10), written as
+///   Π = F/(1−n) − n m_c/(3(1−n)²) s³ R_J(c², Δ², 1, (Δ² − n c²)/(1−n)) + g atan(g (m−n) s c/Δ),
+///   g = √(−n/((m−n)(1−n))) (atanh for m < n), all terms ≥ 0 for every m (the default form
+///   cancels like √|n|);
 /// - n sin²r > 1 (principal value): Π = s R_C(c²Δ², (1 − n s²)(1 − ν s²)) −
 ///   (ν/3) s³ R_J(c², Δ², 1, 1 − ν s²) with ν = m/n (DLMF 19.7.9 in Carlson form).
+///
+/// Extreme magnitudes (|n|, |m| up to the largest finite values): every product is formed
+/// from quotients (n/(1−n), m_c/(1−n), ν = m/n), the coefficient·R_J products through exact
+/// power-of-4 scaling (R_J alone may underflow where the product does not), and R_C of a
+/// product that would overflow as asinh(U/V)/√(U² + V²) (measured in
+/// host-tests/tests/elliptic_extremes.rs: ≤ 3 ulp in f64 away from cancelling principal values).
 ///
 /// Accuracy: see the README table (budget ≤ 8 ulp for n < 1, ≤ 32 for principal values).
 ///
@@ -93,10 +101,9 @@ pub(crate) fn piinc_red<T: Real>(s: T, c: T, n: T, nc: T, m: T, mc: T) -> T {
         return s * rf(c2, d2, T::ONE);
     }
     let s2 = s * s;
-    let s3 = s2 * s;
     let p = if nc < T::ZERO {
         // n > 1
-        let p = (-n).mul_add(s2, T::ONE);
+        let p = one_minus_n_s2(n, nc, s, c);
         if p == T::ZERO {
             return T::infinity().copysign(s);
         }
@@ -108,24 +115,87 @@ pub(crate) fn piinc_red<T: Real>(s: T, c: T, n: T, nc: T, m: T, mc: T) -> T {
             } else {
                 T::ONE - nu * s2
             };
-            return s * rc(c2 * d2, p * q) - nu / T::THREE * s3 * rj(c2, d2, T::ONE, q);
+            let x = c2 * d2;
+            let y = p * q;
+            let rct = if y.is_finite() && -y >= T::MIN_POSITIVE && x >= T::MIN_POSITIVE {
+                rc(x, y)
+            } else {
+                // |n|, |m| near overflow: R_C(U², −V²) = asinh(U/V)/√(U² + V²) with
+                // U = c Δ, V = √(−p) √q (DLMF 19.2.20 with 19.2.19), no squares formed
+                rc_neg_sq(c * d2.sqrt(), (-p).sqrt() * q.sqrt())
+            };
+            return s * rct - rj_mul_s3(nu / T::THREE, s, c2, d2, T::ONE, q);
         }
         p
-    } else if n < -T::HALF && n < m {
-        // N-transformation (DLMF 19.7.10), all terms positive
-        let omn = nc;
-        let mmn = m - n;
-        let big_n = mmn / omn;
-        let big_nc = mc / omn;
-        let g = (-n / (mmn * omn)).sqrt();
-        let f = s * rf(c2, d2, T::ONE);
-        return f / omn
-            - n * mc / (T::THREE * omn * omn) * s3 * rj(c2, d2, T::ONE, big_nc + big_n * c2)
-            + g * (g * mmn * s * c / d2.sqrt()).atan();
+    } else if n < -T::HALF {
+        return piinc_ntrans(s, c, c2, d2, n, nc, m, mc);
     } else if n >= T::ZERO {
         nc + n * c2
     } else {
         T::ONE - n * s2
     };
-    s * rf(c2, d2, T::ONE) + n / T::THREE * s3 * rj(c2, d2, T::ONE, p)
+    s * rf(c2, d2, T::ONE) + rj_mul_s3(n / T::THREE, s, c2, d2, T::ONE, p)
+}
+
+/// 1 − n sin²φ for n > 1 from the smaller of sin φ and cos φ, with the square as an exact
+/// double word (`two_prod`) and one fused multiply-add: n_c + n cos²φ where cos φ < |sin φ|
+/// (the rounding of cos then enters with the weight n cos²φ ≈ n − 1 instead of n sin²φ ≈ 1,
+/// a gain near n = 1), else 1 − n sin²φ. No rounding of the square cancels near the pole.
+#[inline]
+fn one_minus_n_s2<T: Real>(n: T, nc: T, s: T, c: T) -> T {
+    if c < s.abs() {
+        let (h, l) = c.two_prod(c);
+        n.mul_add(h, nc) + n * l
+    } else {
+        let (h, l) = s.two_prod(s);
+        (-n).mul_add(h, T::ONE) - n * l
+    }
+}
+
+/// Π(n; r|m) for n < −1/2 by the N = (m − n)/(1 − n) transformation (DLMF 19.7.10 / Byrd &
+/// Friedman 117.02) in Carlson form, every term ≥ 0 (the default form cancels like √|n|):
+/// Π = F/(1−n) + (−n/(1−n))(m_c/(1−n))/3 · s³ R_J(c², Δ², 1, (Δ² − n c²)/(1−n)) + T₃, with
+/// T₃ = (−n/(1−n)) X · atan(w)/w for m > n (w² = (−n/(1−n))(m−n) X², X = s c/Δ) and
+/// atanh(w)/w for m < n (w² = (−n/(1−n))(n−m) X², where 1 − w² = p(1 + ((n−m)/(1−n)) s²)/Δ²
+/// with p = 1 − n s², formed without cancellation); 1 at m = n. Every product is formed from
+/// quotients by 1 − n, so |n| and |m| up to the largest finite values stay finite.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn piinc_ntrans<T: Real>(s: T, c: T, c2: T, d2: T, n: T, nc: T, m: T, mc: T) -> T {
+    let omn = nc; // 1 − n > 3/2
+    let rn = -n / omn; // ∈ (1/3, 1)
+    let big_nc = mc / omn;
+    let f = s * rf(c2, d2, T::ONE);
+    let pp = d2 / omn + rn * c2;
+    let t2 = rj_mul_s3(rn * big_nc / T::THREE, s, c2, d2, T::ONE, pp);
+    let x = s * c / d2.sqrt();
+    let mmn = m - n;
+    let w = (rn * mmn.abs()).sqrt() * x.abs();
+    let ratio = if w == T::ZERO {
+        T::ONE
+    } else if mmn > T::ZERO {
+        w.atan() / w
+    } else if w < T::HALF {
+        w.atanh() / w
+    } else {
+        // atanh(w) = ½ ln1p(2w(1+w)/(1 − w²)), 1 − w² = (p/Δ²)(1 + ((n−m)/(1−n)) s²)
+        let p = T::ONE - n * (s * s);
+        let omw2 = (p / d2) * (T::ONE + (-mmn / omn) * (s * s));
+        T::HALF * (T::TWO * w * (T::ONE + w) / omw2).ln_1p() / w
+    };
+    f / omn + t2 + rn * x * ratio
+}
+
+/// R_C(u², −v²) (principal value) = asinh(u/v)/√(u² + v²) for u ≥ 0, v > 0 (DLMF 19.2.20
+/// with 19.2.19), without forming u² or v²; asinh(u/v) = ln 2 + ln u − ln v where u/v
+/// overflows.
+#[inline]
+fn rc_neg_sq<T: Real>(u: T, v: T) -> T {
+    let r = u / v;
+    let a = if r.is_finite() {
+        r.asinh()
+    } else {
+        T::LN_2 + u.ln() - v.ln()
+    };
+    a / u.hypot(v)
 }

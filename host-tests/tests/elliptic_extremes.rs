@@ -1,0 +1,404 @@
+//! The elliptic kernel at extreme magnitudes (issue 2: "a valid input never returns NaN"):
+//! R_J with arguments from subnormal to near overflow in one call, Π(n; φ|m) and Π(n|m) with
+//! |n|, |m| up to the largest finite values, in f64 and f32. Every accepted point must give a
+//! non-NaN value; where the true value is a normal number of the precision, its error is
+//! measured in ulps against rug references computed independently of the kernel
+//! (`host_tests::mp_extreme` for Π: a cancellation-free integrand by the log-variable
+//! trapezoid, cross-checked below against `mp_elliptic`; `mp_elliptic::rj_cond` for R_J).
+//! Budgets are issue 2's: R_J ≤ 4 ulps, Π(φ) ≤ 8 (n < 1) and ≤ 32 (principal values),
+//! Π ≤ 4 (n < 1) and ≤ 32 (n > 1).
+//!
+//! Report: `cargo test -p host-tests --test elliptic_extremes -- --nocapture 2>&1 | grep -E '^(ellip|carlson|    worst)'`
+use elastica_elliptic as ell;
+use elastica_real::Real;
+use host_tests::mp_elliptic as mp;
+use host_tests::mp_extreme as mx;
+use host_tests::points_elliptic::{assert_budgets_with, measure, rt, Outcome, Set, Shortfall};
+use host_tests::rng::Rng;
+use rug::Float;
+
+const RJ_BUDGET: f64 = 4.0;
+const PIINC_BUDGET: f64 = 8.0;
+const PI_BUDGET: f64 = 4.0;
+const PV_BUDGET: f64 = 32.0;
+
+/// Sets that do not meet the issue budget assert their measured max here (rounded up to 0.1).
+const SHORTFALLS: &[Shortfall] = &[
+    // principal values at n sin²φ ≫ 1 that nearly cancel (κ ≈ 60 at the worst point, 0.96
+    // ulp/κ): the rounding of sin φ alone moves the value by that many ulps
+    ("ellip_piinc", "f32", "piinc:n>>1", 56.9), // budget 32, measured 56.879
+];
+
+/// The saved fuzz findings of fuzz/regressions/elliptic (were NaN): (function, inputs).
+const FUZZ_FOUND: &[(&str, [f64; 4])] = &[
+    (
+        "ellip_piinc",
+        [
+            -1.0912124692173138e171,
+            -8.76671506488447e-111,
+            -1.8032110129953245e152,
+            0.0,
+        ],
+    ),
+    (
+        "ellip_pi",
+        [-2.1258727885648873e304, -2.0183244261270817e184, 0.0, 0.0],
+    ),
+    (
+        "carlson_rj",
+        [5e-324, 5.304989477e-315, 2.247116496011134e307, 5e-324],
+    ),
+];
+
+/// log2 of the largest finite value and of the smallest subnormal of `T`.
+fn exp_range<T: Real>() -> (f64, f64) {
+    if T::MANTISSA_DIGITS == 24 {
+        (-149.0, 127.9)
+    } else {
+        (-1074.0, 1023.9)
+    }
+}
+
+/// A magnitude 2^e, e uniform over the whole finite range of `T` (subnormals included).
+fn any_mag<T: Real>(r: &mut Rng) -> f64 {
+    let (lo, hi) = exp_range::<T>();
+    let v = rt::<T>(r.uniform(lo, hi).exp2());
+    if v == 0.0 {
+        rt::<T>(T::MIN_POSITIVE.to_f64())
+    } else {
+        v
+    }
+}
+
+/// 10^u with u uniform in [lo, hi] (clamped to the finite range of `T`).
+fn pow10<T: Real>(r: &mut Rng, lo: f64, hi: f64) -> f64 {
+    let v = 10f64.powf(r.uniform(lo, hi));
+    rt::<T>(v.min(T::MAX.to_f64()))
+}
+
+fn sign(r: &mut Rng) -> f64 {
+    if r.unit() < 0.5 {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
+/// The largest decimal exponent usable in `T` (300 in f64, 37 in f32).
+fn dec_max<T: Real>() -> f64 {
+    if T::MANTISSA_DIGITS == 24 {
+        37.0
+    } else {
+        300.0
+    }
+}
+
+fn rj_sets<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
+    let mut r = Rng::new(0xe001);
+    let spread = (0..n)
+        .map(|_| {
+            [
+                any_mag::<T>(&mut r),
+                any_mag::<T>(&mut r),
+                any_mag::<T>(&mut r),
+                any_mag::<T>(&mut r),
+            ]
+        })
+        .collect();
+    let mut r = Rng::new(0xe002);
+    let one_zero = (0..n)
+        .map(|i| {
+            let mut a = [
+                any_mag::<T>(&mut r),
+                any_mag::<T>(&mut r),
+                any_mag::<T>(&mut r),
+                any_mag::<T>(&mut r),
+            ];
+            if let Some(v) = a.get_mut(i % 3) {
+                *v = 0.0;
+            }
+            a
+        })
+        .collect();
+    // the fuzz finding's shape: two subnormal, one tiny, one near overflow, permuted
+    let mut r = Rng::new(0xe003);
+    let (lo, hi) = exp_range::<T>();
+    let sub_huge = (0..n)
+        .map(|i| {
+            let tiny =
+                |r: &mut Rng| rt::<T>(r.uniform(lo, lo + 60.0).exp2()).max(rt::<T>(lo.exp2()));
+            let huge = rt::<T>(r.uniform(hi - 20.0, hi).exp2());
+            let (a, b, c) = (tiny(&mut r), tiny(&mut r), tiny(&mut r));
+            match i % 4 {
+                0 => [a, b, huge, c],
+                1 => [a, huge, b, c],
+                2 => [huge, a, b, c],
+                _ => [a, b, c, huge],
+            }
+        })
+        .collect();
+    vec![
+        Set {
+            name: "rj:spread",
+            pts: spread,
+            pv: false,
+        },
+        Set {
+            name: "rj:one_zero",
+            pts: one_zero,
+            pv: false,
+        },
+        Set {
+            name: "rj:subnormal+huge",
+            pts: sub_huge,
+            pv: false,
+        },
+    ]
+}
+
+fn pi_inc_sets<T: Real>(n: usize) -> Vec<Set<(f64, f64, f64)>> {
+    let dm = dec_max::<T>();
+    let phi_any = |r: &mut Rng| {
+        let lo = if T::MANTISSA_DIGITS == 24 {
+            -30.0
+        } else {
+            -150.0
+        };
+        sign(r)
+            * rt::<T>(
+                10f64
+                    .powf(r.uniform(lo, 0.19))
+                    .min(std::f64::consts::FRAC_PI_2),
+            )
+    };
+    let m_any = |r: &mut Rng| {
+        if r.unit() < 0.3 {
+            rt::<T>(r.uniform(-1.0, 1.0))
+        } else {
+            -pow10::<T>(r, 0.0, dm)
+        }
+    };
+    let mut r = Rng::new(0xe101);
+    let neg_n = (0..n)
+        .map(|_| (-pow10::<T>(&mut r, 1.0, dm), phi_any(&mut r), m_any(&mut r)))
+        .collect();
+    let mut r = Rng::new(0xe102);
+    let neg_m = (0..n)
+        .map(|_| {
+            (
+                rt::<T>(r.uniform(-1.0, 0.99)),
+                phi_any(&mut r),
+                -pow10::<T>(&mut r, 1.0, dm),
+            )
+        })
+        .collect();
+    let mut r = Rng::new(0xe103);
+    let big_n = (0..n)
+        .map(|_| (pow10::<T>(&mut r, 1.0, dm), phi_any(&mut r), m_any(&mut r)))
+        .collect();
+    // a few periods: the complete integral at the same n, m
+    let mut r = Rng::new(0xe104);
+    let periods = (0..n)
+        .map(|_| {
+            let nn = sign(&mut r) * pow10::<T>(&mut r, 1.0, dm);
+            (nn, rt::<T>(r.uniform(-20.0, 20.0)), m_any(&mut r))
+        })
+        .collect();
+    vec![
+        Set {
+            name: "piinc:n<<0",
+            pts: neg_n,
+            pv: false,
+        },
+        Set {
+            name: "piinc:m<<0",
+            pts: neg_m,
+            pv: false,
+        },
+        Set {
+            name: "piinc:n>>1",
+            pts: big_n,
+            pv: true,
+        },
+        Set {
+            name: "piinc:periods",
+            pts: periods,
+            pv: true,
+        },
+    ]
+}
+
+fn pi_sets<T: Real>(n: usize) -> Vec<Set<(f64, f64)>> {
+    let dm = dec_max::<T>();
+    let mut r = Rng::new(0xe201);
+    let neg_n = (0..n)
+        .map(|_| {
+            let m = if r.unit() < 0.3 {
+                rt::<T>(r.uniform(-1.0, 1.0))
+            } else {
+                -pow10::<T>(&mut r, 0.0, dm)
+            };
+            (-pow10::<T>(&mut r, 1.0, dm), m)
+        })
+        .collect();
+    let mut r = Rng::new(0xe202);
+    let neg_m = (0..n)
+        .map(|_| (rt::<T>(r.uniform(-1.0, 0.99)), -pow10::<T>(&mut r, 1.0, dm)))
+        .collect();
+    let mut r = Rng::new(0xe203);
+    let big_n = (0..n)
+        .map(|_| {
+            let m = if r.unit() < 0.3 {
+                rt::<T>(r.uniform(-1.0, 1.0))
+            } else {
+                -pow10::<T>(&mut r, 0.0, dm)
+            };
+            (pow10::<T>(&mut r, 1.0, dm), m)
+        })
+        .collect();
+    vec![
+        Set {
+            name: "pi:n<<0",
+            pts: neg_n,
+            pv: false,
+        },
+        Set {
+            name: "pi:m<<0",
+            pts: neg_m,
+            pv: false,
+        },
+        Set {
+            name: "pi:n>>1",
+            pts: big_n,
+            pv: true,
+        },
+    ]
+}
+
+/// NaN check over every point of `pts` (whatever the size of the true value).
+fn no_nan<P: std::fmt::Debug, T: Real>(
+    name: &str,
+    pts: &[P],
+    f: impl Fn(&P) -> Result<T, ell::Error>,
+) {
+    for p in pts {
+        match f(p) {
+            Ok(v) => assert!(!v.is_nan(), "{name} {p:?}: NaN"),
+            Err(e) => panic!("{name} {p:?}: valid input rejected with {e:?}"),
+        }
+    }
+}
+
+fn run<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
+    let mut out = Vec::new();
+    for s in rj_sets::<T>(n) {
+        no_nan(s.name, &s.pts, |&[x, y, z, p]| {
+            ell::carlson_rj(T::c(x), T::c(y), T::c(z), T::c(p))
+        });
+        out.push((
+            measure(
+                "carlson_rj",
+                &s,
+                |&[x, y, z, p]| mp::rj_cond(x, y, z, p),
+                |&[x, y, z, p]| ell::carlson_rj(T::c(x), T::c(y), T::c(z), T::c(p)),
+            ),
+            RJ_BUDGET,
+        ));
+    }
+    for s in pi_inc_sets::<T>(n) {
+        let f = |&(n, phi, m): &(f64, f64, f64)| ell::ellip_piinc(T::c(n), T::c(phi), T::c(m));
+        no_nan(s.name, &s.pts, f);
+        let b = if s.pv { PV_BUDGET } else { PIINC_BUDGET };
+        out.push((
+            measure(
+                "ellip_piinc",
+                &s,
+                |&(n, phi, m)| mx::piinc_ext_cond(n, phi, m),
+                f,
+            ),
+            b,
+        ));
+    }
+    for s in pi_sets::<T>(n) {
+        let f = |&(n, m): &(f64, f64)| ell::ellip_pi(T::c(n), T::c(m));
+        no_nan(s.name, &s.pts, f);
+        let b = if s.pv { PV_BUDGET } else { PI_BUDGET };
+        out.push((
+            measure("ellip_pi", &s, |&(n, m)| mx::pi_ext_cond(n, m), f),
+            b,
+        ));
+    }
+    out
+}
+
+#[test]
+fn extremes_f64() {
+    assert_budgets_with(&run::<f64>(60), SHORTFALLS);
+}
+
+#[test]
+fn extremes_f32() {
+    assert_budgets_with(&run::<f32>(60), SHORTFALLS);
+}
+
+fn rel(a: &Float, b: &Float) -> f64 {
+    let d = Float::with_val(host_tests::PREC, a - b).abs();
+    (d / Float::with_val(host_tests::PREC, b.abs_ref())).to_f64()
+}
+
+/// The fuzz findings: finite and within the budgets, in f64 (their inputs are not
+/// representable in f32).
+#[test]
+fn fuzz_findings() {
+    for &(f, [a, b, c, d]) in FUZZ_FOUND {
+        let (got, want, budget) = match f {
+            "ellip_piinc" => (
+                ell::ellip_piinc(a, b, c),
+                mx::piinc_ext(a, b, c),
+                PIINC_BUDGET,
+            ),
+            "ellip_pi" => (ell::ellip_pi(a, b), mx::pi_ext(a, b), PI_BUDGET),
+            _ => (ell::carlson_rj(a, b, c, d), mp::rj(a, b, c, d), RJ_BUDGET),
+        };
+        let got = got.unwrap_or_else(|e| panic!("{f}{:?}: {e:?}", (a, b, c, d)));
+        let e = host_tests::ulp::ulp_error(got, &want);
+        eprintln!(
+            "{f}{:?}: {got:e}, want {want:.20e}, {e:.3} ulp",
+            (a, b, c, d)
+        );
+        assert!(
+            e <= budget,
+            "{f}{:?}: {got:e} vs {want:.20e}: {e} ulp",
+            (a, b, c, d)
+        );
+    }
+}
+
+/// The extreme-magnitude references agree with the `mp_elliptic` ones (a different integrand
+/// form) where the latter do not cancel: moderate n, m, both signs, principal values too.
+#[test]
+fn reference_cross_check() {
+    let mut r = Rng::new(0xe301);
+    for _ in 0..40 {
+        let n = r.uniform(-20.0, 20.0);
+        let phi = r.uniform(-4.0, 4.0);
+        let m = r.uniform(-20.0, 1.0);
+        let (a, ka) = mx::piinc_ext_cond(n, phi, m);
+        let (b, kb) = mp::ellip_piinc_cond(n, phi, m);
+        let tol = 1e-33 * ka.max(kb).max(1.0);
+        assert!(
+            rel(&a, &b) < tol,
+            "piinc({n}, {phi}, {m}): {a:.30e} vs {b:.30e}"
+        );
+        let (a, ka) = mx::pi_ext_cond(n, m);
+        let (b, kb) = mp::ellip_pi_cond(n, m);
+        let tol = 1e-33 * ka.max(kb).max(1.0);
+        assert!(rel(&a, &b) < tol, "pi({n}, {m}): {a:.30e} vs {b:.30e}");
+    }
+    // and against the θ-definition (tanh-sinh) at a huge negative n, where mp_elliptic's
+    // Carlson-form integrand cancels: Π(−1e6; 0.3|−1e3)
+    let rule = mp::theta::Rule::new(9);
+    let a = mx::piinc_ext(-1e6, 0.3, -1e3);
+    let b = mp::theta::piinc(&rule, -1e6, 0.3, -1e3);
+    assert!(rel(&a, &b) < 1e-30, "{a:.30e} vs {b:.30e}");
+}
