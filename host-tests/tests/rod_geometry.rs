@@ -376,6 +376,7 @@ fn s_g_sign_rule() {
         }
     }
     let (mut agree, mut disagree, mut beyond, mut reduced_wrong, mut undecided) = (0, 0, 0, 0, 0);
+    let (mut wrange, mut max_phi_dev, mut max_sh_dev) = ((0f64, 0f64), 0f64, 0f64);
     let mut combos = std::collections::BTreeSet::new();
     for (l, t, a) in pts {
         let Ok(rod) = Rod::new(l, t, a) else { continue };
@@ -406,6 +407,30 @@ fn s_g_sign_rule() {
                 reduced_wrong += 1;
             }
         }
+        // the kernel's pointwise φ_F branch against the unwrapped continuation, and the range
+        // of S_G·φ_F over the first half period that the branch rule relies on
+        let half = continuation(&rod, 0.5 * sp, 200).unwrap();
+        let r = if w > 0 {
+            half.range
+        } else {
+            (-half.range.1, -half.range.0)
+        };
+        wrange = (wrange.0.min(r.0), wrange.1.max(r.1));
+        for frac in [0.3, 0.45, -0.4, 1.3] {
+            let c = continuation(&rod, frac * sp, 200).unwrap();
+            if let Ok(k) = rod.phi_f(frac * sp) {
+                let d = (k - c.phi_f).abs();
+                max_phi_dev = max_phi_dev.max(d);
+                if d > 1e-6 {
+                    println!(
+                        "φ_F branch at ({l}, {t}, {a}) s = {frac}·s_per: {k} vs {}",
+                        c.phi_f
+                    );
+                }
+            }
+            let shk = rod.s_h_perp(frac * sp).unwrap();
+            max_sh_dev = max_sh_dev.max((shk - c.s_h).abs() / sp);
+        }
         if w == sg && pg == Some(w) {
             agree += 1;
         } else {
@@ -418,6 +443,13 @@ fn s_g_sign_rule() {
          near the crossing {near}; |g| > π|c_z| {beyond}, of which the mod-2πc_z reading gets \
          {reduced_wrong} wrong; sign combos {combos:?}"
     );
+    println!(
+        "S_G·φ_F over [0, s_per/2] in [{:.3}, {:.3}] (kernel branch rule [−π/2, 3π/2)); \
+         kernel φ_F vs continuation max {max_phi_dev:.2e} rad, s_H⊥ max {max_sh_dev:.2e}·s_per",
+        wrange.0, wrange.1
+    );
+    assert!(wrange.0 > -std::f64::consts::FRAC_PI_2 && wrange.1 < 1.5 * std::f64::consts::PI);
+    assert!(max_phi_dev < 1e-6 && max_sh_dev < 1e-6);
     assert!(
         agree >= 1000 && near >= 100,
         "too few decided cases: {agree}"
@@ -653,6 +685,8 @@ fn round_trips_f32() {
 struct Cont {
     s_h: f64,
     phi_f: f64,
+    /// min and max of the unwrapped φ_F along the path
+    range: (f64, f64),
 }
 
 /// Projection root by Newton from sh0 at the f64 position xyz; `None` unless it converges
@@ -695,6 +729,7 @@ fn continuation(rod: &Rod<f64>, s1: f64, n: usize) -> Option<Cont> {
     let x0 = rod.position(0.0).ok()?;
     let (mut s, mut sh, mut ang) = (0.0f64, 0.0f64, frenet_angle(&h, x0, 0.0));
     let mut prev = ang;
+    let mut range = (ang, ang);
     let base = s1 / n as f64;
     let mut ds = base;
     let mut guard = 0u64;
@@ -726,6 +761,7 @@ fn continuation(rod: &Rod<f64>, s1: f64, n: usize) -> Option<Cont> {
                 sh = shn;
                 ang += da;
                 prev = a;
+                range = (range.0.min(ang), range.1.max(ang));
                 if ds.abs() < base.abs() {
                     ds *= 2.0;
                 }
@@ -736,6 +772,7 @@ fn continuation(rod: &Rod<f64>, s1: f64, n: usize) -> Option<Cont> {
     Some(Cont {
         s_h: sh,
         phi_f: ang,
+        range,
     })
 }
 
@@ -1062,4 +1099,57 @@ fn a_low_branch_switch_tp_minus_2() {
         "a_Low continuous with bounded slope: {max_slope}"
     );
     assert!(max_min_slope <= 1.0, "a_Min smooth: {max_min_slope}");
+}
+
+/// s_H⊥, φ_F and p_G on the exact singular sets: undefined where the paper leaves them
+/// undefined, and the exact values where the projection is known in closed form.
+#[test]
+fn p_g_special_rods() {
+    use elastica::SolveError;
+    // straight rod: no core helix
+    let st = Rod::new(0.5f64, -0.5, -2.0).unwrap();
+    assert_eq!(st.class(), Class::Straight);
+    assert_eq!(st.s_h_perp(1.0), Err(SolveError::Undefined));
+    assert_eq!(st.p_g(), None);
+    // helix: the rod is its own core helix, s_H⊥(s) = s; ρ_F ≡ 0 so φ_F, p_G undefined
+    let hx = Rod::from_helix(0.8f64, 1.3, 1.0).unwrap();
+    for s in [-7.0, -0.3, 0.0, 2.5, 40.0] {
+        let e = (hx.s_h_perp(s).unwrap() - s).abs();
+        assert!(
+            e <= 4.0 * f64::EPSILON * 1f64.max(s.abs()),
+            "helix s={s}: {e}"
+        );
+    }
+    assert_eq!(hx.p_g(), None);
+    assert_eq!(hx.phi_f(1.0), Err(SolveError::Undefined));
+    // circle (c_z = 0): s_H⊥(s) = s exactly on the closed form δ = 0
+    let ci = Rod::new(1.0f64, 1.0, 1.0).unwrap();
+    assert_eq!(ci.class(), Class::Circle);
+    for s in [-3.0, 0.7, 5.0] {
+        assert!((ci.s_h_perp(s).unwrap() - s).abs() <= 4.0 * f64::EPSILON * s.abs());
+    }
+    assert_eq!(ci.p_g(), None);
+    // homoclinic: infinite period, p_G undefined; s_H⊥ odd and finite
+    let ho = Rod::new(0.5f64, 0.5, 2.0).unwrap();
+    assert_eq!(ho.class(), Class::Homoclinic);
+    assert_eq!(ho.p_g(), None);
+    for s in [0.5, 3.0, 20.0] {
+        let (p, m) = (ho.s_h_perp(s).unwrap(), ho.s_h_perp(-s).unwrap());
+        assert!(p.is_finite() && (p + m).abs() <= 8.0 * f64::EPSILON * p.abs().max(1.0));
+    }
+    // exact axis crossing (u2 = 0, tP = aλ/2): s_H⊥(s_per/2) = s_per/2 (the rod is on the axis
+    // there), p_G defined, one turn per period
+    let ax = Rod::new(0.75f64, -0.46875, -1.25).unwrap();
+    assert!(ax.constants().singular.axis);
+    let sp = ax.constants().s_per.unwrap();
+    let e = (ax.s_h_perp(0.5 * sp).unwrap() - 0.5 * sp).abs();
+    assert!(e <= 8.0 * f64::EPSILON * sp, "axis: {e}");
+    let pg = ax.p_g().unwrap();
+    let w = f64::from(ax.chirality().s_g);
+    assert!((ax.phi_f(sp).unwrap() - w * std::f64::consts::TAU).abs() < 1e-12);
+    assert!((pg - w * ax.core_helix().speed() * sp).abs() <= 4.0 * f64::EPSILON * pg.abs());
+    // non-finite s
+    let g = Rod::new(0.3f64, 0.2, 1.5).unwrap();
+    assert_eq!(g.s_h_perp(f64::NAN), Err(SolveError::Undefined));
+    assert_eq!(g.phi_f(f64::INFINITY), Err(SolveError::Undefined));
 }

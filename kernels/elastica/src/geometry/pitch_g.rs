@@ -25,13 +25,21 @@
 //!   unique in the window and is a local minimum of |r − r_H| (the distance's second derivative
 //!   is −2f' > 0). A root also satisfies |z̃ − c_z t| ≤ |c_φ| ρH ρ/|c_z|, which bounds t on
 //!   the other side; the bracket is the intersection of both intervals. On the vertical bound
-//!   the sign of f is guaranteed; on the window ends it is checked (`NoBracket` otherwise:
-//!   never seen, 0 of 2000 random rods × 400 points and 1500 rods within 1e-6 of the crossing
-//!   surface).
+//!   the sign of f is guaranteed; on the window ends it is checked. Where it fails the
+//!   vertical bound alone is used (always a valid bracket). That fallback was needed only at
+//!   an exact axis crossing (u2 = 0) at s = s_per/2 + k s_per, where the φ_cor step puts the
+//!   root on the window's edge with ρ ≈ 0; on 1186 rods × 5 points of host-tests
+//!   `s_g_sign_rule` (186 of them within 1e-2…1e-5 of the crossing surface) and the `p_g_*`
+//!   sets the window always held the root.
 //! - This is the branch that is continuous in s with s_H⊥(0) = 0 (the paper's φ_F is
-//!   continuous). It is the nearest point of the core helix except where the tube overlaps
-//!   its next turn (|p_H| small against ρG): then a point of a neighbouring turn can be
-//!   nearer (measured in 91 of 2000 random rods at some s), and the nearest point jumps.
+//!   continuous): it agrees with a continuation from s = 0 to 2.8e-15·s_per on those rods. It
+//!   is the nearest point of the core helix except where the tube overlaps its next turn
+//!   (|p_H| small against ρG), where a point of a neighbouring turn can be nearer (found on
+//!   about 5% of random rods at some s) and the nearest point jumps.
+//! - Near an axis crossing (u2 → 0) the projection follows φ, which swings by about π as the
+//!   rod passes the axis, until ρ is small enough for the vertical term to win (t → 0 at
+//!   s_per/2): s_H⊥ is continuous but moves by up to about a quarter helix turn within a short
+//!   s-interval there, and is ill-conditioned (|f'| down to 1e-5 of f's terms on the tests).
 //!
 //! Solver: Newton safeguarded by bisection inside the bracket (the iterate is kept inside and
 //! the bracket shrinks by the sign of f at each step); fixed cap 4p + 64 steps, p the
@@ -46,14 +54,33 @@
 //! and φ_F = arg(−r_n − i r_b) (eq. 5.11). r_b(±s_per/2) = 0 and r_n(±s_per/2) = ρG > 0, so
 //! φ_F(s_per/2) = ±π and φ_F gains w·2π per period, w = ±1 (one turn per period, eq. 5.12).
 //! The sign w is that of g = c_z φ(s0) − c_φ z(s0) (eq. 5.13–5.14, [`crate::Frontiers::g`]);
-//! **verified** against the unwrapped φ_F of this projection on 2000 random rods (2000/2000)
-//! and 1500 rods at 1e-2…1e-6 from the crossing surface (all with |g| > 1e-6 agree), including
-//! |g| > π|c_z|: the k = 0 member of B9's crossing set is the only one that changes the
-//! winding of this branch (reducing g modulo 2π c_z gives the wrong sign in 56 of 2000).
-//! Pointwise branch rule: on [0, s_per/2], w·φ_F stays in [−0.49, 3.65] over those sets
-//! (it may overshoot π, so the principal value is not enough); the kernel takes the
-//! representative of w·φ_F(s') in [−π/2, 3π/2) for s' ≥ 0 (odd extension for s' < 0) and
-//! adds 2πk·w.
+//! **verified** against the unwrapped φ_F of this projection, counted by an independent
+//! continuation, on 1186 rods (host-tests `s_g_sign_rule`: 1000 random, 186 at 1e-2…1e-5 in a
+//! from the crossing surface), all agree; including 62 with |g| > π|c_z|, where reducing g
+//! modulo 2π c_z (the other reading of B9) gives the wrong sign in 49. The members k ≠ 0 of
+//! B9's crossing set meet a neighbouring turn of the helix, not this branch's projection.
+//!
+//! Pointwise branch rule: on [0, s_per/2], w·φ_F stays in [−0.41, 3.56] over those rods (it
+//! overshoots π, so the principal value alone is wrong on about 1% of rods); the kernel takes
+//! the representative of w·φ_F(s') in [−π/2, 3π/2) for s' ≥ 0 (odd extension for s' < 0) and
+//! adds 2πk·w. Kernel φ_F agrees with the continuation's unwrapped angle to 2.7e-14 rad.
+//!
+//! # Measured accuracy
+//!
+//! host-tests `rod_geometry` `p_g_f64` / `p_g_f32` (20 rods incl. near u2 = 0, near a helix,
+//! c_z ≈ 0, c_φ ≈ 0; 10 s each up to 2.5 s_per), against the MPFR root of (r − r_H)·r_H' = 0 on
+//! the MPFR reference rod and core helix (max, f64 / f32):
+//!
+//! | quantity | unit | f64 | f32 |
+//! |---|---|---|---|
+//! | s_H⊥ forward error | eps·max(1, \|s\|, s_per)·\|terms of f\|/\|f'\| | 1.04 | 0.58 |
+//! | B8 residual at the kernel's root | eps·\|terms of f\|·max(1, \|s\|, s_per) | 1.04 | 0.58 |
+//! | φ_F | eps·max(1, \|φ_F\|)·max(1, √u3/ρ_F) | 4.9 | 36.8 (exact axis crossing) |
+//! | p_G | ulp | 6.9 | 11.7 |
+//!
+//! The raw s_H⊥ error in eps·max(1, |s|, s_per) is 30 on average and reaches 3.2e3 (f64) at
+//! the near-axis rods, where the root itself is that ill-conditioned. Cost: about 1.7 µs per
+//! s_H⊥ in f64 on the test machine (Newton converges in a few steps).
 use crate::geometry::SolveError;
 use crate::rod::Rod;
 use elastica_real::Real;
@@ -113,7 +140,14 @@ impl<T: Real> Rod<T> {
             let den = amp * cphi * cp + cz * cz;
             let t0 = (amp * sp + zt * cz) / den;
             let df = |t: T| -amp * cphi * (pt - cphi * t).cos() - cz * cz;
-            newton_bracketed(f, df, t0, lo, hi)?
+            match newton_bracketed(&f, &df, t0, lo, hi) {
+                Ok(t) => t,
+                // The window holds no sign change: seen only at an exact axis crossing
+                // (u2 = 0) at s = s_per/2 + k s_per, where the φ_cor step puts φ̃ = ±π/2 on
+                // the window's edge while ρ ≈ 0. The vertical bound alone always brackets a
+                // root (f(c0 − r) ≥ 0 ≥ f(c0 + r)), and it is short there (r ∝ ρ).
+                Err(_) => newton_bracketed(&f, &df, t0, c0 - r, c0 + r)?,
+            }
         };
         Ok(Proj {
             k,
@@ -134,8 +168,8 @@ impl<T: Real> Rod<T> {
     /// 4p + 64 steps (see the module docs for the bracket and its proof).
     ///
     /// Domain: finite s on a rod with a core helix (not straight; c_φ, c_z not both 0).
-    /// Errors: `Undefined` for non-finite s, straight rods and a degenerate core helix;
-    /// `NoBracket` if the window holds no root (not observed).
+    /// Errors: `Undefined` for non-finite s, straight rods and a degenerate core helix
+    /// (`NoBracket` only if even the vertical bracket fails, i.e. for non-finite intermediates).
     ///
     /// Accuracy (host-tests `rod_geometry`, against an MPFR Newton solve of the same condition
     /// on the MPFR reference rod): see the module docs.
@@ -274,8 +308,8 @@ impl<T: Real> Rod<T> {
 /// Newton's method safeguarded by bisection for a decreasing-through-zero f on [lo, hi]
 /// (f(lo) ≥ 0 ≥ f(hi)); fixed cap 4p + 64 steps.
 fn newton_bracketed<T: Real, F: Fn(T) -> T, D: Fn(T) -> T>(
-    f: F,
-    df: D,
+    f: &F,
+    df: &D,
     x0: T,
     lo: T,
     hi: T,
