@@ -203,6 +203,18 @@ fn exercise_geometry<T: Real>() -> T {
         let c = rod.chirality();
         acc = acc + T::from_i32(i32::from(c.s_h) + i32::from(c.s_g) + i32::from(c.s_p));
         acc = acc + rod.frontiers().c_z;
+        if let Some(p) = rod.p_g() {
+            acc = acc + p;
+        }
+        if let Ok(x) = rod.s_h_perp(s) {
+            acc = acc + x;
+        }
+        if let Ok(x) = rod.phi_f(s) {
+            acc = acc + x;
+        }
+        if let Ok((rn, rb)) = rod.core_frame_coords(s) {
+            acc = acc + rn + rb;
+        }
         if rod.is_closed() {
             acc = acc + T::ONE;
         }
