@@ -57,7 +57,7 @@ const BUDGET: f64 = 64.0;
 ///   the ODE stays within 3e-10 of the line). The floor there is itself up to 2.7e6 (f64) /
 ///   9.2e5 (f32): the straight rod under tension is unstable for |M|² < 4 K0 |F|, so no
 ///   working-precision method meets 64 over 20 μ̃; the kernel is 1e3–1e8 above the floor.
-/// - "t, F, M aligned, |M|>2sqrt(K0F)" (the same, stable: the sleeping top): the problem is well
+/// - "t, F, M aligned, stable (M > 2 sqrt(K0 F))" (the same, stable: the sleeping top): the problem is well
 ///   conditioned (floor ≤ 1.5) but the kernel loses half the digits: |Δr| ≈ √eps |σ| (f64: 1.6e-7
 ///   m at σ = −8.5, μ̃ = 3.0, ε = 1e-12), the signature of a double root of p3 (u1 = u2 = 0 → the
 ///   rod radius is √(a − a_Min)-sensitive) built from a rounded (λ, tP, a).
@@ -80,12 +80,42 @@ const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f32", "position", 3.0e6),  // measured 2.938e6
     ("t, F, M aligned", "f32", "frame", 1.5e6),     // measured 1.469e6
     ("t, F, M aligned", "f32", "moment", 7.5e5),    // measured 7.466e5
-    ("t, F, M aligned, |M|>2sqrt(K0F)", "f64", "position", 8.8e7), // measured 8.759e7
-    ("t, F, M aligned, |M|>2sqrt(K0F)", "f64", "frame", 1.21e8), // measured 1.209e8
-    ("t, F, M aligned, |M|>2sqrt(K0F)", "f64", "moment", 2.2e7), // measured 2.190e7
-    ("t, F, M aligned, |M|>2sqrt(K0F)", "f32", "position", 2.3e3), // measured 2253
-    ("t, F, M aligned, |M|>2sqrt(K0F)", "f32", "frame", 4.9e3), // measured 4846
-    ("t, F, M aligned, |M|>2sqrt(K0F)", "f32", "moment", 5.7e2), // measured 563.2
+    (
+        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
+        "f64",
+        "position",
+        8.8e7,
+    ), // measured 8.759e7
+    (
+        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
+        "f64",
+        "frame",
+        1.21e8,
+    ), // measured 1.209e8
+    (
+        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
+        "f64",
+        "moment",
+        2.2e7,
+    ), // measured 2.190e7
+    (
+        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
+        "f32",
+        "position",
+        2.3e3,
+    ), // measured 2253
+    (
+        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
+        "f32",
+        "frame",
+        4.9e3,
+    ), // measured 4846
+    (
+        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
+        "f32",
+        "moment",
+        5.7e2,
+    ), // measured 563.2
     ("nearly force-free", "f64", "position", 7.0e3), // measured 6979
     ("nearly force-free", "f64", "frame", 1.6e8),   // measured 1.581e8
     ("nearly force-free", "f32", "position", 120.0), // measured 119.09
@@ -374,6 +404,8 @@ struct Errors {
     worst: (f64, String),
     steps: usize,
     fallbacks: usize,
+    /// Largest |Δr| between the reference and a finer run, in f64 eps · g · μ̃ (last case).
+    ref_check: f64,
 }
 
 fn build<T: Real>(c: &Case) -> Result<WorldRod<T>, WorldError> {
@@ -474,6 +506,19 @@ fn measure<T: Real>(cases: &[Case], rng: &mut Rng, cond: bool) -> Errors {
         let y0 = KState::from_f64(r0, t0, d1, m);
         let sol = sys.solve(&y0, &sig);
         e.steps += sol.steps;
+        if std::ptr::eq(c, cases.last().unwrap()) {
+            // The reference checks itself on the set's last case (ε = 0 on the singular sets):
+            // order 40, τ = 2^-150 must agree far below f64's eps (measured ≤ 4e-12 eps).
+            let fine = sys.clone().with_settings(40, 150).solve(&y0, &sig);
+            e.steps += fine.steps;
+            for (k, (a, b)) in sol.states.iter().zip(fine.states.iter()).enumerate() {
+                let d: host_tests::mp_kirchhoff::V3 =
+                    [0, 1, 2].map(|i| rug::Float::with_val(host_tests::PREC, &a.r[i] - &b.r[i]));
+                let g = (sig[k].abs() / mu).max(1.0);
+                let dr = host_tests::mp_kirchhoff::norm(&d).to_f64();
+                e.ref_check = e.ref_check.max(dr / (f64::EPSILON * g * mu));
+            }
+        }
         let floor: Option<Vec<KState>> = cond.then(|| {
             let sys_p = Kirchhoff::new(k0, k3, perturb(f, eps, rng));
             let y_p = KState::from_f64(
@@ -583,6 +628,15 @@ fn run_set<T: Real>(set: &str, cases: &[Case], seed: u64, cond: bool) {
         println!("  FAILURE: {f}");
     }
     assert!(e.failures.is_empty(), "{set} {p}: {:?}", e.failures);
+    println!(
+        "  {set} {p}: reference vs a finer run (order 40, τ = 2^-150): {:.1e} f64-eps",
+        e.ref_check
+    );
+    assert!(
+        e.ref_check < 1e-6,
+        "{set} {p}: reference check {:e}",
+        e.ref_check
+    );
     let mut over = Vec::new();
     for (q, s) in [("position", &sp), ("frame", &sf), ("moment", &sm)] {
         check(set, p, q, s, &mut over);
@@ -637,7 +691,7 @@ sets! {
     moment_force, "M along F (on axis)", moment_along_force(93), 5, false;
     twist_zero, "M.t = 0", zero_twist(94), 7, false;
     straight, "t, F, M aligned", straight_twisted(95), 9, true;
-    straight_stable, "t, F, M aligned, |M|>2sqrt(K0F)", straight_stable(98), 15, true;
+    straight_stable, "t, F, M aligned, stable (M > 2 sqrt(K0 F))", straight_stable(98), 15, true;
     nearly_ff, "nearly force-free", nearly_force_free(96), 11, true;
     ff, "force-free", force_free(97), 13, false;
 }
