@@ -36,7 +36,8 @@ pub(crate) fn sncndn<T: Real>(p: &JacobiParam<T>, u: T) -> SnCnDn<T> {
     // bounded but inaccurate there). Keep only the fraction of a period, q − rint(q) with
     // q = u/(4K) (exact), so the split products below cannot overflow into NaN (fuzz: u ≈
     // 1e120…1e300 gave NaN and |sn| > 1). libm's fmod is avoided: it has a panic path.
-    let tame = T::ONE.scalbn(T::MANTISSA_DIGITS as i32 - 2);
+    // 2^(p−2) = ½/ε exactly (ε = 2^(1−p)); a constant, no libm scalbn call per evaluation.
+    let tame = T::HALF / T::EPS;
     let u = if !matches!(p.kind, Kind::One) && u.abs() * p.inv_k >= tame {
         let q = u * p.inv_k * T::c(0.25);
         (q - q.rint()) * (T::c(4.0) * p.k.hi)
