@@ -633,7 +633,7 @@ fn run_set<T: Real>(set: &str, cases: &[Case], seed: u64, cond: bool) {
         e.ref_check
     );
     assert!(
-        e.ref_check < 1e-6,
+        e.ref_check < 1e-9,
         "{set} {p}: reference check {:e}",
         e.ref_check
     );
