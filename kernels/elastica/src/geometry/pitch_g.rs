@@ -34,8 +34,8 @@
 //! - This is the branch that is continuous in s with s_H⊥(0) = 0 (the paper's φ_F is
 //!   continuous): it agrees with a continuation from s = 0 to 2.8e-15·s_per on those rods. It
 //!   is the nearest point of the core helix except where the tube overlaps its next turn
-//!   (|p_H| small against ρG), where a point of a neighbouring turn can be nearer (found on
-//!   about 5% of random rods at some s) and the nearest point jumps.
+//!   (|p_H| small against ρG), where a point of a neighbouring turn can be nearer (an ad-hoc
+//!   brute-force scan found it on 91 of 2000 random rods at some s) and the nearest point jumps.
 //! - Near an axis crossing (u2 → 0) the projection follows φ, which swings by about π as the
 //!   rod passes the axis, until ρ is small enough for the vertical term to win (t → 0 at
 //!   s_per/2): s_H⊥ is continuous but moves by up to about a quarter helix turn within a short
@@ -80,7 +80,7 @@
 //!
 //! The raw s_H⊥ error in eps·max(1, |s|, s_per) is 30 on average and reaches 3.2e3 (f64) at
 //! the near-axis rods, where the root itself is that ill-conditioned. Cost: about 1.7 µs per
-//! s_H⊥ in f64 on the test machine (Newton converges in a few steps).
+//! s_H⊥ in f64 (release build, measured ad hoc; there is no criterion bench for it yet).
 use crate::geometry::SolveError;
 use crate::rod::Rod;
 use elastica_real::Real;
@@ -164,15 +164,27 @@ impl<T: Real> Rod<T> {
     /// ERRATA B8) on the branch |φ(s) − c_φ s_H| ≤ π/2 that is continuous with s_H⊥(0) = 0.
     ///
     /// s_H⊥(s + k s_per) = s_H⊥(s) + k s_per, s_H⊥(−s) = −s_H⊥(s), s_H⊥(s_per) = s_per (the
-    /// paper's statement below eq. 5.11). Bracketed safeguarded Newton with a fixed cap of
-    /// 4p + 64 steps (see the module docs for the bracket and its proof).
+    /// paper's statement below eq. 5.11), solved at the period-reduced s' for t = s_H − s'.
+    ///
+    /// Bracket: in the window |δ| ≤ π/2, δ = φ − c_φ s_H, f' = −c_z² − ρH c_φ² ρ cos δ < 0, so
+    /// the root there is unique (a local minimum of |r − r_H|); any root also has
+    /// |z − c_z s_H| ≤ |c_φ| ρH ρ/|c_z| (where f's sign is guaranteed). The bracket is the
+    /// intersection; where the window holds no sign change (seen only at an exact axis crossing
+    /// at s = s_per/2 + k s_per) the vertical bound alone is used. Exact forms at c_z = 0
+    /// (δ = 0) and c_φ = 0 or ρ = 0 (s_H = z/c_z). Safeguarded Newton, fixed cap 4p + 64 steps
+    /// (p = significand bits: the bisection worst case), a few steps in practice. This branch
+    /// agrees with a continuation from s = 0 to 2.8e-15·s_per over 1186 test rods; it is the
+    /// nearest helix point except where the tube overlaps its next turn.
     ///
     /// Domain: finite s on a rod with a core helix (not straight; c_φ, c_z not both 0).
     /// Errors: `Undefined` for non-finite s, straight rods and a degenerate core helix
     /// (`NoBracket` only if even the vertical bracket fails, i.e. for non-finite intermediates).
     ///
-    /// Accuracy (host-tests `rod_geometry`, against an MPFR Newton solve of the same condition
-    /// on the MPFR reference rod): see the module docs.
+    /// Accuracy (host-tests `rod_geometry` `p_g_f64`/`p_g_f32`, against an MPFR Newton solve
+    /// of (r − r_H)·r_H' = 0 on the MPFR reference rod and core helix; max f64 / f32): forward
+    /// error 1.04 / 0.58 in eps·max(1, |s|, s_per)·|terms of f|/|f'| (the root's own
+    /// conditioning); raw error up to 3.2e3 / 1.6e4 eps·max(1, |s|, s_per) near axis
+    /// crossings (u2 → 0), where |f'| falls to 1e-5 of f's terms.
     ///
     /// ```
     /// let rod = elastica::Rod::new(0.3f64, 0.2, 1.5)?;
@@ -223,7 +235,10 @@ impl<T: Real> Rod<T> {
     /// φ_F(s) + 2π·S_G: one turn per period (the paper's statement before eq. 5.12).
     ///
     /// Branch: the representative of S_G·φ_F(s') in [−π/2, 3π/2) at the reduced s' ≥ 0 (odd
-    /// for s' < 0), plus 2πk·S_G; the module docs give the measured range that justifies it.
+    /// for s' < 0), plus 2πk·S_G. Measured: S_G·φ_F stays in [−0.41, 3.56] on [0, s_per/2]
+    /// over 1186 test rods (it overshoots π, so the principal value alone would be wrong), and
+    /// this φ_F agrees with an unwrapped continuation to 2.7e-14 rad. Accuracy (`p_g_*`): 4.9
+    /// (f64) / 36.8 (f32) eps·max(1, |φ_F|)·max(1, √u3/ρ_F).
     ///
     /// Errors: as [`Rod::s_h_perp`], and `Undefined` where S_G is 0 (helices, where ρ_F ≡ 0,
     /// and rods that meet their core helix, g = 0).
@@ -273,15 +288,17 @@ impl<T: Real> Rod<T> {
     /// rod along its core helix per turn of φ_F, one turn per period s_per.
     ///
     /// S_G = sign(c_z φ(s0) − c_φ z(s0)) (eq. 5.13–5.14, the k = 0 member of ERRATA B9's
-    /// crossing set), verified against the winding of φ_F (see the module docs).
+    /// crossing set), verified against the winding of φ_F counted by an independent
+    /// continuation on 1186 rods, 186 of them near the crossing surface and 62 with
+    /// |g| > π|c_z|, where reducing g modulo 2π c_z would give the wrong sign in 49.
     ///
     /// `None` where undefined: straight rods (no core helix), helices (ρG = 0, the rod is its
     /// core helix and φ_F is undefined), homoclinics (infinite period), rods that meet their
     /// core helix (g = 0, transitional: φ_F never reaches 2π) and c_φ = c_z = 0. Defined on
     /// c_z = 0 (core circle) and c_φ = 0 (core line).
     ///
-    /// Accuracy: |p_G| = L·s_per from the core-helix constants and s_per, a few ulps
-    /// (host-tests `rod_geometry`, `p_g_*` against MPFR).
+    /// Accuracy (host-tests `rod_geometry` `p_g_*`, against L·s_per of the MPFR reference):
+    /// 6.9 ulp (f64), 11.7 ulp (f32) max, from c_φ's cancellation near c_φ = 0.
     ///
     /// ```
     /// let rod = elastica::Rod::new(0.3f64, 0.2, 1.5)?;
