@@ -12,8 +12,13 @@
 //! c_φ = λ/2 (5.6) and c_z = (a − u1)/2; on a straight rod (u3 = 0) c_φ = 0 (the paper's
 //! choice, Sec. V A 1) and c_z = a/2; on a helix (m = 0) c_φ = φ̇, c_z = ż exactly.
 //!
+//! The orthogonal projection of r(s) on the core helix s_H⊥(s) (eq. 5.10c as corrected by
+//! ERRATA B8), the winding angle φ_F about it (5.11) and the second pitch p_G (5.12), whose
+//! sign is S_G: [`Rod::s_h_perp`], [`Rod::core_frame_coords`], [`Rod::phi_f`], [`Rod::p_g`]
+//! (file `geometry/pitch_g.rs`).
+//!
 //! Measured accuracy (f64 and f32 against MPFR quadrature references, host-tests
-//! `rod_geometry`): see [`CoreHelix`].
+//! `rod_geometry`): see [`CoreHelix`] and the methods above.
 
 mod envelope;
 mod pitch_g;
