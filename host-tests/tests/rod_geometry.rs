@@ -999,10 +999,10 @@ fn run_p_g<T: Real>(name: &str) {
     );
     let pg = report("p_g", name, "pg_rods", "ulp", &e.p_g);
     let pe = report(
-        "s_h_perp(s_per)-s_per,phi_f(s_per)-2pi",
+        "s_h_perp_and_phi_f_at_s_per",
         name,
         "pg_rods",
-        "eps*s_per | eps*8",
+        "eps*s_per; eps*8",
         &e.per,
     );
     println!("p_G defined on {defined} rods, sign = continuation winding on {sign_ok}");
