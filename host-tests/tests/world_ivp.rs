@@ -57,9 +57,9 @@ const BUDGET: f64 = 64.0;
 ///   the ODE stays within 3e-10 of the line). The floor there is itself up to 2.7e6 (f64) /
 ///   9.2e5 (f32): the straight rod under tension is unstable for |M|² < 4 K0 |F|, so no
 ///   working-precision method meets 64 over 20 μ̃; the kernel is 1e3–1e8 above the floor.
-/// - "t, F, M aligned, stable (M > 2 sqrt(K0 F))" (the same, stable: the sleeping top): the problem is well
-///   conditioned (floor ≤ 1.5) but the kernel loses half the digits: |Δr| ≈ √eps |σ| (f64: 1.6e-7
-///   m at σ = −8.5, μ̃ = 3.0, ε = 1e-12), the signature of a double root of p3 (u1 = u2 = 0 → the
+/// - "t, F, M aligned, stable" (the same with |M| = 3√(K0|F|) > 2√(K0|F|), the sleeping top):
+///   the problem is well conditioned (floor ≤ 1.5) but the kernel loses half the digits:
+///   |Δr| ≈ √eps |σ| (f64: 1.6e-7 m at σ = −8.5, μ̃ = 3.0, ε = 1e-12), the signature of a double root of p3 (u1 = u2 = 0 → the
 ///   rod radius is √(a − a_Min)-sensitive) built from a rounded (λ, tP, a).
 ///   Fix direction for both: build the canonical rod from the state's roots of p3 (u0 = |m⊥|² is
 ///   a point of the orbit, the other roots from p3/(u − u0); the roots constructors keep the
@@ -80,42 +80,12 @@ const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f32", "position", 3.0e6),  // measured 2.938e6
     ("t, F, M aligned", "f32", "frame", 1.5e6),     // measured 1.469e6
     ("t, F, M aligned", "f32", "moment", 7.5e5),    // measured 7.466e5
-    (
-        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
-        "f64",
-        "position",
-        8.8e7,
-    ), // measured 8.759e7
-    (
-        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
-        "f64",
-        "frame",
-        1.21e8,
-    ), // measured 1.209e8
-    (
-        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
-        "f64",
-        "moment",
-        2.2e7,
-    ), // measured 2.190e7
-    (
-        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
-        "f32",
-        "position",
-        2.3e3,
-    ), // measured 2253
-    (
-        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
-        "f32",
-        "frame",
-        4.9e3,
-    ), // measured 4846
-    (
-        "t, F, M aligned, stable (M > 2 sqrt(K0 F))",
-        "f32",
-        "moment",
-        5.7e2,
-    ), // measured 563.2
+    ("t, F, M aligned, stable", "f64", "position", 8.8e7), // measured 8.759e7
+    ("t, F, M aligned, stable", "f64", "frame", 1.21e8), // measured 1.209e8
+    ("t, F, M aligned, stable", "f64", "moment", 2.2e7), // measured 2.190e7
+    ("t, F, M aligned, stable", "f32", "position", 2.3e3), // measured 2253
+    ("t, F, M aligned, stable", "f32", "frame", 4.9e3), // measured 4846
+    ("t, F, M aligned, stable", "f32", "moment", 5.7e2), // measured 563.2
     ("nearly force-free", "f64", "position", 7.0e3), // measured 6979
     ("nearly force-free", "f64", "frame", 1.6e8),   // measured 1.581e8
     ("nearly force-free", "f32", "position", 120.0), // measured 119.09
@@ -691,7 +661,7 @@ sets! {
     moment_force, "M along F (on axis)", moment_along_force(93), 5, false;
     twist_zero, "M.t = 0", zero_twist(94), 7, false;
     straight, "t, F, M aligned", straight_twisted(95), 9, true;
-    straight_stable, "t, F, M aligned, stable (M > 2 sqrt(K0 F))", straight_stable(98), 15, true;
+    straight_stable, "t, F, M aligned, stable", straight_stable(98), 15, true;
     nearly_ff, "nearly force-free", nearly_force_free(96), 11, true;
     ff, "force-free", force_free(97), 13, false;
 }
