@@ -38,6 +38,14 @@
 //!   μ̃F·R(e_k × r_c + λ e_k) of eq. 2.22, and exactly M0 at σ = 0).
 //!
 //! Documented decisions at the singular places:
+//! - Roots of p3: from (λ, tP, a) by [`Rod::new`] (their small u2 then comes from
+//!   u1 u2 u3 = −(2tP − λa)² with full relative accuracy). Near a helix (u3 − u2 ≤ ε^(1/4) u3) and
+//!   near a homoclinic with the point at its bottom (u2 − u1 ≤ ε^(1/4)(u3 − u1), u0 ≤ 4(u2 − u1))
+//!   the rounded (λ, tP, a) fix the close pair only to √ε (a − a_Min and the gap are quadratic
+//!   in the distance of the state from those sets); there the roots are taken from the state:
+//!   p3(u0 + v) = u̇² + 2ü v + (4t_z − u0 − λ²) v² − v³ with u̇ = 2r⊥·t, ü = 2(|t⊥|² + r⊥·(m × t))
+//!   (exact Taylor form of the cubic), solved with the gaps computed directly
+//!   (`elastica_polyroots::cubic_roots_with_gaps`).
 //! - Rounding may put the computed a a few ulps below a_Min(λ, tP) (helices, straight rods),
 //!   although a state always has a ≥ a_Min. If a ≥ a_Min − 64 ε (4 + u0 + λ² + tP²) the rod is
 //!   built at a = a_Min (or the next representable a above it that [`Rod::new`] accepts); below
@@ -62,12 +70,39 @@
 //! - d_i(σ) = R_M̂(ωσ) R_t0(βσ) d_i(0) with β = (M·t)(1/K3 − 1/K0): then
 //!   d' = (M/K0 + β t) × d, the Darboux vector Ω = M/K0 + (M·t)(1/K3 − 1/K0) t (ERRATA B20).
 //!
+//! Near σ = 0 an elastic world rod also uses the force-free form where that is the more
+//! accurate one: for positions when |σ| ≤ σ_p = μ̃ (6 ε max(1, √u3))^(1/3), for frames when
+//! |σ| ≤ σ_f = μ̃ (2 ε max(1, u3))^(1/2) (the closed form's rounding, ≈ ε μ̃ √u3 and ε u3,
+//! against the neglect of F, |σ|³/(6μ̃²) and σ²/(2μ̃²)). For ordinary rods (u3 ≈ 1) that is
+//! |σ| ≲ 1e-5 μ̃ (f64) / 7e-3 μ̃ (f32), within rounding of the closed form; as F → 0 with M
+//! fixed (u3 ≈ |M|²/(K0F)) it keeps the error bounded where the closed form loses digits.
+//! State, position and frame at σ = 0 are then the inputs exactly.
+//!
 //! The loads of a force-free rod are the given F (kept as given, so a tiny F below the threshold
 //! still balances: M(σ) = M0 + F × (r(σ) − r0)) and that moment. Neglecting a small F costs, to
 //! leading order, |Δr| ≈ F|σ|³/(6K0) (the deflection of a cantilever under F): measured by the
 //! unit test `near_force_free_agrees` at F = 1e-9 K0/L² and 1e-7 K0/L² in f64 (see there).
 //! In f32 the switch happens already at |M|²/(K0F) ≈ 1.6e4, where that neglect is about
 //! (σ/μ̃)³/6 · μ̃, so f32 force-free fall-backs with F ≠ 0 are accurate only for |σ| ≪ μ̃.
+//!
+//! # Measured accuracy (in-crate unit tests; the independent world-frame ODE comparison is in
+//! host-tests)
+//!
+//! - state(0): position, force and moment exactly, frame ≤ 64 ε (random states, f32 and f64).
+//! - Kirchhoff residual by central differences (r' = t, t' = M × t/K0, d1' = Ω × d1, M' = F × t)
+//!   ≤ 1e-5 (the O(h²) level) on 60 random and 7 singular states (F ∥ t, M ∥ F, M ⟂ t, on the
+//!   axis, compression, a = 2 straight, nearly force-free).
+//! - Round trip from placed canonical rods (generic, 2D, n = 1, homoclinic, circle, θ = π,
+//!   θ = 0, inflexion family; s0 up to 11): ≤ 52.7 (f64) / 52.4 (f32) in ε μ̃ max(1, |s|, √u3);
+//!   the homoclinic state at s0 = 11 (e^(−c_Ψ s0) from the axis): 1.5e5, the ODE's own
+//!   amplification e^(c_Ψ s0) of any perturbation.
+//! - f32 against f64 positions over |σ| ≤ 3 on 86 random and singular states, in
+//!   ε32 μ̃ max(1, |σ|/μ̃) (the issue-9 budget form, 64): max 31.7, p99 11.3, mean 4.1.
+//! - Large |m| (F → 0): the closed form's absolute position error grows like ε μ̃ √u3
+//!   (≈ 1e-8 m at F = 1.5e-9 N, K0 = 1.5 N m², |M| = 0.54 N m), the tangent's like ε u3; that is
+//!   why the force-free form is used near σ = 0 (module docs above, `near`).
+//!
+//! Reproduce: `cargo test -p elastica --lib world -- --nocapture`.
 //!
 //! # Tolerances
 //!

@@ -9,13 +9,14 @@ use crate::rod::Rod;
 use crate::roots::RootData;
 use crate::FrameWant;
 use elastica_elliptic::raw;
+use elastica_polyroots::cubic_roots_with_gaps;
 use elastica_real::Real;
 
 /// The canonical rod with its frame, placed in the world.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Elastic<T> {
     /// The canonical rod and its frame (K0/K3, φE(0) = 0).
-    frame: RodFrame<T>,
+    pub(crate) frame: RodFrame<T>,
     /// μ̃ = √(K0/F).
     pub(crate) mu: T,
     /// s* (dimensionless).
@@ -50,6 +51,12 @@ struct Dimless<T> {
     r_perp: (T, T),
     /// t⊥ in (b1, b2)
     t_perp: (T, T),
+    /// t·e_k
+    tz: T,
+    /// ü = p3'(u0)/2 = 2(|t⊥|² + r⊥·(m × t)) (from the state, no cancellation of p3's terms)
+    uddot: T,
+    /// 2tP − λa = 2 m⊥·t⊥ − λ u0 (= σ√(−u1 u2 u3))
+    q: T,
 }
 
 /// Rod::new with the documented clamp of a up to a_Min (module docs of `world`).
@@ -82,6 +89,78 @@ fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, World
         }
         Err(e) => Err(WorldError::Domain(e)),
     }
+}
+
+/// The roots of p3 from the state itself: p3(u0 + v) = u̇² + 2ü v + (p3''(u0)/2) v² − v³
+/// (Taylor at u0, exact for a cubic), with p3(u0) = u̇² and p3'(u0) = 2ü taken from the state
+/// (accurate in absolute terms: no cancellation of p3's O(1) terms) and
+/// p3''(u0)/2 = 2a − λ² − 3u0 = 4 t_z − u0 − λ². The roots in v and their gaps come from
+/// [`cubic_roots_with_gaps`] (double-word discriminant, gaps computed directly), so the close
+/// pairs near u0 (the point near the axis, near a helix, near a homoclinic) are separated as well
+/// as the state determines them, where the rounded (λ, tP, a) would lose half the digits
+/// (a − a_Min and u2 are quadratic in the distance of the state from those sets).
+/// A complex pair (rounding at an exact helix) is taken as the double root at its real part.
+/// `None` when the roots are not ordered u1 ≤ 0 ≤ u2 ≤ u3 beyond rounding.
+fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<RootData<T>> {
+    let z = T::ZERO;
+    let c2 = dl.u0 + dl.lambda * dl.lambda - T::c(4.0) * dl.tz;
+    let c1 = -T::TWO * dl.uddot;
+    let c0 = -(dl.udot * dl.udot);
+    let w = cubic_roots_with_gaps(T::ONE, c2, c1, c0).ok()?;
+    let (v1, v2, v3, g21, g32) = match (w.roots.as_slice(), w.gaps()) {
+        (&[v1, v2, v3], &[g21, g32]) => (v1, v2, v3, g21, g32),
+        (&[v1], _) => {
+            // complex pair: centre (−c2 − v1)/2
+            let c = (-c2 - v1) * T::HALF;
+            (v1, c, c, c - v1, z)
+        }
+        _ => return None,
+    };
+    let u0 = dl.u0;
+    let tol = T::c(16.0) * T::EPS * (T::ONE + u0 + v3.abs() + v1.abs());
+    let u3 = (u0 + v3).max(z);
+    let u2a = u0 + v2;
+    if !(u0 + v1 <= tol && u2a >= -tol && g21 >= z && g32 >= z) {
+        return None;
+    }
+    if u3 == z {
+        // straight: u2 = u3 = 0
+        let u1 = (u0 + v1).min(z);
+        return Some(RootData {
+            u1,
+            u2: z,
+            u3: z,
+            d21: -u1,
+            d23: z,
+            d31: -u1,
+            v1: T::TWO * dl.tz - v3,
+        });
+    }
+    let u2 = u2a.max(z).min(u3);
+    let u1 = (u0 + v1).min(z);
+    Some(RootData {
+        u1,
+        u2,
+        u3,
+        d21: g21,
+        d23: g32,
+        d31: g21 + g32,
+        v1: T::TWO * dl.tz - v3,
+    })
+}
+
+/// Whether the state's roots ([`state_roots`]) are the better ones: the rounded (λ, tP, a) give
+/// a close pair with gap ∝ √(ε) sensitivity, and the state sits next to that pair (so u0 + v has
+/// no cancellation): near a helix (u3 − u2 ≤ ε^(1/4) u3, u0 between them), or near a
+/// homoclinic with the point at the bottom, next to the axis (u2 − u1 ≤ ε^(1/4) (u3 − u1) and
+/// u0 ≤ 4 (u2 − u1)).
+/// Elsewhere the roots from (λ, tP, a) are kept: their small u2 comes from u1 u2 u3 = −(2tP − λa)²
+/// with full relative accuracy, which u0 + v2 (absolute error ε u0) cannot match.
+fn prefer_state_roots<T: Real>(r: &RootData<T>, u0: T) -> bool {
+    let q4 = T::EPS.sqrt().sqrt();
+    let near_helix = r.d23 <= q4 * r.u3;
+    let near_homoclinic = r.d21 <= q4 * r.d31 && u0 <= T::c(4.0) * r.d21;
+    r.u3 > T::ZERO && (near_helix || near_homoclinic)
 }
 
 /// The straight rod u ≡ 0 at a = 2, tP = λ (coexisting with the homoclinic for |λ| < 2,
@@ -201,6 +280,11 @@ impl<T: Real> Elastic<T> {
             return Ok(None);
         }
         let mut rod = canonical_rod(dl.lambda, dl.tp, dl.a, dl.u0)?;
+        if prefer_state_roots(&rod.r, dl.u0) {
+            if let Some(r) = state_roots(&dl) {
+                rod = Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q);
+            }
+        }
         let s_star = match s_star(&rod, dl.u0, dl.udot) {
             Some(s) => s,
             None => {
@@ -270,7 +354,16 @@ impl<T: Real> Elastic<T> {
         let a = T::TWO * tz + u0;
         // r⊥ = m⊥ × e_k = (m·b2) b1 − (m·b1) b2
         let udot = T::TWO * (mb2 * tb1 - mb1 * tb2);
-        let all = lambda.is_finite() && tp.is_finite() && a.is_finite() && udot.is_finite();
+        // ü = 2(|ṙ⊥|² + r⊥·r̈⊥), r̈ = m × t (eq. 2.22: r̈ = M × ṙ)
+        let rp = cross(m, ek);
+        let uddot = T::TWO * ((tb1 * tb1 + tb2 * tb2) + dot(rp, cross(m, t)));
+        let q = T::TWO * (mb1 * tb1 + mb2 * tb2) - lambda * u0;
+        let all = lambda.is_finite()
+            && tp.is_finite()
+            && a.is_finite()
+            && udot.is_finite()
+            && uddot.is_finite()
+            && q.is_finite();
         if !all {
             return None;
         }
@@ -282,6 +375,9 @@ impl<T: Real> Elastic<T> {
             udot,
             r_perp: (mb2, -mb1),
             t_perp: (tb1, tb2),
+            tz,
+            uddot,
+            q,
         })
     }
 

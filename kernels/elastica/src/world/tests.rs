@@ -177,8 +177,6 @@ fn kirchhoff_holds_on_singular_states() {
             rod.params()
         );
         let s0 = rod.state(0.0).unwrap();
-        let e0 = dist(s0.frame[2], *t).max(dist(s0.frame[0], rod.frame(0.0).unwrap()[0]));
-        std::println!("state {i}: t(0) err {e0:e} params {:?}", rod.params());
         assert!(dist(s0.frame[2], *t) < 1e-14, "state {i}: t(0)");
     }
 }
@@ -267,11 +265,9 @@ fn round_trip_placed_canonical_rods() {
             let e64 = round_trip::<f64>(l, t, a, s0, &mut g);
             let e32 = round_trip::<f32>(l, t, a, s0, &mut g);
             if (l, t, a) == (1.0, 1.0, 1.0) {
-                // exact circle: (λ, tP, a) rounded from the state are ε off the helix set, where
-                // the root gap is √ε-sensitive (a − a_Min ∝ (state − helix state)²)
-                helix = helix
-                    .max(e64 * f64::EPSILON)
-                    .max(e32 * f64::from(f32::EPSILON));
+                // exact circle: its roots come from the state (the rounded (λ, tP, a) are ε off
+                // the helix set, where the root gap is √ε-sensitive)
+                helix = helix.max(e64).max(e32);
             } else if (l, t, a) == (0.5, 0.5, 2.0) && s0 > 10.0 {
                 // homoclinic tail: the state is e^(−c_Ψ s0) from the axis, and the ODE itself
                 // amplifies a perturbation by e^(c_Ψ s0) ≈ 4e4 on the way back to s = 0
@@ -282,11 +278,10 @@ fn round_trip_placed_canonical_rods() {
             }
         }
     }
-    std::println!("round trip: f64 {worst64:.1}, f32 {worst32:.1}, circle {helix:e} (abs), homoclinic tail {tail:.0}");
-    assert!(
-        helix < 4.0 * f64::from(f32::EPSILON).sqrt(),
-        "circle: {helix:e}"
+    std::println!(
+        "round trip: f64 {worst64:.1}, f32 {worst32:.1}, circle {helix:.1}, homoclinic tail {tail:.0}"
     );
+    assert!(helix < 64.0, "circle: {helix}");
     assert!(tail < 4e5, "homoclinic tail {tail}");
     // in eps · μ̃ · max(1, |s|, √u3) (positions) and eps · max(1, |s|, √u3) (frames)
     assert!(worst64 < 256.0, "f64 round trip {worst64}");
@@ -522,4 +517,80 @@ fn s_star_matches_u_and_sign() {
             "u̇ {udot_c} vs {udot}"
         );
     }
+}
+
+/// f32 against f64 (the f64 rod as the reference for f32, its own error being ~1e-9 of f32's):
+/// positions in ε32 · μ̃ · max(1, |σ|/μ̃) (the issue-9 budget form, 64), on random states and on
+/// states near the singular sets.
+#[test]
+fn f32_against_f64() {
+    let mut g = Rng(99);
+    let mut states: std::vec::Vec<State> = (0..80).map(|_| random_state(&mut g)).collect();
+    let k = Stiffness { k0: 1.3, k3: 0.7 };
+    let ez = [0.0, 0.0, 1.0];
+    let d1 = [1.0, 0.0, 0.0];
+    for (t, f, m) in [
+        (ez, [0.0, 1e-4, 1.0], [1e-3, 0.0, 0.2]), // F nearly along t
+        ([0.6, 0.0, 0.8], [0.0, 0.0, 2.0], [1e-5, 0.0, 0.5]), // M nearly along F
+        ([0.0, 0.6, 0.8], [0.0, 0.0, 1.0], [0.0, 0.4, -0.3]), // M ⟂ t: zero twist
+        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]), // on the axis
+        ([0.0, 0.0, -1.0], [0.0, 0.0, 1.0], [0.01, 0.0, 0.3]), // compression
+        ([1.0, 0.0, 0.0], [1e-3, 0.0, 0.0], [0.3, 0.1, 0.2]), // small F
+    ] {
+        let d = if t[0] == 0.0 && t[1] == 0.0 {
+            d1
+        } else {
+            scale(1.0 / norm(cross(t, ez)), cross(t, ez))
+        };
+        states.push((k, [0.1, -0.2, 0.3], t, d, f, m));
+    }
+    let mut worst = 0.0f64;
+    let mut errs = std::vec::Vec::new();
+    for (i, (k, r0, t, d1, f, m)) in states.iter().enumerate() {
+        let kt = Stiffness {
+            k0: k.k0 as f32,
+            k3: k.k3 as f32,
+        };
+        let w32 = WorldRod::<f32>::from_state(kt, c3(*r0), c3(*t), Some(c3(*d1)), c3(*f), c3(*m))
+            .unwrap();
+        // the f64 reference from the f32-rounded state
+        // (t and d1 re-normalized in f64: f32 rounding is beyond f64's TOL = √ε)
+        let tr = f3(c3::<f32>(*t));
+        let tr = scale(1.0 / norm(tr), tr);
+        let dr = f3(c3::<f32>(*d1));
+        let dr = sub(dr, scale(dot(dr, tr), tr));
+        let dr = scale(1.0 / norm(dr), dr);
+        let w64r = WorldRod::from_state(
+            Stiffness {
+                k0: f64::from(kt.k0),
+                k3: f64::from(kt.k3),
+            },
+            f3(c3::<f32>(*r0)),
+            tr,
+            Some(dr),
+            f3(c3::<f32>(*f)),
+            f3(c3::<f32>(*m)),
+        )
+        .unwrap();
+        let mu = w64r.unit_length().unwrap_or(1.0);
+        let mut e = 0.0f64;
+        for j in 0..=24 {
+            let s = -3.0 + 6.0 * f64::from(j) / 24.0;
+            let p32 = f3(w32.position(s as f32).unwrap());
+            let p64 = w64r.position(f64::from(s as f32)).unwrap();
+            let budget = f64::from(f32::EPSILON) * mu * 1f64.max(s.abs() / mu);
+            e = e.max(dist(p32, p64) / budget);
+        }
+        if e > 64.0 {
+            std::println!("state {i}: {e:.1} params {:?} mu {mu}", w64r.params());
+        }
+        errs.push(e);
+        worst = worst.max(e);
+    }
+    errs.sort_by(f64::total_cmp);
+    let p99 = errs[(errs.len() * 99) / 100 - 1];
+    let mean = errs.iter().sum::<f64>() / errs.len() as f64;
+    std::println!("f32 vs f64 world positions: max {worst:.1} p99 {p99:.1} mean {mean:.2} (eps32 mu max(1,|sigma|/mu))");
+    // issue-9 budget 64 (measured max 31.7, p99 11.3, mean 4.1)
+    assert!(worst <= 64.0, "f32 world positions: {worst}");
 }
