@@ -21,8 +21,9 @@
 //! `legendre_fast_path_iterations`); on the bench set (φ < π/2, m < 0.999) 0.8 / 1.1 on
 //! average in `f64`, 0.3 / 0.5 in `f32`.
 use crate::carlson_rd::rj_q;
-use crate::carlson_rf::{rf_q, series_f_t};
-use crate::carlson_series::{rf_t11, rf_t9, rj_t7, rj_t9};
+use crate::carlson_rf::rf_q;
+use crate::carlson_rf::series_f_t;
+use crate::carlson_series::{rdz_t7, rdz_t9, rf_t11, rf_t9};
 use elastica_real::Real;
 
 /// Smallest c + Δ (= cos φ + √(1 − m sin²φ)) the fast path accepts: 2^-60 (normal in `f32`
@@ -51,7 +52,7 @@ pub(crate) fn rf_legendre<T: Real>(c: T, d: T) -> T {
     let (x, y, z) = first_step(c, d);
     let (x, y, z, _, _, _) = duplicate::<T, false>(x, y, z, rf_q::<T>());
     // R_F(c², Δ², 1) = 2 R_F(x, y, z) (the factor 4 of the first step)
-    T::TWO * rf_series::<T, false>(x, y, z)
+    T::TWO * rf_series(x, y, z)
 }
 
 /// (R_F(c², 1, Δ²), R_D(c², 1, Δ²)/3) for 0 ≤ c ≤ Δ ≤ 1, c + Δ ≥ [`w_min`], Δ > 0, from
@@ -64,10 +65,10 @@ pub(crate) fn rf_rd3_legendre<T: Real>(c: T, d: T) -> (T, T) {
     // z₀ + λ₀ = (1 + Δ)(c + Δ) = z (unscaled), and R_D(x₁…) = 8 R_D(x, y, z)
     let head = T::ONE / (d * z);
     let (x, y, z, sum, fac, _) = duplicate::<T, true>(x, y, z, rj_q::<T>());
-    let f = T::TWO * rf_series::<T, true>(x, y, z);
+    let (f, d3) = rf_rd3_series(x, y, z);
     // R_D(x, y, z)/3 = Σ_k 4^-k/(√z_k (z_k + λ_k)) + 4^-n R_D(x_n, y_n, z_n)/3
-    let dtail = sum + fac * rd3_series(x, y, z);
-    (f, head + T::TWO * dtail)
+    let dtail = sum + fac * d3;
+    (T::TWO * f, head + T::TWO * dtail)
 }
 
 /// Duplication (DLMF 19.26.18) of (x, y, z) until every |1 − x_j/A_n| ≤ 1/`qf` (the bound
@@ -78,7 +79,9 @@ fn duplicate<T: Real, const RD: bool>(mut x: T, mut y: T, mut z: T, qf: T) -> (T
     let quarter = T::c(0.25);
     let third = T::c(1.0 / 3.0);
     let mut a = (x + y + z) * third;
-    let mut q = qf * (a - x).abs().max((a - y).abs()).max((a - z).abs());
+    // plain compare-select maxima (the arguments are finite; `max` would add NaN handling)
+    let big = |u: T, v: T| if u > v { u } else { v };
+    let mut q = qf * big(big((a - x).abs(), (a - y).abs()), (a - z).abs());
     let mut sum = T::ZERO;
     let mut fac = T::ONE;
     let mut n = 0;
@@ -101,10 +104,9 @@ fn duplicate<T: Real, const RD: bool>(mut x: T, mut y: T, mut z: T, qf: T) -> (T
 
 /// R_F(x, y, z) by its series about A′ = 1/ρ², ρ = fl(1/fl(√A)) (A the rounded mean), for
 /// arguments within the series' radius: R_F = ρ (1 + E₁/6 + T(E₂, E₃)), Z_j = 1 − x_j ρ².
-/// Degree 13 (`f64`) / 11 (`f32`) after the R_F tolerance; with `TIGHT` (after the R_D
-/// tolerance, every |Z_j| ≤ 0.044 / 0.17) degree 11 / 9, truncation < 5e-19 / 3e-10.
+/// Degree 13 (`f64`) / 11 (`f32`), truncation < 4e-18 / 3e-9 at the R_F tolerance.
 #[inline(always)]
-fn rf_series<T: Real, const TIGHT: bool>(x: T, y: T, z: T) -> T {
+fn rf_series<T: Real>(x: T, y: T, z: T) -> T {
     let a = (x + y + z) * T::c(1.0 / 3.0);
     let rho = T::ONE / a.sqrt();
     let r2 = rho * rho;
@@ -115,45 +117,38 @@ fn rf_series<T: Real, const TIGHT: bool>(x: T, y: T, z: T) -> T {
     let xy = xx * yy;
     let e2 = xy - zz * zz;
     let e3 = xy * zz;
-    let t = if !TIGHT {
-        series_f_t(e2, e3)
-    } else if T::MANTISSA_DIGITS > 24 {
-        rf_t11(e2, e3)
-    } else {
-        rf_t9(e2, e3)
-    };
-    let t = t + e1 * T::c(1.0 / 6.0);
+    let t = series_f_t(e2, e3) + e1 * T::c(1.0 / 6.0);
     rho + rho * t
 }
 
-/// R_D(x, y, z)/3 by its series about A′ = 1/ρ², ρ = fl(1/fl(√A)), A ≈ (x + y + 3z)/5:
-/// R_D = ρ³ (1 + 3E₁/10 + T(E₂…E₅)) with E₁ = X + Y + 3Z = O(ε) (DLMF 19.36.2 extended).
-/// Used only for the tail of the duplication, whose weight in E(φ|m) is below 6 % (and
-/// 4^-n of that after n further steps), after the R_D tolerance (|Z_j| ≤ 0.044 / 0.17):
-/// degree 9 (`f64`, truncation < 2e-15 of the tail) / 7 (`f32`, < 7e-8).
+/// (R_F(x, y, z), R_D(x, y, z)/3) by their series about the same point A′ = 1/ρ²,
+/// ρ = fl(1/fl(√A)), A ≈ (x + y + z)/3, sharing ρ and the Z_j = 1 − x_j ρ²: R_F as in
+/// [`rf_series`] (degree 11 / 9 after the R_D tolerance), R_D = ρ³ (1 + 3E₁/10 + S(Z, P))
+/// with Z = 1 − zρ², P = XY ([`crate::carlson_series::rdz_t11`]; E₁ = X + Y + Z = O(ε)).
+/// Used only for the tail of the duplication, whose R_D part weighs below 6 % in E(φ|m)
+/// (and 4^-n of that after n further steps); at |Z_j| ≤ 0.044 / 0.17 (the R_D tolerance)
+/// degree 11 (`f64`, truncation < 2e-17 of the tail) / 9 (`f32`, < 9e-9).
 #[inline(always)]
-fn rd3_series<T: Real>(x: T, y: T, z: T) -> T {
-    let a = (x + y + T::THREE * z) * T::c(0.2);
+fn rf_rd3_series<T: Real>(x: T, y: T, z: T) -> (T, T) {
+    let a = (x + y + z) * T::c(1.0 / 3.0);
     let rho = T::ONE / a.sqrt();
     let r2 = rho * rho;
     let xx = T::ONE - x * r2;
     let yy = T::ONE - y * r2;
     let zz = T::ONE - z * r2;
-    let e1 = (xx + yy) + T::THREE * zz;
+    let e1 = (xx + yy) + zz;
     let xy = xx * yy;
-    let z2 = zz * zz;
-    let e2 = xy - T::c(6.0) * z2;
-    let e3 = (T::THREE * xy - T::c(8.0) * z2) * zz;
-    let e4 = T::THREE * (xy - z2) * z2;
-    let e5 = xy * z2 * zz;
-    let t = if T::MANTISSA_DIGITS > 24 {
-        rj_t9(e2, e3, e4, e5)
+    let e2 = xy - zz * zz;
+    let e3 = xy * zz;
+    let (tf, td) = if T::MANTISSA_DIGITS > 24 {
+        (rf_t11(e2, e3), rdz_t9(zz, xy))
     } else {
-        rj_t7(e2, e3, e4, e5)
+        (rf_t9(e2, e3), rdz_t7(zz, xy))
     };
-    let t = t + e1 * T::c(0.3);
+    let tf = tf + e1 * T::c(1.0 / 6.0);
+    let td = td + e1 * T::c(0.3);
     let r3 = r2 * rho * T::c(1.0 / 3.0);
-    r3 + r3 * t
+    (rho + rho * tf, r3 + r3 * td)
 }
 
 /// Number of duplications of the fast path (for the unit test of the worst case).

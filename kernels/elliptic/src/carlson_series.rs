@@ -44,9 +44,23 @@ pub(crate) fn rf_t9<T: Real>(e2: T, e3: T) -> T {
     (T::c(0.07142857142857142) + (T::c(0.028846153846153848) + (T::c(0.01644736842105263)) * e3) * e3) * e3 + (T::c(-0.1) + (T::c(-0.06818181818181818) + (T::c(-0.05514705882352941)) * e3) * e3 + (T::c(0.041666666666666664) + (T::c(0.0625)) * e3 + (T::c(-0.02403846153846154) + (T::c(-0.05756578947368421)) * e3 + (T::c(0.01608455882352941)) * e2) * e2) * e2) * e2
 }
 
-/// R_J series minus 1 (degree 7, 12 terms: DLMF 19.36.2; constant term 1 excluded).
+// R_D about the mean A of R_F's arguments, for the fast Legendre path, which has that mean's
+// Z_j = 1 − x_j/A at hand: with X + Y + Z = 0 (Z for the distinguished argument) and P = XY,
+// R_D(x, y, z) = A^(−3/2) Σ_N 3 T_N/(2N+3), Σ_N T_N t^N = (1 + Z t + P t²)^(−1/2) (1 − Z t)^(−3/2)
+// (the Taylor expansion of the Dirichlet average R_J(x, y, z, z) about any point, Carlson 1977,
+// whose Σ T_N t^N = Π (1 − Z_j t)^(−b_j); DLMF 19.36.2 is the case about R_J's own mean).
+// Generated with exact rational coefficients like the series above.
+
+/// R_D series about the R_F mean minus 1, in (Z, P), degree 9 (25 terms)
 #[inline(always)]
 #[rustfmt::skip]
-pub(crate) fn rj_t7<T: Real>(e2: T, e3: T, e4: T, e5: T) -> T {
-    (T::c(0.11538461538461539)) * e5 + (T::c(-0.13636363636363635)) * e4 + (T::c(0.16666666666666666) + (T::c(-0.1323529411764706)) * e4 + (T::c(0.075)) * e3) * e3 + (T::c(-0.21428571428571427) + (T::c(-0.1323529411764706)) * e5 + (T::c(0.15)) * e4 + (T::c(-0.17307692307692307)) * e3 + (T::c(0.10227272727272728) + (T::c(0.16544117647058823)) * e3 + (T::c(-0.0625)) * e2) * e2) * e2
+pub(crate) fn rdz_t9<T: Real>(z: T, p: T) -> T {
+    (T::c(0.6) + (T::c(0.6428571428571429) + (T::c(0.5) + (T::c(0.5113636363636364) + (T::c(0.4326923076923077) + (T::c(0.4375) + (T::c(0.3860294117647059) + (T::c(0.3885690789473684) + (T::c(0.3515625)) * z) * z) * z) * z) * z) * z) * z) * z) * z + (T::c(-0.21428571428571427) + ((T::c(-0.20454545454545456) + ((T::c(-0.1875) + ((T::c(-0.17269736842105263)) * z) * z) * z) * z) * z) * z + (T::c(0.10227272727272728) + (T::c(-0.08653846153846154) + (T::c(0.1875) + (T::c(-0.16544117647058823) + (T::c(0.2590460526315789) + (T::c(-0.234375)) * z) * z) * z) * z) * z + (T::c(-0.0625) + (T::c(0.11029411764705882) + (T::c(-0.22203947368421054) + (T::c(0.3125)) * z) * z) * z + (T::c(0.04317434210526316) + (T::c(-0.1171875)) * z) * p) * p) * p) * p
+}
+
+/// R_D series about the R_F mean minus 1, in (Z, P), degree 7 (16 terms)
+#[inline(always)]
+#[rustfmt::skip]
+pub(crate) fn rdz_t7<T: Real>(z: T, p: T) -> T {
+    (T::c(0.6) + (T::c(0.6428571428571429) + (T::c(0.5) + (T::c(0.5113636363636364) + (T::c(0.4326923076923077) + (T::c(0.4375) + (T::c(0.3860294117647059)) * z) * z) * z) * z) * z) * z) * z + (T::c(-0.21428571428571427) + ((T::c(-0.20454545454545456) + ((T::c(-0.1875)) * z) * z) * z) * z + (T::c(0.10227272727272728) + (T::c(-0.08653846153846154) + (T::c(0.1875) + (T::c(-0.16544117647058823)) * z) * z) * z + (T::c(-0.0625) + (T::c(0.11029411764705882)) * z) * p) * p) * p
 }

@@ -5,6 +5,7 @@ use crate::carlson_rd::rd;
 use crate::carlson_rf::rf;
 use crate::ellip_e::e_m_mc;
 use crate::ellip_f::{check, check_mc};
+use crate::ellip_f_sincos::sincos_half_pi;
 use crate::legendre_reduce::{delta2, reduce};
 use crate::Result;
 use elastica_real::Real;
@@ -57,6 +58,12 @@ pub fn ellip_einc_mc<T: Real>(phi: T, mc: T) -> Result<T> {
 /// E(φ|m) with m_c = 1 − m, no validation.
 #[inline]
 pub(crate) fn einc_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
+    if phi.abs() <= T::FRAC_PI_2 {
+        let (s, c) = sincos_half_pi(phi);
+        if c >= T::ZERO {
+            return einc_red(s, c, m, mc);
+        }
+    }
     let red = reduce(phi);
     let er = einc_red(red.s, red.c, m, mc);
     if red.k == T::ZERO {

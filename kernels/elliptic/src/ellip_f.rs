@@ -2,6 +2,7 @@
 //! F = sin φ R_F(cos²φ, 1 − m sin²φ, 1) (DLMF 19.25.5).
 use crate::carlson_legendre::{rf_legendre, w_min};
 use crate::carlson_rf::rf;
+use crate::ellip_f_sincos::sincos_half_pi;
 use crate::ellip_k::k_mc;
 use crate::legendre_reduce::{delta2, reduce};
 use crate::{Error, Result};
@@ -77,6 +78,12 @@ pub(crate) fn check_mc<T: Real>(phi: T, mc: T) -> Result<()> {
 /// F(φ|m) with m_c = 1 − m, no validation.
 #[inline]
 pub(crate) fn f_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
+    if phi.abs() <= T::FRAC_PI_2 {
+        let (s, c) = sincos_half_pi(phi);
+        if c >= T::ZERO {
+            return f_red(s, c, m, mc);
+        }
+    }
     let red = reduce(phi);
     let fr = f_red(red.s, red.c, m, mc);
     if red.k == T::ZERO {
