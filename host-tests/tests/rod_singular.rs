@@ -227,14 +227,16 @@ fn from_roots_near_m1_n1_f32() {
 
 /// Fuzz findings (issue 7) that the kernel accepted with garbage roots and must reject, as the
 /// reference does: a near-triple negative root of f (λ = tP = −2.90934, a = 1 < a_Min = 2),
-/// and an f32 a rounded onto f32's a_Min at tP ≈ −λ, below the true a_Min (the reference and
-/// f64 reject it). f32 inputs, both precisions.
+/// and f32 a values on or above f32's own a_Min at tP ≈ −λ but below the true a_Min (the
+/// reference and f64 reject them; the kernel's helix clamp now also requires the clamped
+/// helix to be consistent, f(c)/(8c) ≤ 32 eps). f32 inputs, both precisions.
 #[test]
 fn fuzz_out_of_domain_rejected() {
     for (l, t, a) in [
         (-2.90934f32, -2.90934f32, 1.0f32),
         (-3.9999995, 4.0000014, -2.000001),
         (-3.9999974, 3.9999983, -2.0000005),
+        (-4.0, 4.000004, -2.0000017), // 140 ulps below a_Min; f32's a_Min was −2.000002
     ] {
         let (l64, t64, a64) = (f64::from(l), f64::from(t), f64::from(a));
         assert!(

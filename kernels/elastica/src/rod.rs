@@ -165,7 +165,7 @@ impl<T: Real> Rod<T> {
             RootsOutcome::ComplexPair { c } => {
                 let am = a_min(lambda, tp)?;
                 let tol = T::c(16.0) * T::EPS * am.abs().max(T::ONE);
-                if a >= am - tol && c > T::ZERO {
+                if a >= am - tol && c > T::ZERO && near_helix(lambda, tp, a, c) {
                     helix_roots(lambda, tp, a, c)
                 } else {
                     return Err(DomainError::BelowMinimum { a_min: am.to_f64() });
@@ -366,6 +366,19 @@ impl<T: Real> Rod<T> {
             kind: self.kind(),
         }
     }
+}
+
+/// Whether the helix that the clamp of ERRATA C6 would build at the critical point c of f is
+/// consistent to the tangent budget. On a rod |t|² = ρ̇² + (ρφ̇)² + ż² with ρ̇² = p3(u)/(4u) and
+/// p3 = −f; the clamp sets ρ̇ = 0 where f(c) > 0, so its tangent has |t|² − 1 = f(c)/(4c).
+/// Accept only ||t| − 1| ≈ f(c)/(8c) ≤ 32 eps (the budget of [`Rod::tangent`] at |s| ≤ 1):
+/// the clamp is for a = fl(a_Min); an inaccurate a_Min must not let a clearly lower a through
+/// (fuzz, f32: λ = −4, tP = 4.000004, a = −2.0000017 lies 140 ulps below a_Min = −1.99997,
+/// f32's a_Min came out −2.000002, and the clamped helix had ||t| − 1| = 39 eps).
+fn near_helix<T: Real>(lambda: T, tp: T, a: T, c: T) -> bool {
+    let co = crate::roots::coeffs(lambda, tp, a);
+    let g0 = crate::roots::f_dd(&co, c).t();
+    g0 <= T::c(256.0) * T::EPS * c
 }
 
 /// Δ rounded below zero at a = fl(a_Min): the helix with double root c (ERRATA C6).
