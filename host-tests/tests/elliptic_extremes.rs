@@ -5,7 +5,7 @@
 //! measured in ulps against rug references computed independently of the kernel
 //! (`host_tests::mp_extreme` for Π: a cancellation-free integrand by the log-variable
 //! trapezoid, cross-checked below against `mp_elliptic`; `mp_elliptic::rj_cond` for R_J).
-//! Budgets are issue 2's: R_J ≤ 4 ulps, Π(φ) ≤ 8 (n < 1) and ≤ 32 (principal values),
+//! Budgets are issue 2's: R_J ≤ 4 ulps (≤ 32 for principal values), Π(φ) ≤ 8 (n < 1) and ≤ 32 (principal values),
 //! Π ≤ 4 (n < 1) and ≤ 32 (n > 1).
 //!
 //! Report: `cargo test -p host-tests --test elliptic_extremes -- --nocapture 2>&1 | grep -E '^(ellip|carlson|    worst)'`
@@ -29,7 +29,7 @@ const SHORTFALLS: &[Shortfall] = &[
     ("ellip_piinc", "f32", "piinc:n>>1", 56.9), // budget 32, measured 56.879
 ];
 
-/// The saved fuzz findings of fuzz/regressions/elliptic (were NaN): (function, inputs).
+/// Saved fuzz findings of fuzz/regressions/elliptic (were NaN): (function, inputs).
 const FUZZ_FOUND: &[(&str, [f64; 4])] = &[
     (
         "ellip_piinc",
@@ -47,6 +47,21 @@ const FUZZ_FOUND: &[(&str, [f64; 4])] = &[
     (
         "carlson_rj",
         [5e-324, 5.304989477e-315, 2.247116496011134e307, 5e-324],
+    ),
+    // principal values (the second fuzz run, 2026-12-13)
+    (
+        "carlson_rj",
+        [5e-324, 2.53e-321, 2.247116496011134e307, -5e-324],
+    ),
+    ("carlson_rj", [2.884514564408909e305, 5e-324, 0.0, -1e-323]),
+    (
+        "carlson_rj",
+        [
+            4.5139718021855e-311,
+            1.2359140302178422e308,
+            2.7160505694728902e-306,
+            -8.972902310014809e307,
+        ],
     ),
 ];
 
@@ -137,7 +152,52 @@ fn rj_sets<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
             }
         })
         .collect();
+    // principal values (p < 0) over the same spread, one of x, y, z zero in a third of them
+    let mut r = Rng::new(0xe004);
+    let pv = (0..n)
+        .map(|i| {
+            let mut a = [
+                any_mag::<T>(&mut r),
+                any_mag::<T>(&mut r),
+                any_mag::<T>(&mut r),
+                -any_mag::<T>(&mut r),
+            ];
+            if i % 3 == 0 {
+                if let Some(v) = a.get_mut(i % 2) {
+                    *v = 0.0;
+                }
+            }
+            a
+        })
+        .collect();
+    // the fuzz findings' shape for p < 0: subnormal and zero beside near-overflow arguments
+    let mut r = Rng::new(0xe005);
+    let pv_sub_huge = (0..n)
+        .map(|i| {
+            let tiny =
+                |r: &mut Rng| rt::<T>(r.uniform(lo, lo + 60.0).exp2()).max(rt::<T>(lo.exp2()));
+            let huge = rt::<T>(r.uniform(hi - 20.0, hi).exp2());
+            let (a, b) = (tiny(&mut r), tiny(&mut r));
+            let z = if i % 3 == 0 { 0.0 } else { tiny(&mut r) };
+            match i % 4 {
+                0 => [a, z, b, -huge],
+                1 => [huge, a, z, -b],
+                2 => [a, huge, b, -huge],
+                _ => [z, a, huge, -b],
+            }
+        })
+        .collect();
     vec![
+        Set {
+            name: "rj:pv_subnormal+huge",
+            pts: pv_sub_huge,
+            pv: true,
+        },
+        Set {
+            name: "rj:pv_spread",
+            pts: pv,
+            pv: true,
+        },
         Set {
             name: "rj:spread",
             pts: spread,
@@ -302,7 +362,7 @@ fn run<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
                 |&[x, y, z, p]| mp::rj_cond(x, y, z, p),
                 |&[x, y, z, p]| ell::carlson_rj(T::c(x), T::c(y), T::c(z), T::c(p)),
             ),
-            RJ_BUDGET,
+            if s.pv { PV_BUDGET } else { RJ_BUDGET },
         ));
     }
     for s in pi_inc_sets::<T>(n) {
@@ -358,7 +418,11 @@ fn fuzz_findings() {
                 PIINC_BUDGET,
             ),
             "ellip_pi" => (ell::ellip_pi(a, b), mx::pi_ext(a, b), PI_BUDGET),
-            _ => (ell::carlson_rj(a, b, c, d), mp::rj(a, b, c, d), RJ_BUDGET),
+            _ => (
+                ell::carlson_rj(a, b, c, d),
+                mp::rj(a, b, c, d),
+                if d < 0.0 { PV_BUDGET } else { RJ_BUDGET },
+            ),
         };
         let got = got.unwrap_or_else(|e| panic!("{f}{:?}: {e:?}", (a, b, c, d)));
         let e = host_tests::ulp::ulp_error(got, &want);
@@ -401,4 +465,32 @@ fn reference_cross_check() {
     let a = mx::piinc_ext(-1e6, 0.3, -1e3);
     let b = mp::theta::piinc(&rule, -1e6, 0.3, -1e3);
     assert!(rel(&a, &b) < 1e-30, "{a:.30e} vs {b:.30e}");
+}
+
+#[test]
+fn dbg_tmp() {
+    let (n, phi, m) = (
+        -2740762.1400004365f64,
+        1.982493012213686f64,
+        -0.9050388807617897f64,
+    );
+    let r = phi - std::f64::consts::PI;
+    let a = ell::ellip_pi(n, m).unwrap();
+    let ra = mx::pi_ext(n, m);
+    let full = ell::ellip_piinc(n, phi, m).unwrap();
+    eprintln!(
+        "DBG complete {a:e} {:.3} ulp; full {full:e} {:.3}",
+        host_tests::ulp::ulp_error(a, &ra),
+        host_tests::ulp::ulp_error(full, &mx::piinc_ext(n, phi, m))
+    );
+    // the reduced part: Π(φ) − 2Π in MPFR
+    let rr = Float::with_val(
+        320,
+        mx::piinc_ext(n, phi, m) - Float::with_val(320, &ra * 2u32),
+    );
+    let pr = full - 2.0 * a;
+    eprintln!(
+        "DBG reduced part {pr:e} vs {rr:.20e}: {:.3} ulp ({r})",
+        host_tests::ulp::ulp_error(pr, &rr)
+    );
 }

@@ -23,10 +23,9 @@ const PV_BUDGET: f64 = 32.0;
 /// budget, prints a `SHORTFALL` line, and is reported in the issue note. Delete an entry once
 /// the kernel meets the budget there (the `SHORTFALL` line shows the current figure).
 /// (n > 1 before the pole met its budget once 1 − n sin²φ took the exact double-word square
-/// of the smaller of sin φ, cos φ: 41.2 → 12.6 ulp.)
+/// of the smaller of sin φ, cos φ: 41.2 → 12.6 ulp; n < 0 once the complete Π(n|m) of the
+/// period term took the closed-form part of the N-transformation: 9.76 → 4.3 ulp.)
 const SHORTFALLS: &[Shortfall] = &[
-    // N-transformation: three positive terms plus the period 2kΠ, ≈ 1 ulp each (was 9.76)
-    ("ellip_piinc", "f64", "neg_n", 8.8), // budget 8, measured 8.760
     // Principal values that nearly cancel (κ ≈ 60–75 at the worst points, ≤ 1 ulp/κ):
     // the rounding of sin φ alone moves Π by that many ulps (dΠ/dφ = 1/((1 − n sin²φ)Δ)).
     ("ellip_piinc", "f64", "pv:large_phi", 50.3), // budget 32, measured 50.265

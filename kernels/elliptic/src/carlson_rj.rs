@@ -76,7 +76,20 @@ fn rj_pv<T: Real>(x: T, y: T, z: T, p: T) -> T {
     // the transformation forms products of two arguments: keep them in range by an exact
     // power-of-4 scaling (R_J is homogeneous of degree −3/2)
     let (lo, hi) = range3(x, y, z);
-    let j = scale_exp(nz_min(lo, -p), hi.max(-p), 1, 2);
+    let (l, h) = (nz_min(lo, -p), hi.max(-p));
+    if spread(l, h) > wide_spread::<T>() {
+        // no scaling holds every argument (it would flush the smallest to zero): the
+        // transformation below is formed from ratios and stays finite unscaled, with R_F and
+        // R_J(p' > 0) in their wide-spread forms. Only z + q must stay finite: where it
+        // overflows, a scaling by 1/4 (exact unless an argument is subnormal, which then
+        // loses at most two bits)
+        if (hi - p).is_finite() {
+            return rj_pv_core(x, y, z, p);
+        }
+        let (x, y, z, p) = (x.scalbn(-2), y.scalbn(-2), z.scalbn(-2), p.scalbn(-2));
+        return rj_pv_core(x, y, z, p).scalbn(-3);
+    }
+    let j = scale_exp(l, h, 1, 2);
     if j != 0 {
         let (x, y, z, p) = (
             x.scalbn(2 * j),
@@ -124,33 +137,58 @@ fn rj_pv_core<T: Real>(x: T, y: T, z: T, p: T) -> T {
         rj_pos(x, y, z, pp)
     };
     // 3√(xyz/a) R_C(a, p'q)/(z + q) = 3 (√z/(z+q)) atanh(√(xy/a))/√a, a = xy + p'q
-    let (gs, g) = pv_rc_term(x, y, pp, q);
-    let f = rf(x, y, z);
+    let (gs, g, in_range) = pv_rc_term(x, y, pp, q);
+    let f = rf_wide(x, y, z);
     // the sum first and one division (fewer roundings where the terms cancel), unless a
     // term overflows before the division
     let a = -((z - x) / zq) * (z - y);
     let num = (a * rjp - T::THREE * f) + T::THREE * gs * z.sqrt() * g;
-    if num.is_finite() && a.is_finite() {
+    if num.is_finite() && a.is_finite() && in_range {
         return num / zq;
     }
     let v = if cv == T::ZERO { T::ZERO } else { cv * rjp };
-    (v - T::THREE * (f / zq)) + (gs * g) * (T::THREE * (z.sqrt() / zq))
+    if in_range {
+        return (v - T::THREE * (f / zq)) + (gs * g) * (T::THREE * (z.sqrt() / zq));
+    }
+    // the ratio forms (products out of range): the weight √z/(z+q) folded in before the
+    // divisions by √p'√q (which alone may overflow where the term does not)
+    (v - T::THREE * (f / zq)) + T::THREE * pv_rc_term_w(x, y, pp, q, z.sqrt() / zq)
 }
 
-/// (f, g) with f·g = √(xy/a) R_C(a, p'q) = atanh(s)/√a, a = xy + p'q, s = √(xy/a) (DLMF 19.2.19:
+/// w·√(xy/a) R_C(a, p'q) (see [`pv_rc_term`]) in its ratio forms, with the weight w applied
+/// before the divisions, for arguments whose products leave the exponent range.
+#[inline(never)]
+#[cold]
+fn pv_rc_term_w<T: Real>(x: T, y: T, pp: T, q: T, w: T) -> T {
+    if x == T::ZERO || y == T::ZERO {
+        return T::ZERO;
+    }
+    let (sp, sq) = (pp.sqrt(), q.sqrt());
+    let (rx, ry) = (x.sqrt() / sp, y.sqrt() / sq);
+    let uv = rx * ry;
+    if uv > w_big::<T>() {
+        let l = T::HALF * T::c(4.0).ln() + (rx.ln() + ry.ln());
+        return ((l * w) / x.sqrt()) / y.sqrt();
+    }
+    let w1 = T::ONE + uv * uv;
+    let r = w1.sqrt();
+    ((atanh_c(uv / r, T::ONE / w1) * w) / sp) / (sq * r)
+}
+
+/// (f, g, in range) with f·g = √(xy/a) R_C(a, p'q) = atanh(s)/√a, a = xy + p'q, s = √(xy/a) (DLMF 19.2.19:
 /// R_C(a, b) = atanh(√((a−b)/a))/√(a−b) for a > b), from the products where they stay in
 /// range and from ratios of the arguments otherwise (no overflow, no underflow to 0).
 #[inline]
-fn pv_rc_term<T: Real>(x: T, y: T, pp: T, q: T) -> (T, T) {
+fn pv_rc_term<T: Real>(x: T, y: T, pp: T, q: T) -> (T, T, bool) {
     if x == T::ZERO || y == T::ZERO {
-        return (T::ONE, T::ZERO);
+        return (T::ONE, T::ZERO, true);
     }
     let xy = x * y;
     let b = pp * q;
     let a = xy + b;
     let c = b / a;
     if xy >= T::MIN_POSITIVE && b >= T::MIN_POSITIVE && c >= T::MIN_POSITIVE && a.is_finite() {
-        return ((xy / a).sqrt(), rc(a, b));
+        return ((xy / a).sqrt(), rc(a, b), true);
     }
     let (sp, sq) = (pp.sqrt(), q.sqrt());
     let uv = (x.sqrt() / sp) * (y.sqrt() / sq);
@@ -158,11 +196,11 @@ fn pv_rc_term<T: Real>(x: T, y: T, pp: T, q: T) -> (T, T) {
     // within ε; w itself may overflow there
     if uv > w_big::<T>() {
         let l = T::HALF * T::c(4.0).ln() + ((x.sqrt() / sp).ln() + (y.sqrt() / sq).ln());
-        return (T::ONE, l / (x.sqrt() * y.sqrt()));
+        return (T::ONE, l / (x.sqrt() * y.sqrt()), false);
     }
     let w1 = T::ONE + uv * uv;
     let r = w1.sqrt();
-    (T::ONE, atanh_c(uv / r, T::ONE / w1) / (sp * sq * r))
+    (T::ONE, atanh_c(uv / r, T::ONE / w1) / (sp * sq * r), false)
 }
 
 /// atanh(s) for 0 ≤ s < 1 given also c = 1 − s² accurately: ½ ln1p(2s(1+s)/c) near 1
@@ -346,6 +384,29 @@ fn rj_wide<T: Real>(x: T, y: T, z: T, p: T) -> T {
             let v = sp * (a.sqrt() + b.sqrt());
             ((T::THREE * rc_sq(u, v)) / c.sqrt()).scalbn(2 * j)
         }
+    }
+}
+
+/// R_F(x, y, z) also for arguments spread wider than any power-of-4 scaling holds (sorted
+/// a ≤ b ≤ c, widest gap between neighbours ≥ 2^633 in `f64`): below the gap only a:
+/// R_F(0, b, c) (relative error O(√(a/b))); a and b: ln(4√c/(√a + √b))/√c (O(b/c), DLMF
+/// 19.27 limit). Otherwise [`rf`].
+#[inline]
+fn rf_wide<T: Real>(x: T, y: T, z: T) -> T {
+    let (a, b, c) = sort3(x, y, z);
+    if c <= T::c(1099511627776.0) && nz_min(a, b) >= T::c(9.094947017729282e-13) {
+        return rf(a, b, c);
+    }
+    if spread(nz_min(a, b), c) <= wide_spread::<T>() {
+        return rf(a, b, c);
+    }
+    // the widest gap: between a and b (a ≠ 0) or between b and c
+    let gab = if a == T::ZERO { i32::MIN } else { spread(a, b) };
+    if gab > spread(b, c) {
+        rf(T::ZERO, b, c)
+    } else {
+        let sc = c.sqrt();
+        (T::LN_2 + T::LN_2 + T::HALF * c.ln() - (a.sqrt() + b.sqrt()).ln()) / sc
     }
 }
 

@@ -97,6 +97,15 @@ pub(crate) fn pi_c<T: Real>(n: T, nc: T, m: T, mc: T) -> T {
         // any m); the factor −n m_c/(1−n)² as (−n/(1−n))(m_c/(1−n)), no product overflows
         let omn = nc; // 1 − n > 0
         let big_nc = mc / omn;
+        let rn = -n / omn;
+        let (y, z) = if mc < T::ONE {
+            (mc, T::ONE)
+        } else {
+            (T::ONE, mc)
+        };
+        if n < m && big_nc * T::c(8.0) < y {
+            return pi_ntrans_pivot(n, m, mc, omn, rn, big_nc, y, z);
+        }
         return k_mc(mc) / omn
             + rj_mul_s3(
                 (-n / omn) * big_nc / T::THREE,
@@ -111,4 +120,31 @@ pub(crate) fn pi_c<T: Real>(n: T, nc: T, m: T, mc: T) -> T {
         return k_mc(mc);
     }
     k_mc(mc) + rj_mul_s3(n / T::THREE, T::ONE, T::ZERO, mc, T::ONE, nc)
+}
+
+/// Π(n|m) for n < min(m, −1/2) with p = m_c/(1−n) < min(m_c, 1)/8: the N-transformed
+/// K/(1−n) + (−n/(1−n))(p/3) R_J(0, m_c, 1, p) with R_J(0, y, z, p) itself transformed about
+/// its largest argument z = max(m_c, 1) (DLMF 19.20.14 with x = 0, p' = z(y − p)/(z − p)):
+/// (z − p) R_J(0, y, z, p) = (p' − z) R_J(0, y, z, p') − 3K + 3π√z/(2√(p p')).
+/// The last part becomes the closed-form (π/2)√(−n/((1−n)(m−n))) (the classical term of the
+/// complete N-transformation), which carries all but O(√(p/y)) of Π; K enters as
+/// K (z − m_c)/((1−n)(z − p)) (the two K parts cancel exactly when m ≤ 0), and the rest is
+/// a small negative R_J correction. R_J with p ≪ y, z converges slowly under duplication and
+/// collected ≈ 4.6 ulp at n = −2.7e6; this form gives ≈ 1.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn pi_ntrans_pivot<T: Real>(n: T, m: T, mc: T, omn: T, rn: T, p: T, y: T, z: T) -> T {
+    let zp = z - p;
+    let pp = z * ((y - p) / zp);
+    let kpart = (k_mc(mc) / omn) * ((z - mc) / zp);
+    let corr = rj_mul_s3(
+        -(rn * p / T::THREE) * (z / zp) * ((z - y) / zp),
+        T::ONE,
+        T::ZERO,
+        y,
+        z,
+        pp,
+    );
+    let g = T::FRAC_PI_2 * (rn.sqrt() / (m - n).sqrt());
+    g + (kpart + corr)
 }
