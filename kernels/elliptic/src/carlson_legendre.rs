@@ -8,12 +8,14 @@
 //!   1 + λ₀ = (1 + c)(1 + Δ) (this is the half-argument transformation of sn cn dn,
 //!   Fukushima 2010). One square root (Δ) instead of three, and no rounding of c².
 //! - E(φ|m) needs R_F and R_D of the same triple: one duplication loop serves both
-//!   (R_D adds its sum Σ 4^-k / (√z_k (z_k + λ_k)), DLMF 19.26.20's R_D form).
-//! - The series (DLMF 19.36.1–2, to the higher degrees of [`crate::carlson_series`]) is
+//!   (R_D adds its sum: R_D(x, y, z) = 3/(√z (z + λ)) + R_D(x′, y′, z′)/4 with
+//!   x′ = (x + λ)/4 …, the duplication of R_D as in DLMF 19.26.18; R_D(1, 1, 1) = 1 checks it).
+//! - The series (DLMF 19.36.1–2, to the higher degrees of `carlson_series`) are
 //!   expanded about A′ = 1/ρ² with ρ = fl(1/fl(√A)) for the rounded mean A, so that
 //!   A′^(−1/2) = ρ holds exactly and no compensated reciprocal square root is needed; the
 //!   mean of the Z_j = 1 − x_j ρ² is then O(ε) instead of 0, and enters through the exact
-//!   first-order term (E₁/6 for R_F, 3E₁/10 for R_D).
+//!   first-order term (E₁/6 for R_F, 3E₁/10 for R_D). E's R_D tail is expanded about the
+//!   same point (R_F's mean), so both tails share ρ and the Z_j.
 //!
 //! Arguments stay in (0, 4], so no power-of-4 scaling is needed. Worst case of the loop (after
 //! the closed-form step), at the smallest c + Δ the callers let through ([`w_min`]): 6
@@ -123,11 +125,14 @@ fn rf_series<T: Real>(x: T, y: T, z: T) -> T {
 
 /// (R_F(x, y, z), R_D(x, y, z)/3) by their series about the same point A′ = 1/ρ²,
 /// ρ = fl(1/fl(√A)), A ≈ (x + y + z)/3, sharing ρ and the Z_j = 1 − x_j ρ²: R_F as in
-/// [`rf_series`] (degree 11 / 9 after the R_D tolerance), R_D = ρ³ (1 + 3E₁/10 + S(Z, P))
-/// with Z = 1 − zρ², P = XY ([`crate::carlson_series::rdz_t11`]; E₁ = X + Y + Z = O(ε)).
-/// Used only for the tail of the duplication, whose R_D part weighs below 6 % in E(φ|m)
-/// (and 4^-n of that after n further steps); at |Z_j| ≤ 0.044 / 0.17 (the R_D tolerance)
-/// degree 11 (`f64`, truncation < 2e-17 of the tail) / 9 (`f32`, < 9e-9).
+/// [`rf_series`] (degree 11 / 9 after the R_D tolerance: truncation < 5e-19 / 3e-10),
+/// R_D = ρ³ (1 + 3E₁/10 + S(Z, P)) with Z = 1 − zρ², P = XY (`carlson_series::rdz_t9`,
+/// `rdz_t7`; E₁ = X + Y + Z = O(ε)).
+/// Used only for the tail of the duplication, whose R_D part weighs at most 0.9 % of
+/// E(φ|m) in `f64` and 3.4 % in `f32` (maximum of 2·4^-n m m_c s³ R_D(x_n…)/(3E) over a
+/// 400 × 400 grid of φ, m): at |Z_j| ≤ 0.044 / 0.17 (the R_D tolerance)
+/// degree 9 (`f64`) / 7 (`f32`), where the truncation times that weight stays below
+/// 1e-16 / 1e-8 (0.4 / 0.08 ulp) at the worst grid point and far below elsewhere.
 #[inline(always)]
 fn rf_rd3_series<T: Real>(x: T, y: T, z: T) -> (T, T) {
     let a = (x + y + z) * T::c(1.0 / 3.0);
@@ -167,7 +172,7 @@ mod tests {
     use super::*;
 
     /// Worst-case duplication count of the fast path over c, Δ on log grids down to the
-    /// smallest c + Δ it accepts (W_MIN), for both loops and precisions: the documented
+    /// smallest c + Δ it accepts ([`w_min`]), for both loops and precisions: the documented
     /// figures, far below the cap `T::CARLSON_ITERS`.
     fn worst<T: Real>(rd: bool) -> u32 {
         let mut worst = 0;

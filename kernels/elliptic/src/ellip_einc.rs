@@ -20,11 +20,23 @@ use elastica_real::Real;
 /// - m ≤ 0: E = s R_F(c², Δ², 1) + (|m|/3) s³ R_D(c², Δ², 1) (DLMF 19.25.9), both terms ≥ 0;
 /// - 0 < m ≤ 1: E = m_c s R_F(c², Δ², 1) + (m m_c/3) s³ R_D(c², 1, Δ²) + m s c/Δ
 ///   (DLMF 19.25.10 rearranged), all terms ≥ 0, so E stays accurate as m → 1, φ → π/2
-///   (where the textbook s R_F − (m/3) s³ R_D cancels).
+///   (where the textbook s R_F − (m/3) s³ R_D cancels). R_F and R_D come from one
+///   duplication loop (`carlson_legendre`: first step in closed form from the roots c, Δ, 1,
+///   1.1 further steps on average in `f64`, 7 at most; both tails expanded about the same
+///   point, the R_D tail, below 0.9 % of E, to degree 9 / 7).
 ///
-/// Near m = 1 use [`ellip_einc_mc`].
+/// For |φ| ≤ π/2 there is no reduction (sin/cos by the exact double-word distance to π/2
+/// beyond π/4). Near m = 1 use [`ellip_einc_mc`].
 ///
-/// Accuracy: see the README table (budget ≤ 4 ulp).
+/// Accuracy (ulps against MPFR, `cargo test -p host-tests --test elliptic_legendre --
+/// --nocapture`, the 8 sets of [`crate::ellip_f()`]): `f64` max 3.22 (large φ, through the
+/// 2kE + E(r) reduction), P99 ≤ 2.28, mean 0.54; `f32` max 2.79 (m < 0), P99 ≤ 2.41, mean
+/// 0.56 (budget 4).
+///
+/// Speed (the `ellip_einc` bench set, φ ∈ [0, π/2), m ∈ [0, 0.999); min over interleaved
+/// runs on a shared 2-core host): `f64` 63.5 ns per call (`ellip` 1.2 on the same points and
+/// run: 94 ns; this kernel before the fast path: 138 ns), `f32` 41.4 ns (60 ns; before 96 ns);
+/// instructions per call under callgrind 394 in `f64` (1309 before), 321 in `f32` (1100).
 ///
 /// Errors: [`crate::Error::NotFinite`] for NaN or infinite φ or m; [`crate::Error::Domain`]
 /// for m > 1.

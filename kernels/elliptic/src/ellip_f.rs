@@ -14,12 +14,24 @@ use elastica_real::Real;
 /// F(φ|1) = atanh(sin φ) for |φ| < π/2 (±∞ beyond), F(−φ|m) = −F(φ|m),
 /// F(φ + kπ|m) = F(φ|m) + 2kK(m).
 ///
-/// Method: reduce φ = kπ + r (|r| ≤ π/2, two-term π), then
+/// Method: reduce φ = kπ + r (|r| ≤ π/2, two-term π; for |φ| ≤ π/2 no reduction, and
+/// sin/cos by the exact double-word distance to π/2 beyond π/4), then
 /// F(r|m) = sin r · R_F(cos²r, Δ², 1) (DLMF 19.25.5) with Δ² = m_c + m cos²r (m ≥ 0) or
-/// 1 + |m| sin²r (m < 0) — no cancellation, one R_F; K by the AGM only when k ≠ 0.
-/// Near m = 1 use [`ellip_f_mc`].
+/// 1 + |m| sin²r (m < 0) — no cancellation, one R_F; K(m) only when k ≠ 0. For 0 ≤ m ≤ 1
+/// the R_F is the Legendre fast path (`carlson_legendre`): the first duplication step in
+/// closed form from the known roots c, Δ, 1 (DLMF 19.26.18; the half-argument transformation
+/// of sn), 0.8 further steps on average (`f64`, 6 at most), and the series expanded about a
+/// point whose A^(−1/2) is exact. Near m = 1 use [`ellip_f_mc`].
 ///
-/// Accuracy: see the README table (budget ≤ 4 ulp).
+/// Accuracy (ulps against MPFR, `cargo test -p host-tests --test elliptic_legendre --
+/// --nocapture`, 8 sets: uniform, m → 1, φ → (2k+1)π/2, φ = kπ, tiny m, large φ, m < 0,
+/// peers' jumps): `f64` max 3.00 (tiny m, through the 2kK + F(r) reduction), P99 ≤ 2.30,
+/// mean 0.51; `f32` max 2.89, P99 ≤ 2.38, mean 0.55 (budget 4).
+///
+/// Speed (256 points φ ∈ [0, π/2), m ∈ [0, 0.999), the `ellip_f` bench set; min over
+/// interleaved runs on a shared 2-core host): `f64` 36.1 ns per call (`ellip` 1.2 on the same
+/// points and run: 99 ns; this kernel before the fast path: 57 ns), `f32` 26.5 ns (70.7 ns);
+/// instructions per call under callgrind 284 in `f64` (495 before), 235 in `f32` (421).
 ///
 /// Errors: [`Error::NotFinite`] for NaN or infinite φ or m; [`Error::Domain`] for m > 1.
 ///
