@@ -149,18 +149,27 @@ fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<RootData<T>> {
     })
 }
 
-/// Whether the state's roots ([`state_roots`]) are the better ones: the rounded (λ, tP, a) give
-/// a close pair with gap ∝ √(ε) sensitivity, and the state sits next to that pair (so u0 + v has
-/// no cancellation): near a helix (u3 − u2 ≤ ε^(1/4) u3, u0 between them), or near a
-/// homoclinic with the point at the bottom, next to the axis (u2 − u1 ≤ ε^(1/4) (u3 − u1) and
-/// u0 ≤ 4 (u2 − u1)).
-/// Elsewhere the roots from (λ, tP, a) are kept: their small u2 comes from u1 u2 u3 = −(2tP − λa)²
-/// with full relative accuracy, which u0 + v2 (absolute error ε u0) cannot match.
-fn prefer_state_roots<T: Real>(r: &RootData<T>, u0: T) -> bool {
+/// Whether the state's roots ([`state_roots`], passed here) are the better ones: where the
+/// rounded (λ, tP, a) would fix a close pair of roots only to √ε, and the state sits next to that
+/// pair (so u0 + v has no cancellation): near a helix (u3 − u2 ≤ ε^(1/4) u3, u0 between them),
+/// near a homoclinic with the point at its bottom, next to the axis (u2 − u1 ≤ ε^(1/4)(u3 − u1)
+/// and u0 ≤ 4(u2 − u1)). Not near straight rods (u2, u3, u0 all near 0): there the state's roots
+/// fix the positions (host-tests world_ivp "t, F, M aligned, stable", f32: 2253 → 57 ε μ̃) but the
+/// frame, built from the rounded (λ, tP, a) near θ = 0, then disagrees with them (4846 → 4.7e7).
+/// Only for moderate parameters (λ² + |tP| + u0 ≤ 64). Elsewhere the roots from (λ, tP, a) are kept: their small u2 comes from
+/// u1 u2 u3 = −(2tP − λa)² with full relative accuracy, which u0 + v2 (absolute error ε u0)
+/// cannot match.
+fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
     let q4 = T::EPS.sqrt().sqrt();
-    let near_helix = r.d23 <= q4 * r.u3;
+    let u0 = dl.u0;
+    // large |m| (nearly force-free): the close pairs sit at u ≈ |m|², where u0 + v cancels as
+    // badly as the parameters do (measured worse: host-tests world_ivp "nearly force-free")
+    if !(dl.lambda * dl.lambda + dl.tp.abs() + u0 <= T::c(64.0)) {
+        return false;
+    }
+    let near_helix = r.u3 > T::ZERO && r.d23 <= q4 * r.u3;
     let near_homoclinic = r.d21 <= q4 * r.d31 && u0 <= T::c(4.0) * r.d21;
-    r.u3 > T::ZERO && (near_helix || near_homoclinic)
+    near_helix || near_homoclinic
 }
 
 /// The straight rod u ≡ 0 at a = 2, tP = λ (coexisting with the homoclinic for |λ| < 2,
@@ -279,12 +288,21 @@ impl<T: Real> Elastic<T> {
         if !(dl.lambda * dl.lambda <= lim && dl.tp.abs() <= lim && dl.a.abs() <= lim) {
             return Ok(None);
         }
-        let mut rod = canonical_rod(dl.lambda, dl.tp, dl.a, dl.u0)?;
-        if prefer_state_roots(&rod.r, dl.u0) {
-            if let Some(r) = state_roots(&dl) {
-                rod = Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q);
+        let sr = state_roots(&dl);
+        let mut rod = match sr {
+            Some(r) if prefer_state_roots(&r, &dl) => {
+                crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
+                Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
             }
-        }
+            _ => match (canonical_rod(dl.lambda, dl.tp, dl.a, dl.u0), sr) {
+                (Ok(rod), _) => rod,
+                // beyond the a_Min clamp, the state's own roots (always real) still give the rod
+                (Err(WorldError::Domain(DomainError::BelowMinimum { .. })), Some(r)) => {
+                    Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
+                }
+                (Err(e), _) => return Err(e),
+            },
+        };
         let s_star = match s_star(&rod, dl.u0, dl.udot) {
             Some(s) => s,
             None => {
