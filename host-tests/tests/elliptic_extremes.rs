@@ -264,7 +264,21 @@ fn pi_inc_sets<T: Real>(n: usize) -> Vec<Set<(f64, f64, f64)>> {
             (nn, rt::<T>(r.uniform(-20.0, 20.0)), m_any(&mut r))
         })
         .collect();
+    // the N-transformation's atanh branch at moderate sizes: m < n < −1/2
+    let mut r = Rng::new(0xe105);
+    let m_lt_n = (0..n)
+        .map(|_| {
+            let nn = -rt::<T>(r.log_uniform(0.5, 1e3));
+            let m = rt::<T>(nn - r.log_uniform(1e-6, 1e4));
+            (nn, sign(&mut r) * rt::<T>(r.uniform(0.0, 3.0)), m)
+        })
+        .collect();
     vec![
+        Set {
+            name: "piinc:m<n<-1/2",
+            pts: m_lt_n,
+            pv: false,
+        },
         Set {
             name: "piinc:n<<0",
             pts: neg_n,
@@ -316,7 +330,19 @@ fn pi_sets<T: Real>(n: usize) -> Vec<Set<(f64, f64)>> {
             (pow10::<T>(&mut r, 1.0, dm), m)
         })
         .collect();
+    let mut r = Rng::new(0xe204);
+    let m_lt_n = (0..n)
+        .map(|_| {
+            let nn = -rt::<T>(r.log_uniform(0.5, 1e3));
+            (nn, rt::<T>(nn - r.log_uniform(1e-6, 1e4)))
+        })
+        .collect();
     vec![
+        Set {
+            name: "pi:m<n<-1/2",
+            pts: m_lt_n,
+            pv: false,
+        },
         Set {
             name: "pi:n<<0",
             pts: neg_n,
