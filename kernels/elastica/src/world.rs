@@ -104,6 +104,19 @@
 //!
 //! Reproduce: `cargo test -p elastica --lib world -- --nocapture`.
 //!
+//! Against the independent MPFR integration of the world-frame Kirchhoff equations
+//! (`cargo test -p host-tests --test world_ivp -- --nocapture`; position in
+//! ε μ̃ max(1, |σ|/μ̃), frame in ε max(1, |σ|/μ̃), max f64 / f32, σ over several periods):
+//! random 9.0 / 5.6 (frames 7.4 / 6.4); F along t 10.6 / 11.4; M along F (point on the force's
+//! axis) 7.2 / 4.6; M·t = 0 4.0 / 5.7; force-free 1.0 / 1.3. Over the budget of 64: nearly
+//! force-free (|F| = ε|M|²/K0, |m|² = 1/ε) 6979 / 119, frames 1.6e8 / 2806 (the closed form's
+//! rounding ε μ̃ √u3 and ε u3 at u3 ≈ 1/ε, beyond the reach of the near-σ force-free blend);
+//! t ∥ F ∥ M with |M|² > 4K0|F| (the stable straight twisted rod, a → 2) 8.8e7 / 2253, frames
+//! 1.2e8 / 4846, well-conditioned there: the double root u2 = u3 = 0 of p3 made from rounded
+//! (λ, tP, a) (the state's roots fix the positions, f32 2253 → 57, but the θ ≈ 0 frame constants
+//! of [`Rod::with_frame`] are built from the parameters and then disagree); t ∥ F ∥ M unstable
+//! (|M|² < 4K0|F|) 6.3e10 / 1.2e6 against a conditioning floor of 2.7e6 / 9.2e5.
+//!
 //! # Tolerances
 //!
 //! TOL = √ε of T (1.2e-4 in f32, 1.5e-8 in f64): |t0| < TOL is `ZeroTangent`, ||t0| − 1| > TOL
