@@ -594,3 +594,52 @@ fn f32_against_f64() {
     // issue-9 budget 64 (measured max 31.7, p99 11.3, mean 4.1)
     assert!(worst <= 64.0, "f32 world positions: {worst}");
 }
+
+/// Valid input never gives NaN: log-uniform magnitudes over 1e-30 … 1e30 for K0, K3, F, M and σ
+/// (f64 and f32 ranges within reason), every result either finite or a typed error.
+fn no_nan<T: Real>(lo: f64, hi: f64) -> (usize, usize) {
+    let mut g = Rng(2024);
+    let mut ok = 0;
+    let mut err = 0;
+    let mut lg = |g: &mut Rng| 10f64.powf(g.range(lo, hi));
+    for _ in 0..2000 {
+        let k = Stiffness {
+            k0: T::c(lg(&mut g)),
+            k3: T::c(lg(&mut g)),
+        };
+        let t = g.unit();
+        let d = g.unit();
+        let d1 = scale(1.0 / norm(cross(t, d)), cross(t, d));
+        let f = scale(lg(&mut g), g.unit());
+        let m = scale(lg(&mut g), g.unit());
+        let r = WorldRod::from_state(k, [T::ZERO; 3], c3(t), Some(c3(d1)), c3(f), c3(m));
+        let Ok(r) = r else {
+            err += 1;
+            continue;
+        };
+        for _ in 0..4 {
+            let s = T::c(lg(&mut g) * if g.next() < 0.5 { -1.0 } else { 1.0 });
+            match r.state(s) {
+                Ok(st) => {
+                    let all = st
+                        .position
+                        .iter()
+                        .chain(st.moment.iter())
+                        .chain(st.frame.iter().flatten())
+                        .all(|x| x.is_finite());
+                    assert!(all, "{st:?} at {s:?}, {k:?} {f:?} {m:?}");
+                    ok += 1;
+                }
+                Err(_) => err += 1,
+            }
+        }
+    }
+    (ok, err)
+}
+
+#[test]
+fn valid_input_never_nan() {
+    let (a, b) = no_nan::<f64>(-30.0, 30.0);
+    let (c, d) = no_nan::<f32>(-8.0, 8.0);
+    std::println!("f64: {a} finite, {b} errors; f32: {c} finite, {d} errors");
+}
