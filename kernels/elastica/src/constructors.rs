@@ -155,8 +155,9 @@ fn envelope_branch<T: Real>(
     Ok((lambda, tp, r, q))
 }
 
-/// The depressed quartic Q(x) = x⁴ + c2 x² + c1 x + c0 of [`roots_params`], with c2 and c0 in
-/// double-word (they are polynomials in the exact roots and cancel near the singular sets).
+/// The depressed quartic Q(x) = x⁴ + c2 x² + c1 x + c0 of [`roots_params`], its coefficients
+/// in double-word (c2 and c0 are polynomials in the exact roots that cancel near the singular
+/// sets; c1 = −8q' carries √P).
 #[derive(Clone, Copy)]
 struct Quartic<T> {
     c2: Dd<T>,
