@@ -111,10 +111,11 @@
 //! axis) 7.2 / 4.6; M·t = 0 4.0 / 5.7; force-free 1.0 / 1.3. Over the budget of 64: nearly
 //! force-free (|F| = ε|M|²/K0, |m|² = 1/ε) 6979 / 119, frames 1.6e8 / 2806 (the closed form's
 //! rounding ε μ̃ √u3 and ε u3 at u3 ≈ 1/ε, beyond the reach of the near-σ force-free blend);
-//! t ∥ F ∥ M with |M|² > 4K0|F| (the stable straight twisted rod, a → 2) 8.8e7 / 2253, frames
-//! 1.2e8 / 4846, well-conditioned there: the double root u2 = u3 = 0 of p3 made from rounded
-//! (λ, tP, a) (the state's roots fix the positions, f32 2253 → 57, but the θ ≈ 0 frame constants
-//! of [`Rod::with_frame`] are built from the parameters and then disagree); t ∥ F ∥ M unstable
+//! t ∥ F ∥ M with |M|² > 4K0|F| (the stable straight twisted rod, a → 2, well conditioned):
+//! positions 1.3e7 / 57 (from the state's roots, was 8.8e7 / 2253 from the parameters'), frames
+//! 1.2e8 / 4846: the double root u2 = u3 = 0 of p3 made from rounded (λ, tP, a), which the θ ≈ 0
+//! frame constants of [`Rod::with_frame`] are built from (they disagree with the state's roots,
+//! so the frames keep the parameters' rod: a second placement, `Shape::Split`); t ∥ F ∥ M unstable
 //! (|M|² < 4K0|F|) 6.3e10 / 1.2e6 against a conditioning floor of 2.7e6 / 9.2e5.
 //!
 //! # Tolerances
@@ -265,6 +266,9 @@ impl From<EvalError> for WorldError {
 #[allow(clippy::large_enum_variant)]
 enum Shape<T> {
     Elastic(Elastic<T>),
+    /// Positions from the first placement (the state's roots), frames from the second (the
+    /// parameters' roots): near straight rods, see `ivp::near_straight`.
+    Split(Elastic<T>, Elastic<T>),
     ForceFree(ForceFree<T>),
 }
 
@@ -380,7 +384,8 @@ impl<T: Real> WorldRod<T> {
         }
         let frame0 = unit_frame(tangent, d1)?;
         let shape = match Elastic::new(k0, k3, frame0, force, moment)? {
-            Some(e) => Shape::Elastic(e),
+            Some((e, None)) => Shape::Elastic(e),
+            Some((e, Some(p))) => Shape::Split(p, e),
             None => Shape::ForceFree(ForceFree::new(k0, k3, frame0, moment)?),
         };
         Ok(WorldRod {
@@ -405,7 +410,7 @@ impl<T: Real> WorldRod<T> {
     /// ```
     pub fn params(&self) -> Option<(T, T, T)> {
         match &self.shape {
-            Shape::Elastic(e) => Some(e.params()),
+            Shape::Elastic(e) | Shape::Split(_, e) => Some(e.params()),
             Shape::ForceFree(_) => None,
         }
     }
@@ -421,7 +426,7 @@ impl<T: Real> WorldRod<T> {
     /// ```
     pub fn unit_length(&self) -> Option<T> {
         match &self.shape {
-            Shape::Elastic(e) => Some(e.mu),
+            Shape::Elastic(e) | Shape::Split(_, e) => Some(e.mu),
             Shape::ForceFree(_) => None,
         }
     }
@@ -442,7 +447,7 @@ impl<T: Real> WorldRod<T> {
     /// ```
     pub fn s_offset(&self) -> Option<T> {
         match &self.shape {
-            Shape::Elastic(e) => Some(e.s_star),
+            Shape::Elastic(e) | Shape::Split(_, e) => Some(e.s_star),
             Shape::ForceFree(_) => None,
         }
     }
@@ -459,7 +464,7 @@ impl<T: Real> WorldRod<T> {
     fn displacement(&self, sigma: T) -> Result<[T; 3], WorldError> {
         Self::check_sigma(sigma)?;
         match &self.shape {
-            Shape::Elastic(e) => e.displacement(sigma),
+            Shape::Elastic(e) | Shape::Split(e, _) => e.displacement(sigma),
             Shape::ForceFree(f) => Ok(f.displacement(sigma)),
         }
     }
@@ -504,7 +509,7 @@ impl<T: Real> WorldRod<T> {
     pub fn tangent(&self, sigma: T) -> Result<[T; 3], WorldError> {
         Self::check_sigma(sigma)?;
         match &self.shape {
-            Shape::Elastic(e) => e.tangent(sigma),
+            Shape::Elastic(e) | Shape::Split(_, e) => e.tangent(sigma),
             Shape::ForceFree(f) => Ok(f.tangent(sigma)),
         }
     }
@@ -523,7 +528,7 @@ impl<T: Real> WorldRod<T> {
     pub fn frame(&self, sigma: T) -> Result<[[T; 3]; 3], WorldError> {
         Self::check_sigma(sigma)?;
         match &self.shape {
-            Shape::Elastic(e) => e.frame(sigma),
+            Shape::Elastic(e) | Shape::Split(_, e) => e.frame(sigma),
             Shape::ForceFree(f) => Ok(f.frame(sigma)),
         }
     }
@@ -548,6 +553,7 @@ impl<T: Real> WorldRod<T> {
         Self::check_sigma(sigma)?;
         let (d, frame) = match &self.shape {
             Shape::Elastic(e) => e.displacement_frame(sigma)?,
+            Shape::Split(p, e) => (p.displacement(sigma)?, e.frame(sigma)?),
             Shape::ForceFree(f) => (f.displacement(sigma), f.frame(sigma)),
         };
         let position = vec::add(self.r0, d);

@@ -172,6 +172,21 @@ fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
     near_helix || near_homoclinic
 }
 
+/// Near a straight rod: u3 ≤ ε^(1/4)(u3 − u1) by both the parameters' and the state's roots, and
+/// the parameters' roots were kept (`prefer_state_roots` false). There the double root
+/// u2 = u3 = 0 of the rounded (λ, tP, a) puts the radius √u3 off by √ε, while the state's roots
+/// are accurate; but the frame constants of [`Rod::with_frame`] near θ = 0 are made from
+/// (λ, tP, a) and agree with the parameters' roots only. So the positions use a second
+/// placement on the state's roots (host-tests world_ivp "t, F, M aligned, stable").
+fn near_straight<T: Real>(rp: &RootData<T>, rs: &RootData<T>, dl: &Dimless<T>) -> bool {
+    let q4 = T::EPS.sqrt().sqrt();
+    !prefer_state_roots(rs, dl)
+        && rp.u3 <= q4 * rp.d31
+        && rs.u3 <= q4 * rs.d31
+        && rs.u3 > T::ZERO
+        && dl.lambda * dl.lambda + dl.tp.abs() + dl.u0 <= T::c(64.0)
+}
+
 /// The straight rod u ≡ 0 at a = 2, tP = λ (coexisting with the homoclinic for |λ| < 2,
 /// ERRATA C5): all roots 0 (only u3 = 0 is used: r(s) = (0, 0, s), frame turning about e_k).
 fn straight_rod<T: Real>(lambda: T, tp: T, a: T) -> Rod<T> {
@@ -244,7 +259,7 @@ impl<T: Real> Elastic<T> {
         frame0: [[T; 3]; 3],
         force: [T; 3],
         moment: [T; 3],
-    ) -> Result<Option<Self>, WorldError> {
+    ) -> Result<Option<(Self, Option<Self>)>, WorldError> {
         let z = T::ZERO;
         let f = norm(force);
         if !(f > z) {
@@ -279,7 +294,7 @@ impl<T: Real> Elastic<T> {
         let ek = scale(T::ONE / norm(ek), ek);
         let b1 = super::vec::perpendicular(ek);
         let b2 = cross(ek, b1);
-        let [d1, _, t] = frame0;
+        let [_, _, t] = frame0;
         let m = scale(T::ONE / muf, moment);
         let Some(dl) = Self::dimless(m, t, ek, b1, b2) else {
             return Ok(None);
@@ -289,7 +304,7 @@ impl<T: Real> Elastic<T> {
             return Ok(None);
         }
         let sr = state_roots(&dl);
-        let mut rod = match sr {
+        let rod = match sr {
             Some(r) if prefer_state_roots(&r, &dl) => {
                 crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
                 Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
@@ -303,6 +318,46 @@ impl<T: Real> Elastic<T> {
                 (Err(e), _) => return Err(e),
             },
         };
+        // near a straight rod (u2, u3, u0 all near 0 against u3 − u1) the positions come from the
+        // state's roots, the frame from the parameters (see `near_straight`)
+        let pos_rod = match sr {
+            Some(r) if near_straight(&rod.r, &r, &dl) => {
+                Some(Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q))
+            }
+            _ => None,
+        };
+        let main = Self::place(rod, &dl, k0, k3, frame0, moment, mu, (b1, b2, ek))?;
+        let pos = match pos_rod {
+            Some(r) => Some(Self::place(
+                r,
+                &dl,
+                k0,
+                k3,
+                frame0,
+                moment,
+                mu,
+                (b1, b2, ek),
+            )?),
+            None => None,
+        };
+        Ok(Some((main, pos)))
+    }
+
+    /// The rigid placement of a canonical rod on the state: s*, the rotation about e_k, φE(0).
+    #[allow(clippy::too_many_arguments)]
+    fn place(
+        mut rod: Rod<T>,
+        dl: &Dimless<T>,
+        k0: T,
+        k3: T,
+        frame0: [[T; 3]; 3],
+        moment: [T; 3],
+        mu: T,
+        basis: ([T; 3], [T; 3], [T; 3]),
+    ) -> Result<Self, WorldError> {
+        let z = T::ZERO;
+        let (b1, b2, ek) = basis;
+        let [d1, _, _] = frame0;
         let s_star = match s_star(&rod, dl.u0, dl.udot) {
             Some(s) => s,
             None => {
@@ -346,7 +401,7 @@ impl<T: Real> Elastic<T> {
         let sigma_p = mu * (T::c(6.0) * T::EPS * u3.sqrt().max(T::ONE)).cbrt();
         let sigma_f = mu * (T::TWO * T::EPS * u3.max(T::ONE)).sqrt();
         let ff = super::force_free::ForceFree::new(k0, k3, frame0, moment).ok();
-        Ok(Some(Elastic {
+        Ok(Elastic {
             ff,
             sigma_p,
             sigma_f,
@@ -359,7 +414,7 @@ impl<T: Real> Elastic<T> {
             ek,
             cd,
             sd,
-        }))
+        })
     }
 
     fn dimless(m: [T; 3], t: [T; 3], ek: [T; 3], b1: [T; 3], b2: [T; 3]) -> Option<Dimless<T>> {

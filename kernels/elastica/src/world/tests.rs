@@ -601,7 +601,7 @@ fn no_nan<T: Real>(lo: f64, hi: f64) -> (usize, usize) {
     let mut g = Rng(2024);
     let mut ok = 0;
     let mut err = 0;
-    let mut lg = |g: &mut Rng| 10f64.powf(g.range(lo, hi));
+    let lg = |g: &mut Rng| 10f64.powf(g.range(lo, hi));
     for _ in 0..2000 {
         let k = Stiffness {
             k0: T::c(lg(&mut g)),
