@@ -30,6 +30,11 @@ use elastica_real::Real;
 /// duplications in `f64`, 16 in `f32` (p just below that cutoff, where duplication converges
 /// only linearly, about log₄(p/max) extra steps); 5 / 3 for arguments within a factor 16.
 /// The cap is `T::CARLSON_ITERS` (48 / 26).
+/// Arguments spread wider than any power-of-4 scaling holds (subnormal beside near-overflow,
+/// beyond 2^1900 in `f64`, 2^220 in `f32`) take the limiting form of the group below the
+/// widest gap between sorted neighbours (no iteration beyond one R_F/R_J of the rest; see
+/// `rj_wide`), and principal values there skip the scaling (measured against MPFR in
+/// host-tests/tests/elliptic_extremes.rs: ≤ 3.4 ulp in f64 and f32).
 ///
 /// Accuracy: see the README table.
 ///
