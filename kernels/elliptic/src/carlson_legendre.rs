@@ -11,11 +11,12 @@
 //!   (R_D adds its sum: R_D(x, y, z) = 3/(√z (z + λ)) + R_D(x′, y′, z′)/4 with
 //!   x′ = (x + λ)/4 …, the duplication of R_D as in DLMF 19.26.18; R_D(1, 1, 1) = 1 checks it).
 //! - The series (DLMF 19.36.1–2, to the higher degrees of `carlson_series`) are
-//!   expanded about A′ = 1/ρ² with ρ = fl(1/fl(√A)) for the rounded mean A, so that
-//!   A′^(−1/2) = ρ holds exactly and no compensated reciprocal square root is needed; the
-//!   mean of the Z_j = 1 − x_j ρ² is then O(ε) instead of 0, and enters through the exact
-//!   first-order term (E₁/6 for R_F, 3E₁/10 for R_D). E's R_D tail is expanded about the
-//!   same point (R_F's mean), so both tails share ρ and the Z_j.
+//!   expanded about A′ = 1/r with r = fl(1/A) for the rounded mean A: the Z_j = 1 − x_j r
+//!   need no square root (it runs beside the series: ρ = fl(√r), A′^(−1/2) = ρ to 0.5 ulp),
+//!   and the mean of the Z_j is O(ε) instead of 0, entering through the exact first-order
+//!   term (E₁/6 for R_F, 3E₁/10 for R_D). No compensated reciprocal square root: a Dekker
+//!   correction of ρ measured 25 % slower for F at −0.1 ulp mean error. E's R_D tail is
+//!   expanded about the same point (R_F's mean), so both tails share r, ρ and the Z_j.
 //!
 //! Arguments stay in (0, 4], so no power-of-4 scaling is needed. Worst case of the loop (after
 //! the closed-form step), at the smallest c + Δ the callers let through ([`w_min`]): 6
@@ -104,14 +105,14 @@ fn duplicate<T: Real, const RD: bool>(mut x: T, mut y: T, mut z: T, qf: T) -> (T
     (x, y, z, sum, fac, n)
 }
 
-/// R_F(x, y, z) by its series about A′ = 1/ρ², ρ = fl(1/fl(√A)) (A the rounded mean), for
-/// arguments within the series' radius: R_F = ρ (1 + E₁/6 + T(E₂, E₃)), Z_j = 1 − x_j ρ².
+/// R_F(x, y, z) by its series about A′ = 1/r, r = fl(1/A) (A the rounded mean), for
+/// arguments within the series' radius: R_F = √r (1 + E₁/6 + T(E₂, E₃)), Z_j = 1 − x_j r.
 /// Degree 13 (`f64`) / 11 (`f32`), truncation < 4e-18 / 3e-9 at the R_F tolerance.
 #[inline(always)]
 fn rf_series<T: Real>(x: T, y: T, z: T) -> T {
     let a = (x + y + z) * T::c(1.0 / 3.0);
-    let rho = T::ONE / a.sqrt();
-    let r2 = rho * rho;
+    let r2 = T::ONE / a;
+    let rho = r2.sqrt();
     let xx = T::ONE - x * r2;
     let yy = T::ONE - y * r2;
     let zz = T::ONE - z * r2;
@@ -123,10 +124,10 @@ fn rf_series<T: Real>(x: T, y: T, z: T) -> T {
     rho + rho * t
 }
 
-/// (R_F(x, y, z), R_D(x, y, z)/3) by their series about the same point A′ = 1/ρ²,
-/// ρ = fl(1/fl(√A)), A ≈ (x + y + z)/3, sharing ρ and the Z_j = 1 − x_j ρ²: R_F as in
+/// (R_F(x, y, z), R_D(x, y, z)/3) by their series about the same point A′ = 1/r,
+/// r = fl(1/A), A ≈ (x + y + z)/3, sharing r, √r and the Z_j = 1 − x_j r: R_F as in
 /// [`rf_series`] (degree 11 / 9 after the R_D tolerance: truncation < 5e-19 / 3e-10),
-/// R_D = ρ³ (1 + 3E₁/10 + S(Z, P)) with Z = 1 − zρ², P = XY (`carlson_series::rdz_t9`,
+/// R_D = r√r (1 + 3E₁/10 + S(Z, P)) with Z = 1 − z r, P = XY (`carlson_series::rdz_t9`,
 /// `rdz_t7`; E₁ = X + Y + Z = O(ε)).
 /// Used only for the tail of the duplication, whose R_D part weighs at most 0.9 % of
 /// E(φ|m) in `f64` and 3.4 % in `f32` (maximum of 2·4^-n m m_c s³ R_D(x_n…)/(3E) over a
@@ -136,8 +137,8 @@ fn rf_series<T: Real>(x: T, y: T, z: T) -> T {
 #[inline(always)]
 fn rf_rd3_series<T: Real>(x: T, y: T, z: T) -> (T, T) {
     let a = (x + y + z) * T::c(1.0 / 3.0);
-    let rho = T::ONE / a.sqrt();
-    let r2 = rho * rho;
+    let r2 = T::ONE / a;
+    let rho = r2.sqrt();
     let xx = T::ONE - x * r2;
     let yy = T::ONE - y * r2;
     let zz = T::ONE - z * r2;

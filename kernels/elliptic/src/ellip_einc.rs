@@ -5,7 +5,6 @@ use crate::carlson_rd::rd;
 use crate::carlson_rf::rf;
 use crate::ellip_e::e_m_mc;
 use crate::ellip_f::{check, check_mc};
-use crate::ellip_f_sincos::sincos_half_pi;
 use crate::legendre_reduce::{delta2, reduce};
 use crate::Result;
 use elastica_real::Real;
@@ -15,8 +14,8 @@ use elastica_real::Real;
 /// Domain: every finite φ, m ≤ 1. E(0|m) = 0, E(φ|0) = φ, E(φ|1) = sin r + 2k for
 /// φ = kπ + r, E(−φ|m) = −E(φ|m), E(kπ|m) = 2kE(m) (up to the rounding of φ itself).
 ///
-/// Method: reduce φ = kπ + r, |r| ≤ π/2 (two-term π), then with s = sin r, c = cos r,
-/// Δ² = 1 − m s² formed without cancellation:
+/// Method: for |φ| ≤ π/2 no reduction; otherwise φ = kπ + r, |r| ≤ π/2 (two-term π). With
+/// s = sin r, c = cos r, Δ² = 1 − m s² formed without cancellation:
 /// - m ≤ 0: E = s R_F(c², Δ², 1) + (|m|/3) s³ R_D(c², Δ², 1) (DLMF 19.25.9), both terms ≥ 0;
 /// - 0 < m ≤ 1: E = m_c s R_F(c², Δ², 1) + (m m_c/3) s³ R_D(c², 1, Δ²) + m s c/Δ
 ///   (DLMF 19.25.10 rearranged), all terms ≥ 0, so E stays accurate as m → 1, φ → π/2
@@ -25,19 +24,20 @@ use elastica_real::Real;
 ///   1.1 further steps on average in `f64`, 7 at most; both tails expanded about the same
 ///   point, the R_D tail, below 0.9 % of E, to degree 9 / 7).
 ///
-/// For |φ| ≤ π/2 there is no reduction (sin/cos by the exact double-word distance to π/2
-/// beyond π/4). Near m = 1 use [`ellip_einc_mc`].
+/// For k ≠ 0, E = 2kE(m) + E(r) when r and k have the same sign; otherwise (where that sum
+/// would cancel) E = sign k ((2|k| − 1) E(m) + H) with H = E(m) − |E(r)| = ∫_|r|^(π/2) Δ dθ
+/// in Carlson form with terms ≥ 0 (see the code). Near m = 1 use [`ellip_einc_mc`].
 ///
 /// Accuracy (ulps against MPFR, `cargo test -p host-tests --test elliptic_legendre --
-/// --nocapture`, the 8 sets of [`crate::ellip_f()`]): `f64` max 3.22 (large φ, through the
-/// 2kE + E(r) reduction), P99 ≤ 2.28, mean 0.54; `f32` max 2.79 (m < 0), P99 ≤ 2.41, mean
-/// 0.56 (budget 4).
+/// --nocapture`, the 8 sets of [`crate::ellip_f()`]): `f64` max 2.72 (m < 0), P99 ≤ 2.00,
+/// mean 0.49; `f32` max 2.79 (m < 0), P99 ≤ 2.37, mean 0.49 (budget 4).
 ///
-/// Speed (the `ellip_einc` bench set, φ ∈ [0, π/2), m ∈ [0, 0.999); min over interleaved
-/// runs on a shared 2-core host): `f64` 63.5 ns per call (`ellip` 1.2 on the same points and
-/// run: 94 ns; this kernel before the fast path: 138 ns), `f32` 41.4 ns (60 ns; before 96 ns);
-/// instructions per call under callgrind 394 in `f64` (1309 before), 321 in `f32` (1100).
-///
+/// Speed (the `ellip_einc` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); min over
+/// interleaved runs on a shared 2-core host): `f64` 57.2 ns per call (`ellip` 1.2 on the
+/// same points in the same run: 94 ns, 1.6×; this kernel before the fast path: 138 ns),
+/// `f32` 36.8 ns (`ellip` 60 ns, 1.6×; before 96 ns). Instructions per call under
+/// callgrind: 402 in `f64` (1309 before), 305 in `f32` (1100). Criterion: `cargo bench -p
+/// benches --bench elliptic -- ellip_einc/`.
 /// Errors: [`crate::Error::NotFinite`] for NaN or infinite φ or m; [`crate::Error::Domain`]
 /// for m > 1.
 ///
@@ -71,12 +71,31 @@ pub fn ellip_einc_mc<T: Real>(phi: T, mc: T) -> Result<T> {
 #[inline]
 pub(crate) fn einc_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
     if phi.abs() <= T::FRAC_PI_2 {
-        let (s, c) = sincos_half_pi(phi);
+        let (s, c) = phi.sin_cos();
         if c >= T::ZERO {
             return einc_red(s, c, m, mc);
         }
     }
     let red = reduce(phi);
+    if red.k * red.s < T::ZERO && mc > T::ZERO {
+        // r of the sign opposite to k: 2kE(m) + E(r) would cancel. With
+        // |E(r)| = E(m) − H, H = ∫_|r|^(π/2) Δ dθ = √m_c E(π/2 − |r| | −m/m_c) in Carlson form
+        // (by homogeneity, all terms ≥ 0): for m ≥ 0
+        // H = m_c c R_F(m_c s², Δ², m_c) + (m m_c/3) c³ R_D(m_c s², Δ², m_c); for m < 0
+        // H = c R_F(m_c s², Δ², m_c) + (|m|/3) c³ R_D(m_c s², m_c, Δ²) + |m| |s| c/Δ;
+        // then E = sign(k) ((2|k| − 1) E(m) + H).
+        let (s, c) = (red.s, red.c);
+        let d2 = delta2(s, c, m, mc);
+        let x = mc * (s * s);
+        let c3 = c * c * c;
+        let h = if m >= T::ZERO {
+            mc * c * rf(x, d2, mc) + m * mc / T::THREE * c3 * rd(x, d2, mc)
+        } else {
+            c * rf(x, d2, mc) - m / T::THREE * c3 * rd(x, mc, d2) - m * s.abs() * c / d2.sqrt()
+        };
+        let v = (T::TWO * red.k.abs() - T::ONE) * e_m_mc(m, mc) + h;
+        return if red.k > T::ZERO { v } else { -v };
+    }
     let er = einc_red(red.s, red.c, m, mc);
     if red.k == T::ZERO {
         er
@@ -107,5 +126,32 @@ pub(crate) fn einc_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
         mc * s * rf(c2, d2, T::ONE)
             + m * mc / T::THREE * s3 * rd(c2, T::ONE, d2)
             + m * s * c / d2.sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The opposite-sign branch against the reflection E(kπ − ψ) = 2kE − E(ψ) on the direct
+    /// path, for m < 0, 0, > 0 and → 1, and negation symmetry.
+    #[test]
+    fn opposite_sign_reduction_branch() {
+        for &m in &[-50.0f64, -0.3, 0.0, 0.4, 0.9, 1.0 - 1e-9] {
+            let e = crate::ellip_e(m).unwrap();
+            for i in 1..40 {
+                let psi = core::f64::consts::FRAC_PI_2 * i as f64 / 40.0;
+                for kk in 1..4 {
+                    let phi = kk as f64 * core::f64::consts::PI - psi;
+                    let v = ellip_einc(phi, m).unwrap();
+                    let want = 2.0 * kk as f64 * e - ellip_einc(psi, m).unwrap();
+                    assert!(
+                        (v - want).abs() <= 8e-16 * want.abs(),
+                        "E({phi}|{m}) = {v}, want {want}"
+                    );
+                    assert_eq!(ellip_einc(-phi, m).unwrap(), -v);
+                }
+            }
+        }
     }
 }

@@ -2,7 +2,6 @@
 //! F = sin φ R_F(cos²φ, 1 − m sin²φ, 1) (DLMF 19.25.5).
 use crate::carlson_legendre::{rf_legendre, w_min};
 use crate::carlson_rf::rf;
-use crate::ellip_f_sincos::sincos_half_pi;
 use crate::ellip_k::k_mc;
 use crate::legendre_reduce::{delta2, reduce};
 use crate::{Error, Result};
@@ -14,25 +13,27 @@ use elastica_real::Real;
 /// F(φ|1) = atanh(sin φ) for |φ| < π/2 (±∞ beyond), F(−φ|m) = −F(φ|m),
 /// F(φ + kπ|m) = F(φ|m) + 2kK(m).
 ///
-/// Method: reduce φ = kπ + r (|r| ≤ π/2, two-term π; for |φ| ≤ π/2 no reduction, and
-/// sin/cos by the exact double-word distance to π/2 beyond π/4), then
+/// Method: for |φ| ≤ π/2 no reduction; otherwise φ = kπ + r (|r| ≤ π/2, two-term π).
 /// F(r|m) = sin r · R_F(cos²r, Δ², 1) (DLMF 19.25.5) with Δ² = m_c + m cos²r (m ≥ 0) or
-/// 1 + |m| sin²r (m < 0) — no cancellation, one R_F; K(m) only when k ≠ 0. For 0 ≤ m ≤ 1
-/// the R_F is the Legendre fast path (`carlson_legendre`): the first duplication step in
-/// closed form from the known roots c, Δ, 1 (DLMF 19.26.18; the half-argument transformation
-/// of sn), 0.8 further steps on average (`f64`, 6 at most), and the series expanded about a
-/// point whose A^(−1/2) is exact. Near m = 1 use [`ellip_f_mc`].
+/// 1 + |m| sin²r (m < 0) — no cancellation, one R_F. For 0 ≤ m ≤ 1 the R_F is the Legendre
+/// fast path (`carlson_legendre`): the first duplication step in closed form from the known
+/// roots c, Δ, 1 (DLMF 19.26.18; the half-argument transformation of sn), 0.8 further steps
+/// on average in `f64` (6 at most), one series tail. For k ≠ 0, F = 2kK + F(r) when r and k
+/// have the same sign; otherwise (where that sum would cancel) F = sign k ((2|k| − 1) K + G)
+/// with G = K − |F(r)| = cos r · R_F(m_c sin²r, m_c, Δ²) (the complementary amplitude,
+/// sn(K − u) = cn u / dn u), both terms ≥ 0. Near m = 1 use [`ellip_f_mc`].
 ///
 /// Accuracy (ulps against MPFR, `cargo test -p host-tests --test elliptic_legendre --
 /// --nocapture`, 8 sets: uniform, m → 1, φ → (2k+1)π/2, φ = kπ, tiny m, large φ, m < 0,
-/// peers' jumps): `f64` max 3.00 (tiny m, through the 2kK + F(r) reduction), P99 ≤ 2.30,
-/// mean 0.51; `f32` max 2.89, P99 ≤ 2.38, mean 0.55 (budget 4).
+/// peers' jumps): `f64` max 2.96 (m → 1), P99 ≤ 1.70, mean 0.47; `f32` max 2.46, P99 ≤ 2.13,
+/// mean 0.48 (budget 4).
 ///
-/// Speed (256 points φ ∈ [0, π/2), m ∈ [0, 0.999), the `ellip_f` bench set; min over
-/// interleaved runs on a shared 2-core host): `f64` 36.1 ns per call (`ellip` 1.2 on the same
-/// points and run: 99 ns; this kernel before the fast path: 57 ns), `f32` 26.5 ns (70.7 ns);
-/// instructions per call under callgrind 284 in `f64` (495 before), 235 in `f32` (421).
-///
+/// Speed (the `ellip_f` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); min over
+/// interleaved runs on a shared 2-core host): `f64` 34.7 ns per call (`ellip` 1.2 on the
+/// same points in the same run: 99 ns, 2.9×; this kernel before the fast path: 57 ns), `f32`
+/// 23.3 ns (`ellip` 71 ns, 3.0×; before 45 ns). Instructions per call under callgrind: 293
+/// in `f64` (495 before), 218 in `f32` (421). Criterion: `cargo bench -p benches --bench
+/// elliptic -- ellip_f/`.
 /// Errors: [`Error::NotFinite`] for NaN or infinite φ or m; [`Error::Domain`] for m > 1.
 ///
 /// ```
@@ -91,12 +92,22 @@ pub(crate) fn check_mc<T: Real>(phi: T, mc: T) -> Result<()> {
 #[inline]
 pub(crate) fn f_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
     if phi.abs() <= T::FRAC_PI_2 {
-        let (s, c) = sincos_half_pi(phi);
+        let (s, c) = phi.sin_cos();
         if c >= T::ZERO {
             return f_red(s, c, m, mc);
         }
     }
     let red = reduce(phi);
+    if red.k * red.s < T::ZERO && mc > T::ZERO {
+        // r of the sign opposite to k: 2kK + F(r) would cancel (up to a factor 2, e.g.
+        // φ just beyond π/2). With |F(r)| = K − G, G = ∫_|r|^(π/2) dθ/Δ = c R_F(m_c s², m_c, Δ²)
+        // (the complementary amplitude, sn(K − u) = cn u/dn u, by homogeneity), both terms
+        // of F = sign(k) ((2|k| − 1) K + G) are ≥ 0.
+        let (s, c) = (red.s, red.c);
+        let g = c * rf(mc * (s * s), mc, delta2(s, c, m, mc));
+        let v = (T::TWO * red.k.abs() - T::ONE) * k_mc(mc) + g;
+        return if red.k > T::ZERO { v } else { -v };
+    }
     let fr = f_red(red.s, red.c, m, mc);
     if red.k == T::ZERO {
         fr
@@ -117,4 +128,36 @@ pub(crate) fn f_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
         }
     }
     s * rf(c * c, d2, T::ONE)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The opposite-sign branch (r and k of different signs, e.g. φ just beyond π/2) against
+    /// the reflection F(kπ − ψ) = 2kK − F(ψ) evaluated on the direct path, for m < 0, 0, > 0,
+    /// → 1, and against negation symmetry.
+    #[test]
+    fn opposite_sign_reduction_branch() {
+        for &m in &[-50.0f64, -0.3, 0.0, 0.4, 0.9, 1.0 - 1e-9] {
+            let k = ellip_k_val(m);
+            for i in 1..40 {
+                let psi = core::f64::consts::FRAC_PI_2 * i as f64 / 40.0;
+                for kk in 1..4 {
+                    let phi = kk as f64 * core::f64::consts::PI - psi;
+                    let f = ellip_f(phi, m).unwrap();
+                    let want = 2.0 * kk as f64 * k - ellip_f(psi, m).unwrap();
+                    assert!(
+                        (f - want).abs() <= 8e-16 * want.abs(),
+                        "F({phi}|{m}) = {f}, want {want}"
+                    );
+                    assert_eq!(ellip_f(-phi, m).unwrap(), -f);
+                }
+            }
+        }
+    }
+
+    fn ellip_k_val(m: f64) -> f64 {
+        crate::ellip_k(m).unwrap()
+    }
 }

@@ -40,7 +40,6 @@ pub use ellip_pi::{ellip_pi, ellip_pi_c};
 
 mod ellip_einc;
 mod ellip_f;
-mod ellip_f_sincos;
 mod ellip_piinc;
 pub use ellip_einc::{ellip_einc, ellip_einc_mc};
 pub use ellip_f::{ellip_f, ellip_f_mc};
