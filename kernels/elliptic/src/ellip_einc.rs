@@ -130,6 +130,7 @@ pub(crate) fn einc_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

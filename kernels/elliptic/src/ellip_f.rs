@@ -131,6 +131,7 @@ pub(crate) fn f_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
