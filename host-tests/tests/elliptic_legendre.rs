@@ -22,14 +22,15 @@ const PV_BUDGET: f64 = 32.0;
 /// each set listed asserts its measured max (rounded up to 0.1 ulp) instead of the issue
 /// budget, prints a `SHORTFALL` line, and is reported in the issue note. Delete an entry once
 /// the kernel meets the budget there (the `SHORTFALL` line shows the current figure).
-/// (n > 1 before the pole met its budget once 1 − n sin²φ took the exact double-word square
-/// of the smaller of sin φ, cos φ: 41.2 → 12.6 ulp; n < 0 once the complete Π(n|m) of the
-/// period term took the closed-form part of the N-transformation: 9.76 → 4.3 ulp.)
+/// Met since the previous list: n > 1 before the pole (41.2 → 2.3 ulp: 1 − n sin²φ from the
+/// smaller of sin φ, cos φ as exact double words, `reduce_dw`), pv:large_phi (58.3 → 18.0,
+/// the same), neg_n (9.76 → 4.3: the complete Π(n|m) of the period term in the closed-form
+/// part of the N-transformation).
 const SHORTFALLS: &[Shortfall] = &[
-    // Principal values that nearly cancel (κ ≈ 60–75 at the worst points, ≤ 1 ulp/κ):
-    // the rounding of sin φ alone moves Π by that many ulps (dΠ/dφ = 1/((1 − n sin²φ)Δ)).
-    ("ellip_piinc", "f64", "pv:large_phi", 50.3), // budget 32, measured 50.265
-    ("ellip_piinc", "f64", "pv:n*sin2>1", 58.3),  // budget 32, measured 58.257
+    // Principal values next to a zero of Π (value 9.4e-5 from terms of 3e-3 at the worst
+    // point, ≤ 0.46 ulp/κ): the two terms s R_C and (ν/3) s³ R_J cancel, and their own
+    // roundings (≈ 1 ulp each) are amplified by that ratio; not the input rounding any more.
+    ("ellip_piinc", "f64", "pv:n*sin2>1", 55.7), // budget 32, measured 55.625
 ];
 
 fn run_fe<T: Real>(n: usize, which: &str) -> Vec<(Outcome, f64)> {

@@ -5,7 +5,7 @@ use crate::carlson_rc::rc;
 use crate::carlson_rf::rf;
 use crate::carlson_rj::rj_mul_s3;
 use crate::ellip_pi::pi_c;
-use crate::legendre_reduce::{delta2, reduce};
+use crate::legendre_reduce::{delta2, reduce, reduce_dw};
 use crate::{Error, Result};
 use elastica_real::Real;
 
@@ -81,20 +81,29 @@ pub fn ellip_piinc_c<T: Real>(n: T, nc: T, phi: T, mc: T) -> Result<T> {
 
 #[inline]
 fn piinc_c<T: Real>(n: T, nc: T, phi: T, m: T, mc: T) -> Result<T> {
-    let red = reduce(phi);
-    let pr = piinc_red(red.s, red.c, n, nc, m, mc);
-    if red.k == T::ZERO {
+    // n > 1: sin r, cos r as double words (1 − n sin²φ cancels near the pole)
+    let (k, s, sl, c, cl) = if nc < T::ZERO {
+        let r = reduce_dw(phi);
+        (r.k, r.s.0, r.s.1, r.c.0, r.c.1)
+    } else {
+        let r = reduce(phi);
+        (r.k, r.s, T::ZERO, r.c, T::ZERO)
+    };
+    let pr = piinc_red(s, sl, c, cl, n, nc, m, mc);
+    if k == T::ZERO {
         return Ok(pr);
     }
     if nc == T::ZERO {
         return Err(Error::Domain);
     }
-    Ok(T::TWO * red.k * pi_c(n, nc, m, mc) + pr)
+    Ok(T::TWO * k * pi_c(n, nc, m, mc) + pr)
 }
 
-/// Π(n; r|m) for the reduced amplitude (sin r, cos r ≥ 0), no validation.
+/// Π(n; r|m) for the reduced amplitude (sin r, cos r ≥ 0, with the low parts sl, cl of
+/// their double words where known, else 0), no validation.
 #[inline]
-pub(crate) fn piinc_red<T: Real>(s: T, c: T, n: T, nc: T, m: T, mc: T) -> T {
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn piinc_red<T: Real>(s: T, sl: T, c: T, cl: T, n: T, nc: T, m: T, mc: T) -> T {
     let c2 = c * c;
     let d2 = delta2(s, c, m, mc);
     if n == T::ZERO {
@@ -103,7 +112,7 @@ pub(crate) fn piinc_red<T: Real>(s: T, c: T, n: T, nc: T, m: T, mc: T) -> T {
     let s2 = s * s;
     let p = if nc < T::ZERO {
         // n > 1
-        let p = one_minus_n_s2(n, nc, s, c);
+        let p = one_minus_n_s2(n, nc, s, sl, c, cl);
         if p == T::ZERO {
             return T::infinity().copysign(s);
         }
@@ -140,15 +149,18 @@ pub(crate) fn piinc_red<T: Real>(s: T, c: T, n: T, nc: T, m: T, mc: T) -> T {
 /// 1 − n sin²φ for n > 1 from the smaller of sin φ and cos φ, with the square as an exact
 /// double word (`two_prod`) and one fused multiply-add: n_c + n cos²φ where cos φ < |sin φ|
 /// (the rounding of cos then enters with the weight n cos²φ ≈ n − 1 instead of n sin²φ ≈ 1,
-/// a gain near n = 1), else 1 − n sin²φ. No rounding of the square cancels near the pole.
+/// a gain near n = 1), else 1 − n sin²φ. No rounding of the square cancels near the pole,
+/// and with the double-word sin, cos of [`reduce_dw`] (low parts sl, cl) neither does the
+/// rounding of sin φ itself (n_c = 1 − n is exact where the cos form is taken: n ≤ 2 there
+/// near the pole).
 #[inline]
-fn one_minus_n_s2<T: Real>(n: T, nc: T, s: T, c: T) -> T {
+fn one_minus_n_s2<T: Real>(n: T, nc: T, s: T, sl: T, c: T, cl: T) -> T {
     if c < s.abs() {
         let (h, l) = c.two_prod(c);
-        n.mul_add(h, nc) + n * l
+        n.mul_add(h, nc) + n * (l + T::TWO * c * cl)
     } else {
         let (h, l) = s.two_prod(s);
-        (-n).mul_add(h, T::ONE) - n * l
+        (-n).mul_add(h, T::ONE) - n * (l + T::TWO * s * sl)
     }
 }
 

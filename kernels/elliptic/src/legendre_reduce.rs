@@ -72,3 +72,145 @@ pub(crate) fn delta2<T: Real>(s: T, c: T, m: T, mc: T) -> T {
         T::ONE - m * (s * s)
     }
 }
+
+/// φ = kπ + r as in [`reduce`], with sin r and cos r as double words (h, l), h + l accurate
+/// to about 2^-56 (`f64`; 2^-25 in `f32`: the leading terms exact, the tails in working
+/// precision), a small fraction of an ulp:
+/// for the third-kind integral near its pole, where 1 − n sin²φ cancels and the rounding of a
+/// libm sin φ alone would set the error (dΠ/dφ = 1/((1 − n sin²φ)Δ)).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ReducedDw<T> {
+    /// number of half-periods (an integer-valued float)
+    pub k: T,
+    /// sin r
+    pub s: (T, T),
+    /// cos r ≥ 0
+    pub c: (T, T),
+}
+
+/// [`reduce`] with double-word sin r, cos r (see [`ReducedDw`]).
+#[inline(never)]
+pub(crate) fn reduce_dw<T: Real>(phi: T) -> ReducedDw<T> {
+    let (k, rh, rl) = if phi.abs() <= T::FRAC_PI_2 {
+        (T::ZERO, phi, T::ZERO)
+    } else {
+        let k = (phi / T::PI).rint();
+        if k.abs() >= T::ONE / (T::c(16.0) * T::EPS) {
+            // beyond 2^(p−5) half-periods the two-term reduction is not exact: the plain
+            // reduction (documented as inaccurate there), low parts zero
+            let r = reduce(phi);
+            return ReducedDw {
+                k: r.k,
+                s: (r.s, T::ZERO),
+                c: (r.c, T::ZERO),
+            };
+        }
+        (k, (-k).mul_add(T::PI, phi), -k * pi_lo::<T>())
+    };
+    let (s, c) = if rh.abs() <= T::FRAC_PI_4 {
+        sin_cos_dw(rh, rl)
+    } else {
+        // d = π/2 − |r| in two parts (the first exact by Sterbenz), sin r = ±cos d, cos r = sin d
+        let sg = if rh > T::ZERO { T::ONE } else { -T::ONE };
+        let dh = T::FRAC_PI_2 - rh.abs();
+        let dl = T::HALF * pi_lo::<T>() - sg * rl;
+        let (sd, cd) = sin_cos_dw(dh, dl);
+        ((sg * cd.0, sg * cd.1), sd)
+    };
+    if c.0 < T::ZERO {
+        let dk = if s.0 > T::ZERO { T::ONE } else { -T::ONE };
+        ReducedDw {
+            k: k + dk,
+            s: (-s.0, -s.1),
+            c: (-c.0, -c.1),
+        }
+    } else {
+        ReducedDw { k, s, c }
+    }
+}
+
+/// sin and cos of x + xl (|x| ≤ π/4 plus rounding, |xl| ≤ 2^-50 |x|) as double words:
+/// sin x = x − x³/6 + x⁵ P(x²), cos x = 1 − x²/2 + x⁴ Q(x²) (Taylor to x¹⁹ / x¹⁸, truncation
+/// below 1e-19 at π/4; the rounding of the tails, ≤ 2^-52 of x⁵/120, sets the accuracy), with x², x³/6 and 1 − x²/2 as exact double words (`two_prod`,
+/// `two_sum`, an FMA remainder for the division by 6) and only the small tails in plain
+/// arithmetic; the low part xl enters to first order (sin += cos·xl, cos −= sin·xl).
+#[inline]
+fn sin_cos_dw<T: Real>(x: T, xl: T) -> ((T, T), (T, T)) {
+    let (a2, b2) = x.two_prod(x);
+    // sin
+    let (a3, e3) = x.two_prod(a2);
+    let b3 = e3 + x * b2;
+    let six = T::c(6.0);
+    let q = a3 / six;
+    let rq = (-six).mul_add(q, a3);
+    let ql = (rq + b3) / six;
+    let f = |k: f64| T::c(1.0 / k);
+    let p = f(121645100408832000.0); // 1/19!
+    let p = f(355687428096000.0) - a2 * p; // 1/17!
+    let p = f(1307674368000.0) - a2 * p; // 1/15!
+    let p = f(6227020800.0) - a2 * p; // 1/13!
+    let p = f(39916800.0) - a2 * p; // 1/11!
+    let p = f(362880.0) - a2 * p; // 1/9!
+    let p = f(5040.0) - a2 * p; // 1/7!
+    let p = f(120.0) - a2 * p; // 1/5!
+    let tail_s = a3 * a2 * p;
+    let (sh, l1) = x.two_sum(-q);
+    let sl = (l1 - ql) + tail_s;
+    let (sh, sl) = sh.two_sum(sl);
+    // cos
+    let qc = f(6402373705728000.0); // 1/18!
+    let qc = f(20922789888000.0) - a2 * qc; // 1/16!
+    let qc = f(87178291200.0) - a2 * qc; // 1/14!
+    let qc = f(479001600.0) - a2 * qc; // 1/12!
+    let qc = f(3628800.0) - a2 * qc; // 1/10!
+    let qc = f(40320.0) - a2 * qc; // 1/8!
+    let qc = f(720.0) - a2 * qc; // 1/6!
+    let qc = f(24.0) - a2 * qc; // 1/4!
+    let tail_c = a2 * a2 * qc;
+    let (ch, l2) = T::ONE.two_sum(-(T::HALF * a2));
+    let cl = (l2 - T::HALF * b2) + tail_c;
+    let (ch, cl) = ch.two_sum(cl);
+    // the low part of the argument, to first order
+    let sl = sl + ch * xl;
+    let cl = cl - sh * xl;
+    let (sh, sl) = sh.two_sum(sl);
+    let (ch, cl) = ch.two_sum(cl);
+    ((sh, sl), (ch, cl))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{reduce, reduce_dw};
+    use elastica_real::Real;
+
+    /// The double words agree with the plain reduction to within its rounding, and satisfy
+    /// sin² + cos² = 1 far below one ulp (1e-17 in f64, 2e-8 in f32; evaluated with error-free
+    /// products).
+    fn check<T: Real>(phi: T, tol_id: f64) {
+        let d = reduce_dw(phi);
+        let r = reduce(phi);
+        assert!(d.k == r.k, "k at {}", phi.to_f64());
+        let e = T::c(4.0) * T::EPS;
+        assert!((d.s.0 - r.s).abs() <= e, "sin at {}", phi.to_f64());
+        assert!((d.c.0 - r.c).abs() <= e, "cos at {}", phi.to_f64());
+        let (a, al) = d.s.0.two_prod(d.s.0);
+        let (b, bl) = d.c.0.two_prod(d.c.0);
+        let (h, hl) = a.two_sum(b);
+        let low = hl + al + bl + T::TWO * (d.s.0 * d.s.1 + d.c.0 * d.c.1);
+        let id = ((h - T::ONE) + low).to_f64().abs();
+        assert!(id <= tol_id, "identity {id:e} at {}", phi.to_f64());
+    }
+
+    #[test]
+    fn double_word_sin_cos() {
+        for i in -4000i32..=4000 {
+            let phi = f64::from(i) * 2.5e-3 + 1e-7 * f64::from(i % 7);
+            check::<f64>(phi, 1e-17);
+            check::<f32>(phi as f32, 2e-8);
+        }
+        use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+        for phi in [1e-300, FRAC_PI_4, FRAC_PI_2, PI, 1e5] {
+            check::<f64>(phi, 1e-17);
+        }
+    }
+}
