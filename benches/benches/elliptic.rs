@@ -9,12 +9,20 @@
 //!
 //! Full run (about two minutes on 2 cores): `cargo bench -p benches --bench elliptic`;
 //! smoke run: `cargo bench -p benches --bench elliptic -- --test`.
+//!
+//! On a shared host criterion's per-function timings drift with the load of the moment, so
+//! a ratio of two functions timed a few seconds apart can be off by a factor 1.5. With
+//! `ELASTICA_INTERLEAVED=1` the bench also prints, after the criterion groups, the
+//! incomplete integrals F(φ|m) and E(φ|m) of both libraries timed in short interleaved
+//! batches (20 passes over the same set, 150 rounds, minimum per function), which is stable
+//! to ±1 % from run to run under load:
+//! `ELASTICA_INTERLEAVED=1 cargo bench -p benches --bench elliptic -- ellip_f/f64/elastica`.
 use std::hint::black_box;
 use std::time::Duration;
 
 use benches::{cast, elliptic as sets, N_POINTS};
 use criterion::measurement::WallTime;
-use criterion::{criterion_group, criterion_main, Bencher, BenchmarkGroup, Criterion, Throughput};
+use criterion::{criterion_group, Bencher, BenchmarkGroup, Criterion, Throughput};
 use elastica_elliptic as ee;
 use elastica_real::Real;
 
@@ -159,4 +167,59 @@ criterion_group! {
     config = config();
     targets = elliptic_f64, elliptic_f32
 }
-criterion_main!(elliptic);
+
+/// ns per call of one pass-batch: `passes` passes of `f` over `pts`.
+fn batch_ns<T: Copy, const K: usize, R>(
+    pts: &[[T; K]],
+    passes: usize,
+    f: impl Fn([T; K]) -> R,
+) -> f64 {
+    let t = std::time::Instant::now();
+    for _ in 0..passes {
+        for &p in pts {
+            black_box(f(black_box(p)));
+        }
+    }
+    t.elapsed().as_secs_f64() * 1e9 / (passes * pts.len()) as f64
+}
+
+/// The interleaved minimum-time table of F and E(φ) beside `ellip` (see the module docs).
+fn interleaved_report() {
+    let p64 = cast::<f64, 2>(&sets::phi_m(N_POINTS));
+    let p32 = cast::<f32, 2>(&sets::phi_m(N_POINTS));
+    let mut best = [f64::INFINITY; 8];
+    for _ in 0..150 {
+        let t = [
+            batch_ns(&p64, 20, |[p, m]| ee::ellip_f(p, m)),
+            batch_ns(&p64, 20, |[p, m]| ellip::ellipf(p, m)),
+            batch_ns(&p64, 20, |[p, m]| ee::ellip_einc(p, m)),
+            batch_ns(&p64, 20, |[p, m]| ellip::ellipeinc(p, m)),
+            batch_ns(&p32, 20, |[p, m]| ee::ellip_f(p, m)),
+            batch_ns(&p32, 20, |[p, m]| ellip::ellipf(p, m)),
+            batch_ns(&p32, 20, |[p, m]| ee::ellip_einc(p, m)),
+            batch_ns(&p32, 20, |[p, m]| ellip::ellipeinc(p, m)),
+        ];
+        for (b, v) in best.iter_mut().zip(t) {
+            *b = b.min(v);
+        }
+    }
+    println!("interleaved minimum, ns per call (ellip_f / ellip_einc sets, {N_POINTS} points):");
+    for (i, name) in ["F f64", "E(φ) f64", "F f32", "E(φ) f32"]
+        .iter()
+        .enumerate()
+    {
+        let (ours, peer) = (best[2 * i], best[2 * i + 1]);
+        println!(
+            "  {name:9} elastica {ours:6.1}  ellip {peer:6.1}  ratio {:.2}",
+            peer / ours
+        );
+    }
+}
+
+fn main() {
+    elliptic();
+    Criterion::default().configure_from_args().final_summary();
+    if std::env::var_os("ELASTICA_INTERLEAVED").is_some() {
+        interleaved_report();
+    }
+}

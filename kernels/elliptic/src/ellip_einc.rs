@@ -32,12 +32,13 @@ use elastica_real::Real;
 /// --nocapture`, the 8 sets of [`crate::ellip_f()`]): `f64` max 2.72 (m < 0), P99 ≤ 2.00,
 /// mean 0.49; `f32` max 2.79 (m < 0), P99 ≤ 2.37, mean 0.49 (budget 4).
 ///
-/// Speed (the `ellip_einc` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); min over
-/// interleaved runs on a shared 2-core host): `f64` 57.2 ns per call (`ellip` 1.2 on the
-/// same points in the same run: 94 ns, 1.6×; this kernel before the fast path: 138 ns),
-/// `f32` 36.8 ns (`ellip` 60 ns, 1.6×; before 96 ns). Instructions per call under
-/// callgrind: 402 in `f64` (1309 before), 305 in `f32` (1100). Criterion: `cargo bench -p
-/// benches --bench elliptic -- ellip_einc/`.
+/// Speed (the `ellip_einc` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); interleaved
+/// minimum, `ELASTICA_INTERLEAVED=1 cargo bench -p benches --bench elliptic -- ellip_f/f64/`,
+/// shared 2-core host): `f64` 57.6 ns per call (`ellip` 1.2 in the same run: 89.8 ns, 1.56×;
+/// this kernel before the fast path: 138 ns), `f32` 36.9 ns (`ellip` 60.2 ns, 1.63×; before
+/// 96 ns). Instructions per call under callgrind: 402 in `f64` (1309 before), 305 in `f32`
+/// (1100).
+///
 /// Errors: [`crate::Error::NotFinite`] for NaN or infinite φ or m; [`crate::Error::Domain`]
 /// for m > 1.
 ///

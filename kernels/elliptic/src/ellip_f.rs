@@ -28,12 +28,13 @@ use elastica_real::Real;
 /// peers' jumps): `f64` max 2.96 (m → 1), P99 ≤ 1.70, mean 0.47; `f32` max 2.46, P99 ≤ 2.13,
 /// mean 0.48 (budget 4).
 ///
-/// Speed (the `ellip_f` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); min over
-/// interleaved runs on a shared 2-core host): `f64` 34.7 ns per call (`ellip` 1.2 on the
-/// same points in the same run: 99 ns, 2.9×; this kernel before the fast path: 57 ns), `f32`
-/// 23.3 ns (`ellip` 71 ns, 3.0×; before 45 ns). Instructions per call under callgrind: 293
-/// in `f64` (495 before), 218 in `f32` (421). Criterion: `cargo bench -p benches --bench
-/// elliptic -- ellip_f/`.
+/// Speed (the `ellip_f` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); interleaved
+/// minimum, `ELASTICA_INTERLEAVED=1 cargo bench -p benches --bench elliptic -- ellip_f/f64/`,
+/// shared 2-core host): `f64` 35.5 ns per call (`ellip` 1.2 in the same run: 59.5 ns, 1.67×;
+/// this kernel before the fast path: 57 ns), `f32` 23.4 ns (`ellip` 40.1 ns, 1.71×; before
+/// 45 ns). Instructions per call under callgrind: 293 in `f64` (495 before), 218 in `f32`
+/// (421).
+///
 /// Errors: [`Error::NotFinite`] for NaN or infinite φ or m; [`Error::Domain`] for m > 1.
 ///
 /// ```
