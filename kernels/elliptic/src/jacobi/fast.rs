@@ -85,9 +85,16 @@ pub(super) fn trig<T: Real, const N: usize>(p: &JacobiParam<T>, u: T) -> SnCnDn<
     // accurate, as documented): drop the low word instead of propagating NaN.
     let vl = if vl.is_finite() { vl } else { T::ZERO };
     let (s0, c0) = vh.sin_cos();
-    // sin, cos of v_h + v_l to first order (v_l ≤ ulp(v)).
-    let s = s0 + c0 * vl;
-    let c = c0 - s0 * vl;
+    // sin, cos of v_h + v_l: to first order while v_l²/2 < ε/4 (v_l ≤ ulp(v_h), so for
+    // |v| below ≈ 2^(p/2)); beyond, ulp(v_h) is no longer small and the rotation by v_l is
+    // applied in full (fuzz: sn² + cn² − 1 = 3e-6 at u = 48960 in f32, 7e-9 at u = 1e12 in f64
+    // from the dropped v_l²/2).
+    let (s, c) = if vl * vl < T::EPS * T::HALF {
+        (s0 + c0 * vl, c0 - s0 * vl)
+    } else {
+        let (sl, cl) = vl.sin_cos();
+        (s0 * cl + c0 * sl, c0 * cl - s0 * sl)
+    };
     let s2 = s * s;
     let c2 = c * c;
     let two = T::TWO;

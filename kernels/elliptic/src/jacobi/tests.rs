@@ -215,3 +215,24 @@ fn hyp_truncation_harmless() {
     truncation_harmless::<f64>();
     truncation_harmless::<f32>();
 }
+
+/// Large |u| below the period-fraction guard (2^(p−2)·K): the low word of v = πu/(2K) is no
+/// longer tiny there, and a first-order rotation by it broke sn² + cn² = 1 (fuzz: 3e-6 at
+/// u = 48960 in f32, 7e-9 at u = 1e12 in f64).
+#[test]
+fn identities_at_large_u() {
+    let mcs = [0.5, 0.7, 0.9, 1.0, 1e-3];
+    for &mc in &mcs {
+        for k in 0..40 {
+            // u from 1e3 to 1e15 (f64), 1e3 to 1e6 (f32): 2^(p−2)·K is beyond both.
+            let u64v =
+                1e3 * 10f64.powf(12.0 * (k as f64) / 39.0) * if k % 2 == 0 { 1.0 } else { -1.0 };
+            ident(u64v, mc, 8.0);
+            let u32v = (1e3 * 10f64.powf(3.0 * (k as f64) / 39.0)) as f32;
+            ident(u32v + 0.37, mc as f32, 8.0);
+        }
+    }
+    ident(-1_002_007_458_816.0f64, 0.5, 8.0);
+    ident(48960.0f32, 0.5, 8.0);
+    ident(-266_400.0f32, 0.5, 8.0);
+}
