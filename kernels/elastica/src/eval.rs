@@ -377,9 +377,24 @@ impl<T: Real> Rod<T> {
     }
 
     /// Positions on the uniform grid s_k = s0 + k·h, k = 0..out.len(), into `out`.
+    ///
+    /// Steps by the addition theorems of sn cn dn, E and Π with exact anchors every few
+    /// dozen points (module `grid`: formulas, resync period, fallbacks, measured accuracy);
+    /// singular rods and coarse steps use the exact per-point path.
+    ///
+    /// ```
+    /// let rod = elastica::Rod::new(0.3f64, 0.2, 1.5).unwrap();
+    /// let mut out = [[0.0; 3]; 100];
+    /// rod.positions_grid(-2.0, 0.05, &mut out).unwrap();
+    /// let p = rod.position(-2.0 + 77.0 * 0.05).unwrap();
+    /// assert!((0..3).all(|i| (out[77][i] - p[i]).abs() < 1e-13));
+    /// ```
     pub fn positions_grid(&self, s0: T, h: T, out: &mut [[T; 3]]) -> Result<(), EvalError> {
         if !(s0.is_finite() && h.is_finite()) {
             return Err(EvalError::NotFinite);
+        }
+        if self.grid_positions(s0, h, out).is_some() {
+            return Ok(());
         }
         let mut kf = T::ZERO;
         for o in out.iter_mut() {

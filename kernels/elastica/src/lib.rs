@@ -81,6 +81,7 @@ mod fast;
 mod frame;
 mod geometry;
 mod glam_ext;
+mod grid;
 mod loading;
 mod rod;
 mod roots;

@@ -1,0 +1,237 @@
+//! Positions on a uniform grid s_k = s0 + k·h by the addition theorems of sn cn dn, of the
+//! z-term and of the φ-term (issue 8: batch sampling at a few flops per point).
+//!
+//! With u = c_Ψ s and the fixed step v = c_Ψ h, every point after an anchor is reached from the
+//! one before by exact identities:
+//!
+//! - Jacobi functions (DLMF 22.8.1–22.8.3), with the denominator written without cancellation
+//!   as 1 − m sn²u sn²v = dn²u + m cn²v sn²u:
+//!   sn(u+v) = (sn u cn v dn v + sn v cn u dn u)/δ, cn(u+v) = (cn u cn v − sn u sn v dn u dn v)/δ,
+//!   dn(u+v) = (dn u dn v − m sn u sn v cn u cn v)/δ.
+//! - The z-term. z(s) = ż(0) s + k_z sn³ R_D(cn², dn², 1) and (1/3) sn³ R_D = (w − E(am w|m))/m
+//!   = ∫₀ʷ sn² (DLMF 19.25.9); the addition theorem of Jacobi's epsilon function (DLMF 22.16.27,
+//!   E(u+v) = E(u) + E(v) − m sn u sn v sn(u+v)) gives
+//!   z(s + h) − z(s) = z(h) + 3k_z · sn u sn v sn(u+v).
+//! - The φ-term. φ(s) = φ̇(0) s + k_φ sn³ R_J(cn², dn², 1, n_c + n cn²) with (1/3) sn³ R_J =
+//!   P(w) = ∫₀ʷ sn²/(1 − n sn²) (DLMF 19.25.14, Π(n; am w|m) = w + nP). For m < n < 1 (always
+//!   m ≤ n on a rod, since u1 ≤ 0) the addition theorem of the third kind (the Jacobi-form
+//!   counterpart of DLMF 19.11.4; Byrd–Friedman 116.03 in the circular case) reads
+//!   n[P(u+v) − P(u) − P(v)] = p·atan(n S/(p D)), p = √(n/((1 − n)(n − m))),
+//!   S = sn u sn v sn(u+v), D = n_c + n cn u cn v cn(u+v)
+//!   (derived here and checked at 40 digits against quadrature of P). Multiplied by the folded
+//!   coefficient 3k_φ/n = σ√(−u1 n_c)/(2c_Ψ) the constant p cancels exactly
+//!   (n − m = n(−u1)/(u3 − u1), 2c_Ψ = √(u3 − u1)):
+//!   φ(s + h) − φ(s) = φ(h) + atan(3k_φ S/D).
+//!   No 1/n_c appears: the form stays bounded as n → 1.
+//!
+//! Quantities are shift-invariant by whole periods (S, D, cn² do not change under u → u + 2K),
+//! so the anchors use the kernel's own period-reduced phase and the unreduced φ(s_a), z(s_a)
+//! of the exact path; the increments after the anchor are summed in compensated form
+//! (two_sum) relative to the anchor, so rounding does not grow with |φ| or |z|.
+//!
+//! Branch of the arctangent: |3k_φ (P(u+v) − P(u) − P(v))| ≤ |v| n √(−u1)/√(n_c (u3 − u1)),
+//! since both P-differences lie in [0, |v|/n_c]. Where that bound is ≤ 1/2 the principal atan
+//! is the continuous branch (and D > 0); otherwise (n → 1 with a coarse step, the regime of
+//! the ERRATA C1 atan split) the grid uses the exact per-point path.
+//!
+//! Resynchronisation: every `GRID_RESYNC` = 64 points the state is rebuilt from the exact path
+//! (one full point: Jacobi, R_D, R_J), so the drift of the recursion stays within the
+//! position budget (measured in host-tests `rod_grid`).
+//!
+//! Fallbacks to the exact per-point path: straight rods (u3 = 0), helices (u2 = u3),
+//! homoclinics (m = 1, no period), axis crossings (u2 = 0: n = 1 and the φ_cor staircase),
+//! a step not small against the period (|h| > s_per/8), the atan-branch bound above, a rod
+//! without a Jacobi precompute.
+use crate::rod::Rod;
+use elastica_real::Real;
+
+/// Points between exact anchors of the incremental grid, per precision (chosen from the
+/// measured drift of the recursion, host-tests `rod_grid`).
+pub(crate) const GRID_RESYNC: u32 = 64;
+
+/// Per-grid constants of one step v = c_Ψ h.
+const GRID_MC_MIN: f64 = 0.05;
+
+struct Step<T> {
+    m: T,
+    mc: T,
+    snv: T,
+    cnv: T,
+    cvdv: T,
+    svdv: T,
+    m_cv2: T,
+    n_cv: T,
+    nc: T,
+    kphi3: T,
+    kz3: T,
+    phi_v: T,
+    z_v: T,
+}
+
+/// The running state after an anchor.
+struct Seg<T> {
+    sn: T,
+    cn: T,
+    dn: T,
+    phi_a: T,
+    z_a: T,
+    /// points since the anchor
+    jf: T,
+    /// compensated Σ atan(3k_φ S/D)
+    a_hi: T,
+    a_lo: T,
+    /// compensated Σ S
+    b_hi: T,
+    b_lo: T,
+}
+
+impl<T: Real> Rod<T> {
+    /// Whether the addition-theorem grid applies to step h (see the module docs).
+    fn grid_step(&self, h: T) -> Option<Step<T>> {
+        let s = &self.sing;
+        if s.straight || s.helix || s.homoclinic || s.axis || self.jac.is_none() {
+            return None;
+        }
+        if !(h.abs() <= self.s_per * T::c(0.125)) {
+            return None;
+        }
+        // near the separatrix (m → 1) the phase sits in small cn, dn: the recursion amplifies
+        // rounding there (measured), so the exact path is used below m_c = GRID_MC_MIN
+        if !(self.mc >= T::c(GRID_MC_MIN)) {
+            return None;
+        }
+        let r = &self.r;
+        let v = self.c_psi * h;
+        // atan branch: (v n)² (−u1) ≤ ¼ n_c (u3 − u1)
+        let vn = v * self.n;
+        if !(vn * vn * (-r.u1) <= T::c(0.25) * self.nc * r.d31) {
+            return None;
+        }
+        let ph = self.phase_unchecked(h);
+        if ph.k != T::ZERO {
+            return None;
+        }
+        let cyl = self.cyl_at(&ph);
+        let phi_v = cyl.phi?;
+        // The step is v = c_Ψ·h exactly (two_prod), not its rounding w = fl(c_Ψ h) at which
+        // sn cn dn were evaluated: the rounding would accumulate as a phase drift j·eps·v
+        // (eps·s_per per period stepped, measured 18 eps on a grid through s = 0). First-order
+        // correction by the derivatives sn' = cn dn, cn' = −sn dn, dn' = −m sn cn, and
+        // (sn³R_J/3)' = sn²/(1 − n sn²), (sn³R_D/3)' = sn².
+        let (_, vl) = self.c_psi.two_prod(h);
+        let (sn0, cn0, dn0) = (ph.sn, ph.cn, ph.dn);
+        let snv = sn0 + cn0 * dn0 * vl;
+        let cnv = cn0 - sn0 * dn0 * vl;
+        let dnv = dn0 - self.m * sn0 * cn0 * vl;
+        let s2 = sn0 * sn0;
+        let kphi3 = T::THREE * self.kphi;
+        let kz3 = T::THREE * self.kz;
+        let phi_v = phi_v + kphi3 * s2 / (self.nc + self.n * (cn0 * cn0)) * vl;
+        let z_v = cyl.z + kz3 * s2 * vl;
+        Some(Step {
+            m: self.m,
+            mc: self.mc,
+            snv,
+            cnv,
+            cvdv: cnv * dnv,
+            svdv: snv * dnv,
+            m_cv2: self.m * cnv * cnv,
+            n_cv: self.n * cnv,
+            nc: self.nc,
+            kphi3,
+            kz3,
+            phi_v,
+            z_v,
+        })
+    }
+
+    /// An anchor: the exact path at s (its position, and the state to step from).
+    fn grid_anchor(&self, s: T) -> ([T; 3], Seg<T>) {
+        let ph = self.phase_unchecked(s);
+        let cyl = self.cyl_at(&ph);
+        let phi = cyl.phi.unwrap_or(T::ZERO);
+        let (sp, cp) = phi.sin_cos();
+        let z = T::ZERO;
+        (
+            [cyl.rho * cp, cyl.rho * sp, cyl.z],
+            Seg {
+                sn: ph.sn,
+                cn: ph.cn,
+                dn: ph.dn,
+                phi_a: phi,
+                z_a: cyl.z,
+                jf: z,
+                a_hi: z,
+                a_lo: z,
+                b_hi: z,
+                b_lo: z,
+            },
+        )
+    }
+
+    /// Positions on s0 + k·h by the addition theorems (module docs); `None` where a fallback
+    /// applies (the caller then uses the exact path). Inputs are finite (checked by the caller).
+    pub(crate) fn grid_positions(&self, s0: T, h: T, out: &mut [[T; 3]]) -> Option<()> {
+        let st = self.grid_step(h)?;
+        // every s_k finite (monotone in k): else the exact path reports the first bad point
+        let last = T::c(out.len().saturating_sub(1) as f64);
+        if !(s0 + last * h).is_finite() {
+            return None;
+        }
+        let r = &self.r;
+        let resync = GRID_RESYNC;
+        let mut kf = T::ZERO;
+        let mut since = resync;
+        let mut seg: Option<Seg<T>> = None;
+        for o in out.iter_mut() {
+            match seg.as_mut() {
+                Some(g) if since < resync => {
+                    // step u → u + v (DLMF 22.8.1–3)
+                    let (sn, cn, dn) = (g.sn, g.cn, g.dn);
+                    let den = dn * dn + st.m_cv2 * (sn * sn);
+                    let inv = T::ONE / den;
+                    let sn1 = (sn * st.cvdv + st.snv * (cn * dn)) * inv;
+                    let cn1 = (cn * st.cnv - (sn * dn) * st.svdv) * inv;
+                    // back onto sn² + cn² = 1 (one Newton step of 1/√r, r = 1 + O(eps)),
+                    // and dn from cn on its own orbit, dn² = m_c + m cn² (dn > 0 for real u):
+                    // without both the recursion drifts to neighbouring orbits, whose
+                    // period differs (measured: 400 eps after 10³ steps, far worse near m = 1)
+                    let rr = sn1 * sn1 + cn1 * cn1;
+                    let f = (T::THREE - rr) * T::HALF;
+                    let (sn1, cn1) = (sn1 * f, cn1 * f);
+                    let dn1 = (st.mc + st.m * (cn1 * cn1)).sqrt();
+                    // z: Σ sn u sn v sn(u+v) (DLMF 22.16.27); φ: atan(3k_φ S/D)
+                    let sprod = sn * st.snv * sn1;
+                    let d = st.nc + st.n_cv * (cn * cn1);
+                    let at = (st.kphi3 * sprod / d).atan();
+                    let (ah, ae) = g.a_hi.two_sum(at);
+                    g.a_hi = ah;
+                    g.a_lo = g.a_lo + ae;
+                    let (bh, be) = g.b_hi.two_sum(sprod);
+                    g.b_hi = bh;
+                    g.b_lo = g.b_lo + be;
+                    g.jf = g.jf + T::ONE;
+                    g.sn = sn1;
+                    g.cn = cn1;
+                    g.dn = dn1;
+                    let phi = g.phi_a + (g.jf * st.phi_v + (g.a_hi + g.a_lo));
+                    let z = g.z_a + (g.jf * st.z_v + st.kz3 * (g.b_hi + g.b_lo));
+                    let u = r.u2 + r.d23 * (cn1 * cn1);
+                    let rho = u.sqrt();
+                    let (sp, cp) = phi.sin_cos();
+                    *o = [rho * cp, rho * sp, z];
+                    since += 1;
+                }
+                _ => {
+                    let s = s0 + kf * h;
+                    let (p, g) = self.grid_anchor(s);
+                    *o = p;
+                    seg = Some(g);
+                    since = 1;
+                }
+            }
+            kf = kf + T::ONE;
+        }
+        Some(())
+    }
+}
