@@ -27,7 +27,6 @@ const PV_BUDGET: f64 = 32.0;
 const SHORTFALLS: &[Shortfall] = &[
     ("ellip_pi", "f32", "n=m", 4.1),        // budget 4, measured 4.007
     ("ellip_pi", "f64", "n=m", 4.1),        // budget 4, measured 4.051
-    ("ellip_pi", "f64", "neg_n", 5.4),      // budget 4, measured 5.371
     ("ellip_pi_c", "f32", "nc,mc->0", 4.5), // budget 4, measured 4.432
     ("ellip_pi_c", "f64", "nc,mc->0", 5.7), // budget 4, measured 5.612
     ("ellip_pi_c", "f64", "nc:1e-1..1e-16", 4.2), // budget 4, measured 4.120
