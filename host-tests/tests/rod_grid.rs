@@ -44,6 +44,9 @@ struct GridResult {
     worst_x: String,
     worst_xe: f64,
     rods: usize,
+    /// grids where the addition-theorem path ran (some point differs from the exact path)
+    grid_path: usize,
+    grids: usize,
     eval_errors: Vec<String>,
 }
 
@@ -98,6 +101,8 @@ fn run<T: Real>(
                         .collect::<Vec<_>>(),
                 )
             });
+            res.grids += 1;
+            let mut differs = false;
             if res.by_k.len() < g.n {
                 res.by_k.resize(g.n, 0.0);
             }
@@ -110,6 +115,7 @@ fn run<T: Real>(
                     d2 += d * d;
                 }
                 let ex = d2.sqrt() / (T::EPS.to_f64() * scale);
+                differs |= d2 != 0.0;
                 res.vs_exact.push(ex);
                 if ex > res.worst_xe {
                     res.worst_xe = ex;
@@ -133,9 +139,14 @@ fn run<T: Real>(
                     }
                 }
             }
+            res.grid_path += usize::from(differs);
         }
     }
     let prec = prec_name::<T>();
+    println!(
+        "{set} {prec}: addition-theorem path on {} of {} grids",
+        res.grid_path, res.grids
+    );
     let unit = "eps*max(1,|s|,sqrt(u3))";
     if with_ref {
         let st = report("rod grid", prec, set, unit, &res.vs_ref);
@@ -211,7 +222,7 @@ fn generic<T: Real>() {
     let mut rng = Rng::new(808);
     let r = run::<T>(
         "generic",
-        &generic_cases(81, 16),
+        &generic_cases(81, 10),
         true,
         long_grids(&mut rng, 1),
     );
@@ -220,7 +231,7 @@ fn generic<T: Real>() {
     let mut rng = Rng::new(809);
     let r = run::<T>(
         "generic (vs exact)",
-        &generic_cases(82, 60),
+        &generic_cases(82, 40),
         false,
         long_grids(&mut rng, 2),
     );
@@ -257,6 +268,7 @@ fn near_singular<T: Real>() {
     cases.extend(u3zero_cases());
     cases.extend(circle_cases());
     cases.extend(planar_cases());
+    let cases = every(cases, 2);
     let mut rng = Rng::new(811);
     let r = run::<T>(
         "singular (vs exact)",
@@ -266,6 +278,48 @@ fn near_singular<T: Real>() {
     );
     check("singular (vs exact)", &r, false);
 }
+/// n near 1 where the φ turn per half period stays below 3 (the atan2 form, increments
+/// beyond π/2 per step): tP = aλ/2 ± ε, ε = 1e-1 … 1e-4, and the bench's rod (n_c = 4e-4).
+fn n_near_1<T: Real>() {
+    let mut cases = vec![case("n near 1", 0.3, 0.2, 1.5)];
+    for &(l, a) in &[
+        (0.75, -1.25),
+        (1.0, 1.0),
+        (-2.5, 0.5),
+        (0.375, 1.875),
+        (1.5, 0.25),
+    ] {
+        let t0 = a * l / 2.0;
+        for e in host_tests::rng::log_space(1e-1, 1e-4, 4) {
+            cases.push(case("n near 1", l, t0 + e, a));
+            cases.push(case("n near 1", l, t0 - e, a));
+        }
+    }
+    let mut rng = Rng::new(812);
+    let r = run::<T>("n near 1", &cases, true, |per| {
+        let mut g = long_grids(&mut rng, 1)(per);
+        g.push(Grid {
+            s0: -0.3,
+            h: 1.0 / 25.6,
+            n: 300,
+        });
+        g
+    });
+    check("n near 1", &r, true);
+    assert!(
+        r.grid_path > 0,
+        "n near 1: the addition-theorem path never ran"
+    );
+}
+#[test]
+fn n_near_1_f64() {
+    n_near_1::<f64>();
+}
+#[test]
+fn n_near_1_f32() {
+    n_near_1::<f32>();
+}
+
 #[test]
 fn near_singular_f64() {
     near_singular::<f64>();

@@ -102,9 +102,15 @@ impl<T: Real> Rod<T> {
         }
         let r = &self.r;
         let v = self.c_psi * h;
-        // atan branch: (v n)² (−u1) ≤ ¼ n_c (u3 − u1)
+        // atan2 branch: |θ| < π for the increment θ = 3k_φ(P(u+v) − P(u) − P(v)). Two bounds:
+        // |θ| ≤ |v| n √(−u1)/√(n_c (u3 − u1)) (f = sn²/(1 − n sn²) ∈ [0, 1/n_c]), and
+        // |θ| < 3|k_φ| P(2K) = |φ(s_per) − φ̇(0) s_per| (both P-differences lie in
+        // [0, P(2K)) for |v| < 2K). Accept below 3 (π − 0.14: D and S keep their signs).
         let vn = v * self.n;
-        if !(vn * vn * (-r.u1) <= T::c(0.25) * self.nc * r.d31) {
+        let bound_v = T::c(9.0) * self.nc * r.d31;
+        let lin = self.phidot0 * self.s_per;
+        let turn = (self.phi_per - lin).abs() + T::c(8.0) * T::EPS * (self.phi_per.abs() + lin.abs());
+        if !(vn * vn * (-r.u1) <= bound_v || turn <= T::THREE) {
             return None;
         }
         let ph = self.phase_unchecked(h);
@@ -200,10 +206,11 @@ impl<T: Real> Rod<T> {
                     let f = (T::THREE - rr) * T::HALF;
                     let (sn1, cn1) = (sn1 * f, cn1 * f);
                     let dn1 = (st.mc + st.m * (cn1 * cn1)).sqrt();
-                    // z: Σ sn u sn v sn(u+v) (DLMF 22.16.27); φ: atan(3k_φ S/D)
+                    // z: Σ sn u sn v sn(u+v) (DLMF 22.16.27); φ: atan2(3k_φ S, D) (the pair is a
+                    // positive multiple of (sin θ, cos θ): D > 0 wherever S = 0)
                     let sprod = sn * st.snv * sn1;
                     let d = st.nc + st.n_cv * (cn * cn1);
-                    let at = (st.kphi3 * sprod / d).atan();
+                    let at = (st.kphi3 * sprod).atan2(d);
                     let (ah, ae) = g.a_hi.two_sum(at);
                     g.a_hi = ah;
                     g.a_lo = g.a_lo + ae;
