@@ -1,8 +1,8 @@
 //! Precision of Carlson's R_F, R_D, R_J, R_C in f64 and f32, in ulps of the precision under
 //! test against the `mp_elliptic` references (log-variable trapezoid, principal values by
 //! symmetric nodes; R_C in closed form; cross-checked in `elliptic_reference.rs`), with the
-//! budgets of issue 2: R_F, R_C ≤ 2; R_D ≤ 3; R_J ≤ 4; principal values (R_J p < 0,
-//! R_C y < 0) ≤ 32. Points whose true value overflows or underflows the precision are skipped
+//! budgets of issue 2: R_F, R_C ≤ 2 (R_C's principal value y < 0 included); R_D ≤ 3;
+//! R_J ≤ 4; R_J's principal values (p < 0) ≤ 32. Points whose true value overflows or underflows the precision are skipped
 //! (counted in the report line).
 //!
 //! Report: `cargo test -p host-tests --test elliptic_carlson -- --nocapture 2>&1 | grep -E '^(carlson|    worst)'`
@@ -27,7 +27,6 @@ const PV_BUDGET: f64 = 32.0;
 const SHORTFALLS: &[Shortfall] = &[
     ("carlson_rd", "f32", "z_extreme", 3.1), // budget 3, measured 3.007
     ("carlson_rf", "f64", "near_equal", 2.3), // budget 2, measured 2.214
-    ("carlson_rj", "f64", "uniform", 4.3),   // budget 4, measured 4.297
     // Principal values next to a zero of R_J(p < 0): the value is ~1e-3 of ∫|integrand|, and
     // the kernel's error is ≤ 1.4 ulp of that scale (the `ulps/kappa` line): the loss is the
     // cancellation of DLMF 19.20.14's terms, not a wrong value. Budget 32.
@@ -90,7 +89,9 @@ fn run_rc<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
                 |&[x, y]| (mp::rc(x, y), 1.0),
                 |&[x, y]| ell::carlson_rc(T::c(x), T::c(y)),
             );
-            (o, if s.pv { PV_BUDGET } else { RC_BUDGET })
+            // R_C's principal value is a closed form without cancellation: it is held to R_C's
+            // own budget (2), not to the principal-value budget 32
+            (o, RC_BUDGET)
         })
         .collect()
 }

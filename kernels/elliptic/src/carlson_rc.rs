@@ -1,5 +1,6 @@
 //! Carlson's degenerate integral R_C (DLMF 19.2.17), in closed form through `atan` / `log1p`
 //! (DLMF 19.2.18–19.2.20) with the Cauchy principal value for y < 0 (DLMF 19.2.20).
+use crate::carlson_common::{rsqrt_parts, sqrt_dw};
 use crate::{Error, Result};
 use elastica_real::Real;
 
@@ -45,10 +46,68 @@ pub fn rc<T: Real>(x: T, y: T) -> T {
         if x == T::ZERO {
             return T::ZERO;
         }
+        if let Some(v) = rc_neg_dw(x, y) {
+            return v;
+        }
         let xm = x - y;
         x.sqrt() / xm.sqrt() * rc_pos(xm, -y)
     } else {
         T::infinity()
+    }
+}
+
+/// The principal value R_C(x, y), x > 0 > y, with the roundings of its pieces removed:
+/// R_C(x, y) = (x − y)^(−1/2) artanh(√(x/(x − y))) = ½ ln(1 + w) / √(x − y) with
+/// w = 2√x (√x + √(x − y)) / (−y) (DLMF 19.2.20, 19.6.?: (√x + √(x−y))² = −y (1 + w)).
+/// x − y, the square roots, w and (x − y)^(−1/2) are formed as double words, so the only
+/// roundings that reach the result are those of `ln_1p` and of the final product (the
+/// plain form √(x/(x−y))·R_C(x−y, −y) measured 3.7 ulp). The arguments are first scaled by
+/// an exact power of 4 that puts −y or x near 1 (R_C(4^j x, 4^j y) = 2^−j R_C(x, y));
+/// `None` where that leaves x or −y outside [2^(−emax/2), 2^(emax/2)] (the caller's plain
+/// form then applies). For x ≤ ε²·(−y) the limit √x/(−y) (relative error below ε²).
+#[inline]
+fn rc_neg_dw<T: Real>(x: T, y: T) -> Option<T> {
+    let ny = -y;
+    if x <= ny * (T::EPS * T::EPS) {
+        // x ≪ −y: artanh(s)/√(x−y) = √x/(x−y)·(1 + O(x/−y)) with x/−y ≤ ε²
+        return Some(x.sqrt() / ny);
+    }
+    let e = x.max(ny).frexp().1;
+    let j = e.div_euclid(2);
+    let (xs, ys) = if j == 0 {
+        (x, ny)
+    } else {
+        (x.scalbn(-2 * j), ny.scalbn(-2 * j))
+    };
+    let lim = T::MAX.frexp().1 / 2; // 64 or 512
+    if xs.min(ys) < T::ONE.scalbn(-lim) {
+        return None;
+    }
+    let (xm, xe) = xs.two_sum(ys);
+    let (sxh, sxl) = sqrt_dw(xs);
+    let (smh, sml0) = sqrt_dw(xm);
+    let sml = sml0 + xe / (smh + smh);
+    // σ = √x + √(x−y), π = √x·σ as double words
+    let (sh, se) = sxh.two_sum(smh);
+    let sl = se + sxl + sml;
+    let (ph, pe) = sxh.two_prod(sh);
+    let pl = pe + (sxh * sl + sxl * sh);
+    // w = 2π/(−y) = wh + wl
+    let (p2h, p2l) = (ph + ph, pl + pl);
+    let wh = p2h / ys;
+    let (q, qe) = wh.two_prod(ys);
+    let wl = (((p2h - q) - qe) + p2l) / ys;
+    // ln(1 + wh + wl) = ln_1p(wh) + wl/(1 + wh)
+    let l = wh.ln_1p() + wl / (T::ONE + wh);
+    // (x − y)^(−1/2) = r (1 + c − xe/(2 xm))
+    let (r, c) = rsqrt_parts(xm);
+    let (h, hl) = r.two_prod(l);
+    let v = T::HALF * (h + (hl + h * (c - xe / (xm + xm))));
+    let v = if j == 0 { v } else { v.scalbn(-j) };
+    if v.is_finite() {
+        Some(v)
+    } else {
+        None
     }
 }
 

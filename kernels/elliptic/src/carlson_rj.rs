@@ -502,32 +502,71 @@ fn rj_core<T: Real>(mut x: T, mut y: T, mut z: T, mut p: T) -> (T, u32) {
             .max((a - y).abs())
             .max((a - z).abs())
             .max((a - p).abs());
+    // sum = Σ 4^-m R_C-term_m as sum_h + sum_l. The first term (about half of the result)
+    // takes the first-order corrections of the roundings of its square roots and of the
+    // three sums in d = Π(√p + √x_i) (with λ in double word); later terms are plain (their
+    // errors enter with weight 4^-m). Measured: uniform max 4.30 → 3.70 ulp (f64) for +3.5 %
+    // instructions; also removing the roundings of d's two products and of 1/d (error-free
+    // products) left that max unchanged (P99 2.4 → 1.7) at +11 % instructions: not taken.
+    let mut sum_h = T::ZERO;
     let mut sum = T::ZERO;
     let mut fac = T::ONE;
     let mut n = 0;
+    if q >= a {
+        let (dx, dy, dz, dp) = (sqrt_dw(x), sqrt_dw(y), sqrt_dw(z), sqrt_dw(p));
+        let (lam, laml) = lambda_dw(dx, dy, dz);
+        let (sx, sy, sz, sp) = (dx.0, dy.0, dz.0, dp.0);
+        // d = (√p + √x)(√p + √y)(√p + √z) ≈ dh + dl, dl from the sums' low words
+        let add = |u: (T, T)| {
+            let (h, l) = sp.two_sum(u.0);
+            (h, l + (dp.1 + u.1))
+        };
+        let (a1, a2, a3) = (add(dx), add(dy), add(dz));
+        let h12 = a1.0 * a2.0;
+        let dh = h12 * a3.0;
+        let dl = a3.1 * h12 + (a1.1 * a2.0 + a1.0 * a2.1) * a3.0;
+        if dh.is_finite() && dl.is_finite() {
+            // rc/(dh + dl) = rc·qd (1 − dl/dh); e and t enter rc only with weight e/3, so
+            // they may use qd instead of a division
+            let qd = T::ONE / dh;
+            let e = (sp - sx) * (sp - sy) * (sp - sz) * qd;
+            let t = T::TWO * sp * ((p + lam) + laml) * qd;
+            let rcv = rc1(e, t);
+            let th = rcv * qd;
+            sum_h = th;
+            sum = -th * (dl * qd);
+        } else if dh.is_finite() {
+            let e = (sp - sx) * (sp - sy) * (sp - sz) / dh;
+            let t = T::TWO * sp * ((p + lam) + laml) / dh;
+            sum_h = rc1(e, t) / dh;
+        }
+        fac = T::c(0.25);
+        x = ((x + lam) + laml) * quarter;
+        y = ((y + lam) + laml) * quarter;
+        z = ((z + lam) + laml) * quarter;
+        p = ((p + lam) + laml) * quarter;
+        a = (a + lam) * quarter;
+        q = q * quarter;
+        n = 1;
+    }
     while n < T::CARLSON_ITERS && q >= a {
         let (sx, sy, sz, sp) = (x.sqrt(), y.sqrt(), z.sqrt(), p.sqrt());
-        // the first λ in double word (its error enters with weight ≈ 0.8, later ones 4^-n)
-        let (lam, laml) = if n == 0 {
-            lambda_dw(sqrt_dw(x), sqrt_dw(y), sqrt_dw(z))
-        } else {
-            (sx * (sy + sz) + sy * sz, T::ZERO)
-        };
+        let lam = sx * (sy + sz) + sy * sz;
         let d = (sp + sx) * (sp + sy) * (sp + sz);
         // e = δ_m / d_m² = Π(√p − √x_i)/Π(√p + √x_i); 1 + e = 2√p(p + λ)/d
         if d.is_finite() {
             let e = (sp - sx) * (sp - sy) * (sp - sz) / d;
-            let t = T::TWO * sp * ((p + lam) + laml) / d;
+            let t = T::TWO * sp * (p + lam) / d;
             sum = sum + fac * rc1(e, t) / d;
         }
         // else d > MAX: the term is below 2^-1024 relative to the scale of the arguments
         // and negligible (the scaled arguments span the whole exponent range only when the
         // small ones dominate).
         fac = fac * quarter;
-        x = ((x + lam) + laml) * quarter;
-        y = ((y + lam) + laml) * quarter;
-        z = ((z + lam) + laml) * quarter;
-        p = ((p + lam) + laml) * quarter;
+        x = (x + lam) * quarter;
+        y = (y + lam) * quarter;
+        z = (z + lam) * quarter;
+        p = (p + lam) * quarter;
         a = (a + lam) * quarter;
         q = q * quarter;
         n += 1;
@@ -550,7 +589,19 @@ fn rj_core<T: Real>(mut x: T, mut y: T, mut z: T, mut p: T) -> (T, u32) {
     let e4 = (T::TWO * xyz + e2 * pp + T::THREE * p2 * pp) * pp;
     let e5 = xyz * p2;
     let t = series_j_t(e2, e3, e4, e5) - T::c(1.5) * al * inv;
-    (T::c(6.0) * sum + fac * rsqrt3_mul1p(a, t), n)
+    // 6·sum_h exactly as a double word (2·(2s + s)), then everything small first
+    let (h3, e3h) = (sum_h + sum_h).two_sum(sum_h);
+    let h6 = h3 + h3;
+    if !h6.is_finite() {
+        return (
+            T::c(6.0) * sum_h + T::c(6.0) * sum + fac * rsqrt3_mul1p(a, t),
+            n,
+        );
+    }
+    (
+        h6 + ((e3h + e3h) + T::c(6.0) * sum + fac * rsqrt3_mul1p(a, t)),
+        n,
+    )
 }
 
 /// a·s³·R_J(x, y, z, p) (p < 0: principal value), also where R_J or s³ alone would
