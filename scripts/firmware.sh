@@ -3,7 +3,9 @@
 #
 #   bash scripts/firmware.sh            # = vectors + size + counts, prints the markdown tables
 #   bash scripts/firmware.sh vectors    # run the MPFR test vectors on the chip; exit status = pass/fail
-#   bash scripts/firmware.sh size       # .text bytes of the size probes, opt-level "s" and 3, LTO
+#   bash scripts/firmware.sh size       # .text bytes of the size probes, opt-level "s" and 3, LTO,
+#                                       # default features and the kernels' `small` feature
+#   bash scripts/firmware.sh symbols rod-pos-f32 [small] [N]   # its N largest symbols (binutils nm)
 #   bash scripts/firmware.sh counts     # instructions per kernel call (QEMU -icount shift=0 + SysTick)
 #
 # The tables in docs/firmware.md are this script's output. Installs qemu-system-arm (apt) and the
@@ -55,6 +57,9 @@ vectors() {
 size() {
   cargo build --release -q --bins
   cargo build --profile release-o3 -q --bins
+  # The same probes with the kernels' `small` feature (own target dir: features change the deps).
+  CARGO_TARGET_DIR=target/small cargo build --release -q --bins --features small
+  CARGO_TARGET_DIR=target/small cargo build --profile release-o3 -q --bins --features small
   local probes=(empty rod-pos-f32 rod-frame-f32 elliptic-f32 rod-pos-f64 rod-frame-f64 elliptic-f64)
   local desc=(
     "baseline: cortex-m-rt image, empty loop"
@@ -64,15 +69,29 @@ size() {
     "rod, positions only, f64"
     "rod, full frame, f64"
     "elliptic kernel alone, f64")
-  echo "| probe (bin) | what | .text, opt \"s\" | .text, opt 3 | .rodata \"s\" / 3 |"
-  echo "|---|---|---:|---:|---:|"
+  echo "| probe (bin) | what | features | .text, opt \"s\" | .text, opt 3 | .rodata \"s\" / 3 |"
+  echo "|---|---|---|---:|---:|---:|"
   for i in "${!probes[@]}"; do
     local p=${probes[$i]}
-    read -r ts rs < <(elf_sizes target/$T/release/size-$p)
-    read -r t3 r3 < <(elf_sizes target/$T/release-o3/size-$p)
-    printf '| size-%s | %s | %d (%.1f KiB) | %d (%.1f KiB) | %d / %d |\n' "$p" "${desc[$i]}" \
-      "$ts" "$(awk "BEGIN{print $ts/1024}")" "$t3" "$(awk "BEGIN{print $t3/1024}")" "$rs" "$r3"
+    for f in default small; do
+      local dir=target
+      [ "$f" = small ] && dir=target/small
+      [ "$f" = small ] && [ "$p" = empty ] && continue
+      read -r ts rs < <(elf_sizes $dir/$T/release/size-$p)
+      read -r t3 r3 < <(elf_sizes $dir/$T/release-o3/size-$p)
+      printf '| size-%s | %s | %s | %d (%.1f KiB) | %d (%.1f KiB) | %d / %d |\n' "$p" "${desc[$i]}" \
+        "$f" "$ts" "$(awk "BEGIN{print $ts/1024}")" "$t3" "$(awk "BEGIN{print $t3/1024}")" "$rs" "$r3"
+    done
   done
+}
+
+# The largest .text symbols of one probe (needs binutils `nm`, which reads ARM ELF):
+#   bash scripts/firmware.sh symbols rod-pos-f32 [small] [N]
+symbols() {
+  local dir=target feat=()
+  [ "${2:-}" = small ] && { dir=target/small; feat=(--features small); }
+  CARGO_TARGET_DIR=$dir cargo build --release -q --bin "size-$1" "${feat[@]}"
+  nm --size-sort -S -C "$dir/$T/release/size-$1" | awk '$3 ~ /^[tT]$/' | tail -n "${3:-40}"
 }
 
 counts() {
@@ -106,6 +125,7 @@ case $what in
   vectors) vectors ;;
   size) size ;;
   counts) counts ;;
+  symbols) shift; symbols "$@" ;;
   all) rc=0; vectors || rc=$?; echo; size; echo; counts; exit $rc ;;
-  *) echo "usage: $0 [vectors|size|counts|all]" >&2; exit 2 ;;
+  *) echo "usage: $0 [vectors|size|counts|symbols PROBE [small] [N]|all]" >&2; exit 2 ;;
 esac

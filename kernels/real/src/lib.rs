@@ -24,6 +24,9 @@
 use core::fmt::{Debug, Display, LowerExp};
 use num_traits::float::FloatCore;
 
+#[cfg(feature = "small")]
+pub mod trig_small;
+
 mod sealed {
     pub trait Sealed {}
     impl Sealed for f32 {}
@@ -165,10 +168,23 @@ pub trait Real:
     fn split(self) -> (Self, Self);
 }
 
+/// sin, cos, sin_cos, tan of `f32`: libm's, or with feature `small` the ones of
+/// `trig_small` (no Payne–Hanek table).
+mod trig_f32 {
+    #[cfg(feature = "small")]
+    pub(crate) use crate::trig_small::{cosf, sincosf, sinf, tanf};
+    #[cfg(not(feature = "small"))]
+    pub(crate) use libm::{cosf, sincosf, sinf, tanf};
+}
+/// sin, cos, sin_cos, tan of `f64`: always libm's.
+mod trig_f64 {
+    pub(crate) use libm::{cos, sin, sincos, tan};
+}
+
 macro_rules! impl_real {
     ($t:ty, $m:ident, $eps:expr, $digits:expr, $split:expr, $splitlim:expr,
      $agm:expr, $carlson:expr, $newton:expr,
-     $sqrt:ident, $cbrt:ident, $sin:ident, $cos:ident, $sincos:ident, $tan:ident,
+     $trig:ident, $sqrt:ident, $cbrt:ident, $sin:ident, $cos:ident, $sincos:ident, $tan:ident,
      $asin:ident, $acos:ident, $atan:ident, $atan2:ident, $exp:ident, $expm1:ident,
      $ln:ident, $ln1p:ident, $sinh:ident, $cosh:ident, $tanh:ident, $asinh:ident,
      $atanh:ident, $hypot:ident, $fma:ident, $copysign:ident, $scalbn:ident, $frexp:ident,
@@ -219,19 +235,19 @@ macro_rules! impl_real {
             }
             #[inline(always)]
             fn sin(self) -> Self {
-                libm::$sin(self)
+                $trig::$sin(self)
             }
             #[inline(always)]
             fn cos(self) -> Self {
-                libm::$cos(self)
+                $trig::$cos(self)
             }
             #[inline(always)]
             fn sin_cos(self) -> (Self, Self) {
-                libm::$sincos(self)
+                $trig::$sincos(self)
             }
             #[inline(always)]
             fn tan(self) -> Self {
-                libm::$tan(self)
+                $trig::$tan(self)
             }
             #[inline(always)]
             fn asin(self) -> Self {
@@ -329,6 +345,7 @@ impl_real!(
     8,
     26,
     8,
+    trig_f32,
     sqrtf,
     cbrtf,
     sinf,
@@ -365,6 +382,7 @@ impl_real!(
     10,
     48,
     12,
+    trig_f64,
     sqrt,
     cbrt,
     sin,

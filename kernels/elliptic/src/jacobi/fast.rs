@@ -44,6 +44,16 @@ pub(crate) fn sncndn<T: Real>(p: &JacobiParam<T>, u: T) -> SnCnDn<T> {
     } else {
         u
     };
+    // Feature `small`: one instantiation per series (all terms, whatever m), ≈ 4 KiB less
+    // code on thumbv7em; the extra terms are below ε where the default build drops them, so
+    // accuracy is the same and only the m-dependent early exit is lost.
+    #[cfg(feature = "small")]
+    match p.kind {
+        Kind::Trig => trig::<T, 6>(p, u),
+        Kind::Hyp => hyp::<T, 3>(p, u),
+        Kind::One => one(u),
+    }
+    #[cfg(not(feature = "small"))]
     match p.kind {
         Kind::Trig => match p.nterms {
             0..=2 => trig::<T, 2>(p, u),
