@@ -105,12 +105,15 @@ impl<T: Real> Rod<T> {
         // atan2 branch: |θ| < π for the increment θ = 3k_φ(P(u+v) − P(u) − P(v)). Two bounds:
         // |θ| ≤ |v| n √(−u1)/√(n_c (u3 − u1)) (f = sn²/(1 − n sn²) ∈ [0, 1/n_c]), and
         // |θ| < 3|k_φ| P(2K) = |φ(s_per) − φ̇(0) s_per| (both P-differences lie in
-        // [0, P(2K)) for |v| < 2K). Accept below 3 (π − 0.14: D and S keep their signs).
+        // [0, P(2K)) for |v| < 2K). Accept below π (with the rounding slack of the turn):
+        // θ → ±π only where u, u + v straddle the peak at K, where S ≈ sn v keeps its sign,
+        // so atan2 cannot jump by 2π.
         let vn = v * self.n;
         let bound_v = T::c(9.0) * self.nc * r.d31;
         let lin = self.phidot0 * self.s_per;
-        let turn = (self.phi_per - lin).abs() + T::c(8.0) * T::EPS * (self.phi_per.abs() + lin.abs());
-        if !(vn * vn * (-r.u1) <= bound_v || turn <= T::THREE) {
+        let turn =
+            (self.phi_per - lin).abs() + T::c(8.0) * T::EPS * (self.phi_per.abs() + lin.abs());
+        if !(vn * vn * (-r.u1) <= bound_v || turn < T::PI) {
             return None;
         }
         let ph = self.phase_unchecked(h);
