@@ -25,13 +25,15 @@ const PV_BUDGET: f64 = 32.0;
 /// issue budget, prints a `SHORTFALL` line, and is reported in the issue note. Delete an entry
 /// once the kernel meets the budget there (the `SHORTFALL` line shows the current figure).
 const SHORTFALLS: &[Shortfall] = &[
-    ("carlson_rd", "f32", "z_extreme", 3.1), // budget 3, measured 3.007
-    ("carlson_rf", "f64", "near_equal", 2.3), // budget 2, measured 2.214
     // Principal values next to a zero of R_J(p < 0): the value is ~1e-3 of ∫|integrand|, and
     // the kernel's error is ≤ 1.4 ulp of that scale (the `ulps/kappa` line): the loss is the
     // cancellation of DLMF 19.20.14's terms, not a wrong value. Budget 32.
     ("carlson_rj", "f32", "pv:p<0", 192.1), // measured 192.042
-    ("carlson_rj", "f64", "pv:p<0", 1913.2), // measured 1913.140
+    // f64: 1913.1 until the R_F kernel carried its mean in double word; that moved R_F's
+    // rounding at the worst point ([6.506, 5.045, 3.058, −2.015], value −1e-4 from terms of
+    // size ≈ 1) by half an ulp of R_F, i.e. 1900 ulps of the result; the ulps/kappa maximum
+    // (1.371) did not change.
+    ("carlson_rj", "f64", "pv:p<0", 3836.2), // measured 3836.140
 ];
 
 fn run_rf<T: Real>(n: usize) -> Vec<(Outcome, f64)> {

@@ -104,9 +104,12 @@ fn rd_core<T: Real>(mut x: T, mut y: T, mut z: T) -> (T, u32) {
     let mut q = rj_q::<T>() * (a - x).abs().max((a - y).abs()).max((a - z).abs());
     // sum = Σ 4^-m / (√z_m (z_m + λ_m)) as sum_h + sum_l: the first term (≈ 3/4 of the
     // result) and the first λ are formed in double word, later steps plainly (their errors
-    // enter with weight 4^-m).
+    // enter with weight 4^-m), but summed with compensation (sum_c): for x, y ≪ z the terms
+    // grow like 2^m over a dozen steps and the plain sum's roundings reached 3.0 ulp (f32
+    // z_extreme; 2.0 with sum_c, +2.5 % / +4 % instructions in f32 / f64).
     let mut sum_h = T::ZERO;
     let mut sum_l = T::ZERO;
+    let mut sum_c = T::ZERO;
     let mut fac = T::ONE;
     let mut n = 0;
     if q >= a {
@@ -128,7 +131,9 @@ fn rd_core<T: Real>(mut x: T, mut y: T, mut z: T) -> (T, u32) {
     while n < T::CARLSON_ITERS && q >= a {
         let (sx, sy, sz) = (x.sqrt(), y.sqrt(), z.sqrt());
         let lam = sx * (sy + sz) + sy * sz;
-        sum_l = sum_l + fac / (sz * (z + lam));
+        let (sh, se) = sum_l.two_sum(fac / (sz * (z + lam)));
+        sum_l = sh;
+        sum_c = sum_c + se;
         fac = fac * quarter;
         x = (x + lam) * quarter;
         y = (y + lam) * quarter;
@@ -160,7 +165,10 @@ fn rd_core<T: Real>(mut x: T, mut y: T, mut z: T) -> (T, u32) {
         // z underflowed to 0 outside the accurate range: +∞ (no NaN from ∞ − ∞)
         return (h3, n);
     }
-    (h3 + (e3h + T::THREE * sum_l + fac * rsqrt3_mul1p(a, t)), n)
+    (
+        h3 + (e3h + T::THREE * (sum_l + sum_c) + fac * rsqrt3_mul1p(a, t)),
+        n,
+    )
 }
 
 /// The R_J series about the mean minus its constant term 1 (DLMF 19.36.2 extended): degree

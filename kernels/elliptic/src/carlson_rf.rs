@@ -103,7 +103,14 @@ fn rf_two_small<T: Real>(x: T, y: T, z: T) -> T {
 
 #[inline(always)]
 fn rf_core<T: Real>(mut x: T, mut y: T, mut z: T) -> (T, u32) {
-    let mut a = (x + y + z) / T::THREE;
+    // the mean A as a double word (a, al), exact to O(ε²) from the exact inputs, and carried
+    // through the steps exactly as A ← (A + λ)/4 with the λ that moves x, y, z: it is the mean
+    // of the arguments without the roundings of x + λ, y + λ, z + λ (these then enter only
+    // through the Z_j, with weight O(Z)). Measured: near_equal (x ≈ y ≪ z)
+    // 2.21 → 1.21 ulp (f64) for +10 % instructions (+6 % f32).
+    let (s1, e1) = x.two_sum(y);
+    let (s2, e2) = s1.two_sum(z);
+    let (mut a, mut al) = div_small_dw(s2, e1 + e2, 3);
     let mut q = rf_q::<T>() * (a - x).abs().max((a - y).abs()).max((a - z).abs());
     let mut n = 0;
     while n < T::CARLSON_ITERS && q >= a {
@@ -113,15 +120,12 @@ fn rf_core<T: Real>(mut x: T, mut y: T, mut z: T) -> (T, u32) {
         x = (x + lam) * quarter;
         y = (y + lam) * quarter;
         z = (z + lam) * quarter;
-        a = (a + lam) * quarter;
+        let (ah, ae) = a.two_sum(lam);
+        al = (al + ae) * quarter;
+        a = ah * quarter;
         q = q * quarter;
         n += 1;
     }
-    // the mean A_n afresh as a double word (its rounding would enter with weight 1/2)
-    let _ = a;
-    let (s1, e1) = x.two_sum(y);
-    let (s2, e2) = s1.two_sum(z);
-    let (a, al) = div_small_dw(s2, e1 + e2, 3);
     let inv = T::ONE / a;
     let xx = ((a - x) + al) * inv;
     let yy = ((a - y) + al) * inv;
