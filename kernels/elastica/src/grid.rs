@@ -21,32 +21,66 @@
 //!   (derived here and checked at 40 digits against quadrature of P). Multiplied by the folded
 //!   coefficient 3k_φ/n = σ√(−u1 n_c)/(2c_Ψ) the constant p cancels exactly
 //!   (n − m = n(−u1)/(u3 − u1), 2c_Ψ = √(u3 − u1)):
-//!   φ(s + h) − φ(s) = φ(h) + atan(3k_φ S/D).
-//!   No 1/n_c appears: the form stays bounded as n → 1.
+//!   φ(s + h) − φ(s) = φ(h) + θ, θ = atan2(3k_φ S, D).
+//!   No 1/n_c appears: the form stays bounded as n → 1. The pair (3k_φ S, D) is a positive
+//!   multiple of (sin θ, cos θ) (D > 0 wherever S = 0), so atan2 gives θ itself for |θ| < π,
+//!   increments beyond π/2 included (checked at 30 digits to θ = 2.76 at n_c = 4e-4).
 //!
 //! Quantities are shift-invariant by whole periods (S, D, cn² do not change under u → u + 2K),
 //! so the anchors use the kernel's own period-reduced phase and the unreduced φ(s_a), z(s_a)
 //! of the exact path; the increments after the anchor are summed in compensated form
 //! (two_sum) relative to the anchor, so rounding does not grow with |φ| or |z|.
 //!
-//! Branch of the arctangent: |3k_φ (P(u+v) − P(u) − P(v))| ≤ |v| n √(−u1)/√(n_c (u3 − u1)),
-//! since both P-differences lie in [0, |v|/n_c]. Where that bound is ≤ 1/2 the principal atan
-//! is the continuous branch (and D > 0); otherwise (n → 1 with a coarse step, the regime of
-//! the ERRATA C1 atan split) the grid uses the exact per-point path.
+//! Keeping the recursion on its orbit (both measured in host-tests `rod_grid`): after each
+//! step (sn, cn) is put back on sn² + cn² = 1 by one Newton step of 1/√r (no division) and dn
+//! is taken from cn, dn = √(m_c + m cn²) (dn > 0 on the real line). Without that the state
+//! drifts to neighbouring orbits of another period: 400 eps after 10³ steps on generic rods,
+//! 10¹² eps near m = 1. The step is v = c_Ψ·h exactly (two_prod), with sn cn dn (v), φ(h), z(h)
+//! corrected to first order for the rounding of fl(c_Ψ h); otherwise the phase drifts by
+//! eps·v per step (18 eps on a grid passing s = 0).
 //!
-//! Resynchronisation: every `GRID_RESYNC` = 64 points the state is rebuilt from the exact path
-//! (one full point: Jacobi, R_D, R_J), so the drift of the recursion stays within the
-//! position budget (measured in host-tests `rod_grid`).
+//! Branch of θ: |θ| ≤ |v| n √(−u1)/√(n_c (u3 − u1)) (f = sn²/(1 − n sn²) ∈ [0, 1/n_c]), and
+//! |θ| < 3|k_φ| P(2K) = |φ(s_per) − φ̇(0) s_per|, the φ-turn per half period (both
+//! P-differences lie in [0, P(2K)) for |v| < 2K). The grid runs where either bound is below π
+//! (θ → ±π only where u, u + v straddle the peak at K, where S ≈ sn v keeps its sign).
+//!
+//! Resynchronisation: every [`GRID_RESYNC`] points the state is rebuilt from the exact path
+//! (one full point: Jacobi, R_D, R_J); its cost is spread over the segment.
 //!
 //! Fallbacks to the exact per-point path: straight rods (u3 = 0), helices (u2 = u3),
 //! homoclinics (m = 1, no period), axis crossings (u2 = 0: n = 1 and the φ_cor staircase),
-//! a step not small against the period (|h| > s_per/8), the atan-branch bound above, a rod
-//! without a Jacobi precompute.
+//! near-separatrix rods m_c < 0.05 (phase held in small cn and dn: the recursion amplified
+//! rounding to 20–500 eps there), a step not small against the period (|h| > s_per/8), a
+//! φ-turn bound ≥ π, a rod without a Jacobi precompute. f32 uses the same path (it pays).
+//!
+//! Measured accuracy (`cargo test -p host-tests --test rod_grid -- --nocapture
+//! --test-threads 2`; |Δr| in eps·max(1, |s|, √u3), the budget 32 of [`Rod::position`]; long
+//! grids of ≥ 10 periods and ≥ 1000 points, 12–120 points per period):
+//!
+//! | set | f64 vs MPFR max / p99 / mean | f32 vs MPFR |
+//! |---|---|---|
+//! | generic | 4.5 / 4.0 / 1.1 | 4.7 / 3.8 / 1.4 |
+//! | n near 1 (ε = 1e-1 … 1e-4, bench rod) | 18.9 / 2.8 / 0.83 | 16.1 / 3.2 / 0.91 |
+//! | n → 1 (ε to 1e-15) | 8.8 / 3.4 / 0.86 | 9.4 / 2.6 / 0.69 |
+//! | u2 → u3 | 3.3 / 1.7 / 0.51 | 2.1 / 1.3 / 0.29 |
+//! | far out (10³ periods) | 3.3 / 2.5 / 0.98 | 1.7 / 1.3 / 0.64 |
+//!
+//! Against the per-point path on all singular sets (≈ 900 rods): ≤ 18.2 (f64), 10.5 (f32).
+//!
+//! Cost: per point one division, two square roots (dn, ρ), one atan2 and one sin_cos plus about
+//! 40 flops; anchors add one exact point per [`GRID_RESYNC`]. The criterion bench
+//! `cargo bench -p benches --bench rod -- "grid|libm_sin_cos"` measured about 4.4× one libm
+//! sin_cos per point (f32 and f64; 4.1–4.6× over runs on a loaded 2-core host) at 64 points per
+//! anchor, against about 28× for the per-point path. The goal of 3× is not met: atan2 and
+//! sin_cos alone cost about 2.5 sin_cos; stepping (cos φ, sin φ) by the rotation
+//! (D + i·3k_φS)/|·| · e^{iφ(h)} instead would remove both (to do, with its phase drift measured).
 use crate::rod::Rod;
 use elastica_real::Real;
 
-/// Points between exact anchors of the incremental grid, per precision (chosen from the
-/// measured drift of the recursion, host-tests `rod_grid`).
+/// Points between exact anchors of the incremental grid (f32 and f64). Measured in
+/// host-tests `rod_grid`: 64 gives max 18.9 eps·scale (n near 1, f64), 256 gave 26.6 (f32) of
+/// the budget 32 for a speed gain within the bench's noise (one anchor ≈ 37 sin_cos, i.e.
+/// 0.6 sin_cos per point at 64).
 pub(crate) const GRID_RESYNC: u32 = 64;
 
 /// Per-grid constants of one step v = c_Ψ h.
