@@ -13,9 +13,11 @@ use elastica_real::Real;
 /// Method (no iteration): with e = (y − x)/x, R_C(x, y) = R_C(1, 1 + e)/√x where
 /// R_C(1, 1 + e) = atan(√e)/√e for e > 0 and atanh(√−e)/√−e = log1p(2√−e/(1+e))/(2√−e) for
 /// −1 < e < 0 (DLMF 19.2.18–19); a 9-term Taylor series for |e| small. For y < 0 the principal
-/// value R_C(x, y) = √(x/(x−y)) R_C(x − y, −y) (DLMF 19.2.20).
+/// value R_C(x, y) = artanh(√(x/(x−y)))/√(x−y) = ½ ln_1p(w)/√(x−y), w = 2√x(√x + √(x−y))/(−y)
+/// (DLMF 19.2.20), with x − y, the square roots, w and (x−y)^(−1/2) in double word.
 ///
-/// Accuracy: see the README table.
+/// Accuracy (host-tests `elliptic_carlson`, against MPFR): max 1.95 ulp `f64`, 1.88 ulp `f32`
+/// over all sets, principal values included (p.v. max 1.65 / 1.45 ulp).
 ///
 /// Errors: [`Error::NotFinite`] for NaN or infinite arguments; [`Error::Domain`] for x < 0 or
 /// y = 0 (the integral diverges).

@@ -34,7 +34,8 @@ pub(crate) fn rj_q<T: Real>() -> T {
 /// take the limiting forms (no iteration): x, y ≪ z: R_D = (3/z)(R_F(x, y, z) − 1/√z);
 /// s, z ≪ l: R_D = 3/(√l √z (√s + √z)) (relative error O(√(small/large)) < ε^1.5).
 ///
-/// Accuracy: see the README table.
+/// Accuracy (host-tests `elliptic_carlson`, against MPFR): max 2.87 ulp `f64` (wide),
+/// 2.34 ulp `f32` (one zero); see also the README table.
 ///
 /// Errors: [`Error::NotFinite`] for NaN or infinite arguments; [`Error::Domain`] for a negative
 /// argument, z = 0, or x = y = 0.

@@ -34,7 +34,9 @@ pub(crate) fn rf_q<T: Real>() -> T {
 /// `carlson_extremes_and_iteration_caps`): 8 duplications in `f64`, 6 in `f32`; 4 / 2 when the
 /// arguments lie within a factor 16 of each other. The cap is `T::CARLSON_ITERS` (48 / 26).
 ///
-/// Accuracy: see the README table (measured against MPFR quadrature in `host-tests`).
+/// Accuracy (host-tests `elliptic_carlson`, against MPFR quadrature): max 1.69 ulp `f64`
+/// (P99 ≤ 1.30), 1.82 ulp `f32`, over uniform, wide (1e-300..1e300), one-zero and near-equal
+/// sets; see also the README table.
 ///
 /// Errors: [`Error::NotFinite`] for NaN or infinite arguments, [`Error::Domain`] for a negative
 /// argument or two zero arguments.

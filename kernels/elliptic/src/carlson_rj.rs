@@ -36,7 +36,9 @@ use elastica_real::Real;
 /// `rj_wide`), and principal values there skip the scaling (measured against MPFR in
 /// host-tests/tests/elliptic_extremes.rs: ≤ 3.4 ulp in f64 and f32).
 ///
-/// Accuracy: see the README table.
+/// Accuracy (host-tests `elliptic_carlson`, against MPFR): p > 0 max 3.70 ulp `f64`
+/// (uniform), 3.70 ulp `f32`; principal values ≤ 3.3 ulp except next to a zero of R_J, where
+/// the terms of DLMF 19.20.14 cancel (≤ 1.4 ulp of their scale); see also the README table.
 ///
 /// Errors: [`Error::NotFinite`] for NaN or infinite arguments; [`Error::Domain`] for a negative
 /// x, y or z, two zeros among them, or p = 0.
