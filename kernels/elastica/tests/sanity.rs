@@ -355,8 +355,13 @@ fn batch_matches_single() {
     let rod = Rod::new(0.3f64, 0.2, 1.5).unwrap();
     let mut out = [[0.0; 3]; 16];
     rod.positions_grid(-2.0, 0.5, &mut out).unwrap();
+    // the grid steps by addition theorems (module grid): equal to the per-point path within
+    // the position budget 32 eps·max(1, |s|, √u3), not bitwise
+    let sq3 = rod.constants().u3.sqrt();
     for (i, o) in out.iter().enumerate() {
-        assert_eq!(*o, rod.position(-2.0 + 0.5 * i as f64).unwrap());
+        let s = -2.0 + 0.5 * i as f64;
+        let d = norm(sub(*o, rod.position(s).unwrap()));
+        assert!(d <= 32.0 * f64::EPSILON * s.abs().max(1.0).max(sq3), "k={i}: {d:e}");
     }
     let v = rod.positions_grid_vec::<8>(0.0, 1.0, 20).unwrap();
     assert_eq!(v.len(), 8);
