@@ -30,7 +30,12 @@ const SHORTFALLS: &[Shortfall] = &[
     // Principal values next to a zero of Π (value 9.4e-5 from terms of 3e-3 at the worst
     // point, ≤ 0.46 ulp/κ): the two terms s R_C and (ν/3) s³ R_J cancel, and their own
     // roundings (≈ 1 ulp each) are amplified by that ratio; not the input rounding any more.
-    ("ellip_piinc", "f64", "pv:n*sin2>1", 55.7), // budget 32, measured 55.625
+    // Raised 55.7 → 87.7 on 2026-12-13: R_J's first duplication term gained first-order
+    // corrections (uniform set 4.30 → 3.70 ulp, now within budget); at this cancelling point
+    // its rounding moved, 55.6 → 87.6 ulp, while the error in ulps of the terms' scale (ulp/κ)
+    // stayed at 0.407 max and the set's P99 fell 12.3 → 10.3. The conditioning, not the kernel,
+    // sets this figure.
+    ("ellip_piinc", "f64", "pv:n*sin2>1", 87.7), // budget 32, measured 87.625
 ];
 
 fn run_fe<T: Real>(n: usize, which: &str) -> Vec<(Outcome, f64)> {
