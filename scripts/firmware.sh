@@ -3,7 +3,7 @@
 #
 #   bash scripts/firmware.sh            # = vectors + size + counts, prints the markdown tables
 #   bash scripts/firmware.sh vectors    # run the MPFR test vectors on the chip; exit status = pass/fail
-#   bash scripts/firmware.sh size       # .text bytes of the size probes, opt-level "s" and 3, LTO,
+#   bash scripts/firmware.sh size       # .text bytes of the size probes, opt-level "s", 3 and "z", LTO,
 #                                       # default features and the kernels' `small` feature
 #   bash scripts/firmware.sh symbols rod-pos-f32 [small] [N]   # its N largest symbols (binutils nm)
 #   bash scripts/firmware.sh counts     # instructions per kernel call (QEMU -icount shift=0 + SysTick)
@@ -57,9 +57,11 @@ vectors() {
 size() {
   cargo build --release -q --bins
   cargo build --profile release-o3 -q --bins
+  cargo build --profile release-z -q --bins
   # The same probes with the kernels' `small` feature (own target dir: features change the deps).
   CARGO_TARGET_DIR=target/small cargo build --release -q --bins --features small
   CARGO_TARGET_DIR=target/small cargo build --profile release-o3 -q --bins --features small
+  CARGO_TARGET_DIR=target/small cargo build --profile release-z -q --bins --features small
   local probes=(empty rod-pos-f32 rod-frame-f32 elliptic-f32 rod-pos-f64 rod-frame-f64 elliptic-f64)
   local desc=(
     "baseline: cortex-m-rt image, empty loop"
@@ -69,8 +71,8 @@ size() {
     "rod, positions only, f64"
     "rod, full frame, f64"
     "elliptic kernel alone, f64")
-  echo "| probe (bin) | what | features | .text, opt \"s\" | .text, opt 3 | .rodata \"s\" / 3 |"
-  echo "|---|---|---|---:|---:|---:|"
+  echo "| probe (bin) | what | features | .text, opt \"s\" | .text, opt 3 | .text, opt \"z\" | .rodata \"s\" / 3 |"
+  echo "|---|---|---|---:|---:|---:|---:|"
   for i in "${!probes[@]}"; do
     local p=${probes[$i]}
     for f in default small; do
@@ -79,8 +81,10 @@ size() {
       [ "$f" = small ] && [ "$p" = empty ] && continue
       read -r ts rs < <(elf_sizes $dir/$T/release/size-$p)
       read -r t3 r3 < <(elf_sizes $dir/$T/release-o3/size-$p)
-      printf '| size-%s | %s | %s | %d (%.1f KiB) | %d (%.1f KiB) | %d / %d |\n' "$p" "${desc[$i]}" \
-        "$f" "$ts" "$(awk "BEGIN{print $ts/1024}")" "$t3" "$(awk "BEGIN{print $t3/1024}")" "$rs" "$r3"
+      read -r tz _ < <(elf_sizes $dir/$T/release-z/size-$p)
+      printf '| size-%s | %s | %s | %d (%.1f KiB) | %d (%.1f KiB) | %d (%.1f KiB) | %d / %d |\n' \
+        "$p" "${desc[$i]}" "$f" "$ts" "$(awk "BEGIN{print $ts/1024}")" \
+        "$t3" "$(awk "BEGIN{print $t3/1024}")" "$tz" "$(awk "BEGIN{print $tz/1024}")" "$rs" "$r3"
     done
   done
 }

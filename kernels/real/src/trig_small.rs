@@ -33,12 +33,14 @@ const INV_PIO2: f64 = core::f64::consts::FRAC_2_PI;
 /// π/2 = PIO2_1 + PIO2_1T to 25 + 53 bits (PIO2_1 has 25 bits, so n·PIO2_1 is exact for n < 2^28).
 const PIO2_1: f64 = 1.570_796_310_901_641_845_70;
 const PIO2_1T: f64 = 1.589_325_477_352_819_669_16e-8;
+/// π/2 to 53 bits (libm's windows |x| < 9π/4).
+const PIO2: f64 = core::f64::consts::FRAC_PI_2;
 /// 1/(2π) to 53 bits, 2π to 53 bits.
 const INV_2PI: f64 = 0.5 * core::f64::consts::FRAC_1_PI;
 const TWO_PI: f64 = core::f64::consts::TAU;
 
 /// sin on [−π/4, π/4] (|sin x/x − s(x)| < 2^-37.5; libm k_sinf, FreeBSD k_sinf.c).
-#[inline(always)]
+#[inline(never)]
 fn k_sin(x: f64) -> f32 {
     const S1: f64 = -0.166_666_666_416_265_235_595;
     const S2: f64 = 0.008_333_329_385_889_463_175_6;
@@ -52,7 +54,7 @@ fn k_sin(x: f64) -> f32 {
 }
 
 /// cos on [−π/4, π/4] (|cos x − c(x)| < 2^-34.1; libm k_cosf, FreeBSD k_cosf.c).
-#[inline(always)]
+#[inline(never)]
 fn k_cos(x: f64) -> f32 {
     const C0: f64 = -0.499_999_997_251_031_003_120;
     const C1: f64 = 0.041_666_623_323_739_063_189_4;
@@ -64,25 +66,58 @@ fn k_cos(x: f64) -> f32 {
     (((1.0 + z * C0) + w * C1) + (w * z) * r) as f32
 }
 
-/// sin x and cos x (module docs for the domain and accuracy).
+/// x = n·π/2 + y with |y| ≤ π/4 + tiny (y = NaN for ±∞, NaN): the quadrant n mod 4 and y.
 #[inline(never)]
-pub fn sincosf(x: f32) -> (f32, f32) {
+fn reduce(x: f32) -> (i32, f64) {
     if !x.is_finite() {
-        return (f32::NAN, f32::NAN);
+        return (0, f64::NAN);
     }
+    let ax = x.abs();
     let mut x64 = x as f64;
     // |x| ≥ 2^28·π/2: reduce by 2π first (bounded, not accurate: module docs).
-    if x64.abs() >= 421_657_428.0 {
+    if ax >= 421_657_400.0 {
         let q = x64 * INV_2PI;
         x64 = (q - libm::rint(q)) * TWO_PI;
     }
-    // Medium Cody–Waite reduction (FreeBSD e_rem_pio2f.c): x = n·π/2 + y, |y| ≤ π/4 + tiny.
-    let f_n = (x64 * INV_PIO2 + TOINT) - TOINT;
-    let y = x64 - f_n * PIO2_1 - f_n * PIO2_1T;
+    // x = n·π/2 + y, |y| ≤ π/4 + tiny, as libm does it: near zero no reduction; for
+    // |x| < 7 (|n| ≤ 4, libm's windows up to 9π/4) the quadrant from an f32 product (hardware
+    // on the M4F; |t| < 4.5, so its rounding cannot move n) and one subtraction of n·π/2
+    // rounded to 53 bits; beyond, FreeBSD's medium reduction with π/2 to 25 + 53 bits
+    // (e_rem_pio2f.c), valid for |x| < 2^28·π/2.
+    let (n, y) = if ax <= core::f32::consts::FRAC_PI_4 {
+        (0, x64)
+    } else if ax < 7.0 {
+        let t = ax * core::f32::consts::FRAC_2_PI;
+        let k = ((t + 12_582_912.0) - 12_582_912.0) as i32;
+        // k·π/2 rounded to 53 bits, as libm's S1PIO2 … S4PIO2: one f64 addition (soft-float
+        // on the M4F, so no multiplication here).
+        let off = match k {
+            0 => 0.0,
+            1 => PIO2,
+            2 => 2.0 * PIO2,
+            3 => 3.0 * PIO2,
+            _ => 4.0 * PIO2,
+        };
+        if x < 0.0 {
+            (-k, x64 + off)
+        } else {
+            (k, x64 - off)
+        }
+    } else {
+        let f_n = (x64 * INV_PIO2 + TOINT) - TOINT;
+        (f_n as i32, x64 - f_n * PIO2_1 - f_n * PIO2_1T)
+    };
+    // f_n is an integer with |f_n| < 2^28: the cast is exact (and saturating in any case).
+    (n & 3, y)
+}
+
+/// sin x and cos x (module docs for the domain and accuracy).
+#[inline(never)]
+pub fn sincosf(x: f32) -> (f32, f32) {
+    let (n, y) = reduce(x);
     let s = k_sin(y);
     let c = k_cos(y);
-    // f_n is an integer with |f_n| < 2^28: the cast is exact (and saturating in any case).
-    match (f_n as i32) & 3 {
+    match n {
         0 => (s, c),
         1 => (c, -s),
         2 => (-s, -c),
@@ -90,16 +125,28 @@ pub fn sincosf(x: f32) -> (f32, f32) {
     }
 }
 
-/// sin x (see [`sincosf`]).
-#[inline(always)]
+/// sin x (see [`sincosf`]; one kernel only).
+#[inline(never)]
 pub fn sinf(x: f32) -> f32 {
-    sincosf(x).0
+    let (n, y) = reduce(x);
+    match n {
+        0 => k_sin(y),
+        1 => k_cos(y),
+        2 => -k_sin(y),
+        _ => -k_cos(y),
+    }
 }
 
-/// cos x (see [`sincosf`]).
-#[inline(always)]
+/// cos x (see [`sincosf`]; one kernel only).
+#[inline(never)]
 pub fn cosf(x: f32) -> f32 {
-    sincosf(x).1
+    let (n, y) = reduce(x);
+    match n {
+        0 => k_cos(y),
+        1 => -k_sin(y),
+        2 => -k_cos(y),
+        _ => k_sin(y),
+    }
 }
 
 /// tan x = sin x / cos x (one rounding more than libm's tanf, ≤ 2 ulp).
@@ -130,6 +177,9 @@ mod tests {
                 let (s, c) = sincosf(v);
                 let (ls, lc) = libm::sincosf(v);
                 worst = worst.max(ulps(s, ls)).max(ulps(c, lc));
+                worst = worst.max(ulps(sinf(v), libm::sinf(v)));
+                worst = worst.max(ulps(cosf(v), libm::cosf(v)));
+                assert_eq!((sinf(v), cosf(v)), (s, c));
             }
             x *= 1.0007;
         }
