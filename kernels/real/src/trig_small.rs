@@ -3,12 +3,12 @@
 //!
 //! libm's `sinf`/`cosf`/`sincosf` link `rem_pio2f` with the Payne–Hanek table of 2/π for
 //! |x| ≥ 2^28·π/2 (2.5 KiB of `.text` on thumbv7em, a quarter of a positions-only f32 rod's
-//! elliptic code). Here the same FreeBSD/musl algorithm is kept for |x| < 2^28·π/2 (the
-//! "medium" Cody–Waite reduction in f64 with π/2 to 25 + 53 bits, then libm's degree-8/9
-//! kernels k_sinf/k_cosf in f64, which Rust's libm also uses for f32), so there the result is
-//! libm's to within its ≤ 1 ulp error bound (measured: identical to libm's bits except in the
-//! small-multiples-of-π/2 windows |x| ≤ 9π/4, where libm subtracts a 53-bit multiple of π/2
-//! and this code the 78-bit one; both within 1 ulp).
+//! elliptic code). Here libm's algorithm is kept for |x| < 2^28·π/2: sin x = x, cos x = 1
+//! below 2^-12; no reduction below π/4; for |x| < 7 one subtraction of k·π/2 rounded to 53 bits
+//! (libm's windows up to 9π/4); beyond, the "medium" Cody–Waite reduction in f64 with π/2 to
+//! 25 + 53 bits; then libm's degree-8/9 kernels k_sinf/k_cosf in f64 (which Rust's libm also
+//! uses for f32). So there the result is libm's up to the choice of window at the window
+//! edges (the unit test asserts ≤ 1 ulp from libm over 1e-30..4.2e8, both signs).
 //!
 //! Beyond 2^28·π/2 ≈ 4.2e8, where one ulp of an f32 is already ≥ 32 rad, x is first
 //! reduced by 2π in f64 (x/(2π) rounded to 53 bits, its fraction exact): the result is then a
@@ -33,6 +33,8 @@ const INV_PIO2: f64 = core::f64::consts::FRAC_2_PI;
 /// π/2 = PIO2_1 + PIO2_1T to 25 + 53 bits (PIO2_1 has 25 bits, so n·PIO2_1 is exact for n < 2^28).
 const PIO2_1: f64 = 1.570_796_310_901_641_845_70;
 const PIO2_1T: f64 = 1.589_325_477_352_819_669_16e-8;
+/// 2^-12: below it sin x = x and cos x = 1 after rounding to f32 (libm's threshold).
+const TINY: f32 = 1.0 / 4096.0;
 /// π/2 to 53 bits (libm's windows |x| < 9π/4).
 const PIO2: f64 = core::f64::consts::FRAC_PI_2;
 /// 1/(2π) to 53 bits, 2π to 53 bits.
@@ -114,6 +116,10 @@ fn reduce(x: f32) -> (i32, f64) {
 /// sin x and cos x (module docs for the domain and accuracy).
 #[inline(never)]
 pub fn sincosf(x: f32) -> (f32, f32) {
+    // |x| < 2^-12: sin x = x and cos x = 1 to f32 rounding (libm's early exit; no kernels).
+    if x.abs() < TINY {
+        return (x, 1.0);
+    }
     let (n, y) = reduce(x);
     let s = k_sin(y);
     let c = k_cos(y);
@@ -128,6 +134,9 @@ pub fn sincosf(x: f32) -> (f32, f32) {
 /// sin x (see [`sincosf`]; one kernel only).
 #[inline(never)]
 pub fn sinf(x: f32) -> f32 {
+    if x.abs() < TINY {
+        return x;
+    }
     let (n, y) = reduce(x);
     match n {
         0 => k_sin(y),
@@ -140,6 +149,9 @@ pub fn sinf(x: f32) -> f32 {
 /// cos x (see [`sincosf`]; one kernel only).
 #[inline(never)]
 pub fn cosf(x: f32) -> f32 {
+    if x.abs() < TINY {
+        return 1.0;
+    }
     let (n, y) = reduce(x);
     match n {
         0 => k_cos(y),
