@@ -145,8 +145,11 @@ impl<T: Real> Rod<T> {
                 // The window holds no sign change: seen only at an exact axis crossing
                 // (u2 = 0) at s = s_per/2 + k s_per, where the φ_cor step puts φ̃ = ±π/2 on
                 // the window's edge while ρ ≈ 0. The vertical bound alone always brackets a
-                // root (f(c0 − r) ≥ 0 ≥ f(c0 + r)), and it is short there (r ∝ ρ).
-                Err(_) => newton_bracketed(&f, &df, t0, c0 - r, c0 + r)?,
+                // root (f(c0 − r) ≥ 0 ≥ f(c0 + r)), and it is short there (r ∝ ρ). In
+                // floating point its end values can miss the sign by the rounding of
+                // z̃ − c_z c0 when r is that small; every root lies within r of c0, so c0 is
+                // then the answer to within r.
+                Err(_) => newton_bracketed(&f, &df, t0, c0 - r, c0 + r).unwrap_or(c0),
             }
         };
         Ok(Proj {
@@ -170,7 +173,8 @@ impl<T: Real> Rod<T> {
     /// the root there is unique (a local minimum of |r − r_H|); any root also has
     /// |z − c_z s_H| ≤ |c_φ| ρH ρ/|c_z| (where f's sign is guaranteed). The bracket is the
     /// intersection; where the window holds no sign change (seen only at an exact axis crossing
-    /// at s = s_per/2 + k s_per) the vertical bound alone is used. Exact forms at c_z = 0
+    /// at s = s_per/2 + k s_per) the vertical bound alone is used, and where rounding leaves even
+    /// that without a sign change (its width r ∝ ρ ≈ 0), its centre z̃/c_z (within r of the root). Exact forms at c_z = 0
     /// (δ = 0) and c_φ = 0 or ρ = 0 (s_H = z/c_z). Safeguarded Newton, fixed cap 4p + 64 steps
     /// (p = significand bits: the bisection worst case), a few steps in practice. This branch
     /// agrees with a continuation from s = 0 to 2.8e-15·s_per over 1186 test rods; it is the
@@ -178,7 +182,7 @@ impl<T: Real> Rod<T> {
     ///
     /// Domain: finite s on a rod with a core helix (not straight; c_φ, c_z not both 0).
     /// Errors: `Undefined` for non-finite s, straight rods and a degenerate core helix
-    /// (`NoBracket` only if even the vertical bracket fails, i.e. for non-finite intermediates).
+    /// (`NoBracket` is not returned: the vertical bracket's centre is the last resort).
     ///
     /// Accuracy (host-tests `rod_geometry` `p_g_f64`/`p_g_f32`, against an MPFR Newton solve
     /// of (r − r_H)·r_H' = 0 on the MPFR reference rod and core helix; max f64 / f32): forward
