@@ -272,9 +272,16 @@ fn batches_and_errors() {
         let s: Vec<f64> = (0..100).map(|k| -7.3 + k as f64 * 0.37).collect();
         let mut out2 = vec![[0.0; 3]; 100];
         f.positions_into(&s, &mut out2).unwrap();
+        // positions_into is the per-point path (bitwise); the grid of a fallback rod is
+        // Rod::positions_grid, which steps by addition theorems: equal within the position
+        // budget 32 eps·max(1, |s|, √u3), not bitwise
+        let sq3 = rod.constants().u3.sqrt();
         for k in 0..100 {
-            assert_eq!(out[k], f.position(s[k]).unwrap());
-            assert_eq!(out2[k], out[k]);
+            let p = f.position(s[k]).unwrap();
+            assert_eq!(out2[k], p);
+            let d = (0..3).map(|i| (out[k][i] - p[i]).powi(2)).sum::<f64>().sqrt();
+            let tol = 32.0 * f64::EPSILON * s[k].abs().max(1.0).max(sq3);
+            assert!(d <= tol, "({l}, {t}, {a}) k={k}: grid vs point {d:e} > {tol:e}");
         }
         assert!(f.position(f64::NAN).is_err());
         assert!(f.positions_grid(0.0, f64::INFINITY, &mut out).is_err());
