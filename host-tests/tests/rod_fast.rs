@@ -279,9 +279,15 @@ fn batches_and_errors() {
         for k in 0..100 {
             let p = f.position(s[k]).unwrap();
             assert_eq!(out2[k], p);
-            let d = (0..3).map(|i| (out[k][i] - p[i]).powi(2)).sum::<f64>().sqrt();
+            let d = (0..3)
+                .map(|i| (out[k][i] - p[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
             let tol = 32.0 * f64::EPSILON * s[k].abs().max(1.0).max(sq3);
-            assert!(d <= tol, "({l}, {t}, {a}) k={k}: grid vs point {d:e} > {tol:e}");
+            assert!(
+                d <= tol,
+                "({l}, {t}, {a}) k={k}: grid vs point {d:e} > {tol:e}"
+            );
         }
         assert!(f.position(f64::NAN).is_err());
         assert!(f.positions_grid(0.0, f64::INFINITY, &mut out).is_err());
