@@ -25,12 +25,7 @@ const PV_BUDGET: f64 = 32.0;
 /// issue budget, prints a `SHORTFALL` line, and is reported in the issue note. Delete an entry
 /// once the kernel meets the budget there (the `SHORTFALL` line shows the current figure).
 const SHORTFALLS: &[Shortfall] = &[
-    ("ellip_pi", "f32", "n=m", 4.1),        // budget 4, measured 4.007
-    ("ellip_pi", "f64", "n=m", 4.1),        // budget 4, measured 4.051
-    ("ellip_pi_c", "f32", "nc,mc->0", 4.5), // budget 4, measured 4.432
     ("ellip_pi_c", "f64", "nc,mc->0", 5.7), // budget 4, measured 5.612
-    ("ellip_pi_c", "f64", "nc:1e-1..1e-16", 4.2), // budget 4, measured 4.120
-    ("ellip_pi_c", "f64", "nc=mc", 4.8),    // budget 4, measured 4.780
 ];
 
 fn run_ke<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
