@@ -23,11 +23,9 @@ const PI_BUDGET: f64 = 4.0;
 const PV_BUDGET: f64 = 32.0;
 
 /// Sets that do not meet the issue budget assert their measured max here (rounded up to 0.1).
-const SHORTFALLS: &[Shortfall] = &[
-    // principal values at n sin²φ ≫ 1 that nearly cancel (κ ≈ 60 at the worst point, 0.96
-    // ulp/κ): the rounding of sin φ alone moves the value by that many ulps
-    ("ellip_piinc", "f32", "piinc:n>>1", 56.9), // budget 32, measured 56.879
-];
+/// Empty since 2026-12-13: f32 principal values at n sin²φ ≫ 1 (56.9 ulp before) measure
+/// 7.1 ulp after R_C's principal value moved to double word (DLMF 19.2.20).
+const SHORTFALLS: &[Shortfall] = &[];
 
 /// Saved fuzz findings of fuzz/regressions/elliptic (were NaN): (function, inputs).
 const FUZZ_FOUND: &[(&str, [f64; 4])] = &[
