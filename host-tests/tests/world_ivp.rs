@@ -65,13 +65,14 @@ const BUDGET: f64 = 64.0;
 ///   a point of the orbit, the other roots from p3/(u − u0); the roots constructors keep the
 ///   differences exact, DESIGN "Roots of p3") and a − 2 = |m⊥|² − |t − e_k|² (no cancellation),
 ///   not from a rounded a.
-/// - "nearly force-free" (|F| = ε|M|²/K0): the canonical axis lies at |M⊥|/|F| from the rod, so
-///   r0 + μ̃ R (r_c(s* + σ/μ̃) − r_c(s*)) cancels about |m| = |M|/√(K0|F|) digits-worth
-///   (|Δr| ≈ eps |m| μ̃): f64 is over budget for ε ≤ 1e-4 (|m| ≥ 1e2) up to the switch at
-///   |m|² ≈ 8e37, f32 at ε = 1e-4 (the f32 switch at |m|² ≈ 1.6e4 happens at ε ≤ 1e-6, where
-///   the fall-back is within budget here). Floor ≤ 0.95. Fix direction: switch to the force-free
-///   form (plus its first-order correction in F) when eps·|m| exceeds the neglected F|σ|³/(6K0)
-///   term, or evaluate the difference r_c(s* + σ̃) − r_c(s*) without cancellation.
+/// - "nearly force-free" (|F| = ε|M|²/K0): positions now within budget (f64 9.26 / f32 25.0, were
+///   6979 / 119 at commit 0f9e4e5): the displacement from s* by the addition theorems
+///   (`Rod::displacement_between`, no difference of points √u0 ≈ |m| from the axis), φ̇(0) from
+///   eq. 2.25b instead of λ/2 + σ√(−u1 n_c)/2 (which cancels for |m| ≫ 1), s* from the state's
+///   gaps u3 − u0, u0 − u2, and the force-free switch only up to σ_d = μ̃(6ε)^(1/3).
+///   The frames remain over budget (f64 1.59e8, f32 2806; unchanged by that fix): the canonical
+///   tangent and frame at s* (eval.rs `tangent_at`: ρφ̇ = q/(2ρ) + λρ/2 with λρ/2 ≈ 2e6 against
+///   |t| = 1 at |m| ≈ 1e4; the frame kernel likewise) cancel about λρ digits-worth.
 type Shortfall = (&'static str, &'static str, &'static str, f64);
 const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f64", "position", 2.2e14), // measured 2.177e14
@@ -86,9 +87,7 @@ const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned, stable", "f32", "position", 2.3e3), // measured 2253
     ("t, F, M aligned, stable", "f32", "frame", 4.9e3), // measured 4846
     ("t, F, M aligned, stable", "f32", "moment", 5.7e2), // measured 563.2
-    ("nearly force-free", "f64", "position", 7.0e3), // measured 6979
-    ("nearly force-free", "f64", "frame", 1.6e8),   // measured 1.581e8
-    ("nearly force-free", "f32", "position", 120.0), // measured 119.09
+    ("nearly force-free", "f64", "frame", 1.6e8),   // measured 1.593e8
     ("nearly force-free", "f32", "frame", 2.9e3),   // measured 2806
 ];
 

@@ -279,3 +279,113 @@ impl<T: Real> Rod<T> {
         Some(())
     }
 }
+
+impl<T: Real> Rod<T> {
+    /// r(s0 + Δ) − r(s0) in the canonical frame without the cancellation of two far points
+    /// (issue 9, nearly force-free world rods: the axis is at √u0 ≫ |r(s0 + Δ) − r(s0)|).
+    /// `None` where a fallback of the grid applies (straight, helix, homoclinic, axis, no
+    /// Jacobi precompute, φ-turn bound ≥ π); the caller then differences the exact path.
+    ///
+    /// Δ = k s_per + δ (|δ| ≤ s_per/2, δ by two_prod), u = c_Ψ s0' (reduced), v = c_Ψ δ;
+    /// sn cn dn (u + v) by DLMF 22.8.1–3; Δz = k z(s_per) + z(δ) + 3k_z S (DLMF 22.16.27),
+    /// Δφ = k φ(s_per) + φ(δ) + atan2(3k_φ S, D) (module docs), S = sn u sn v sn(u+v),
+    /// D = n_c + n cn u cn v cn(u+v). In the plane
+    /// ρ e^{iφ} − ρ0 e^{iφ0} = e^{iφ0}[(ρ − ρ0) cos Δφ − 2ρ0 sin²(Δφ/2) + iρ sin Δφ],
+    /// ρ − ρ0 = (u − u0)/(ρ + ρ0), u − u0 = −(u3 − u2)(sn1 − sn0)(sn1 + sn0) with
+    /// sn1 − sn0 = [snv cn0 dn0 + sn0 snv²(m sn0² − dnv/(1 + cnv) − m/(1 + dnv))]/δ_den
+    /// (cn v dn v − 1 written through sn²v: no cancellation as v → 0).
+    /// φ̇(0) = (λ + σ√(−u1 n_c))/2 (the rod's form) where its terms do not cancel, else the
+    /// same rate from eq. 2.25b at s = 0 (u = u3): φ̇(0) = (tP − λ(a − u3)/2)/u3 = (tP − λ v1/2)/u3,
+    /// whose terms do not cancel there (a − u3 = v1 is kept small and exact by the roots).
+    pub(crate) fn phidot0_stable(&self) -> T {
+        let lam = self.lambda;
+        if self.r.u3 > T::ZERO && self.phidot0.abs() * T::c(4.0) < lam.abs() {
+            (self.tp - lam * self.r.v1 * T::HALF) / self.r.u3
+        } else {
+            self.phidot0
+        }
+    }
+
+    pub(crate) fn displacement_between(&self, s0: T, delta: T) -> Option<[T; 3]> {
+        let sg = &self.sing;
+        if sg.straight || sg.helix || sg.homoclinic || sg.axis || self.jac.is_none() {
+            return None;
+        }
+        if !(s0.is_finite() && delta.is_finite() && self.s_per > T::ZERO) {
+            return None;
+        }
+        let one = T::ONE;
+        let r = &self.r;
+        let k = (delta / self.s_per).rint();
+        let dl = if k == T::ZERO {
+            delta
+        } else {
+            let (p, e) = k.two_prod(self.s_per);
+            (delta - p) - e
+        };
+        let v = self.c_psi * dl;
+        // φ-turn bound (as in `grid_step`)
+        let vn = v * self.n;
+        let bound_v = T::c(9.0) * self.nc * r.d31;
+        let lin = self.phidot0 * self.s_per;
+        let turn =
+            (self.phi_per - lin).abs() + T::c(8.0) * T::EPS * (self.phi_per.abs() + lin.abs());
+        if !(vn * vn * (-r.u1) <= bound_v || turn < T::PI) {
+            return None;
+        }
+        let pv = self.phase_unchecked(dl);
+        if pv.k != T::ZERO {
+            return None;
+        }
+        let cv = self.cyl_at(&pv);
+        // φ(δ) with the stable φ̇(0) (see `phidot0_stable`): the rod's φ̇(0) = (λ + σ√(−u1 n_c))/2
+        // cancels where the two terms are large and nearly opposite (|m| ≫ 1)
+        let pd = self.phidot0_stable();
+        let phi_v = cv.phi? + (pd - self.phidot0) * dl;
+        let p0 = self.phase_unchecked(s0);
+        let c0 = self.cyl_at(&p0);
+        let phi0 = c0.phi?;
+        let (m, n) = (self.m, self.n);
+        let (sn0, cn0, dn0) = (p0.sn, p0.cn, p0.dn);
+        let (snv, cnv, dnv) = (pv.sn, pv.cn, pv.dn);
+        // δ_den = 1 − m sn0² snv² = dn0² + m cnv² sn0² (DLMF 22.8, no cancellation)
+        let den = dn0 * dn0 + m * (cnv * cnv) * (sn0 * sn0);
+        if !(den > T::ZERO) {
+            return None;
+        }
+        let inv = one / den;
+        let sn1 = (sn0 * (cnv * dnv) + snv * (cn0 * dn0)) * inv;
+        let cn1 = (cn0 * cnv - (sn0 * snv) * (dn0 * dnv)) * inv;
+        let snv2 = snv * snv;
+        let br = m * (sn0 * sn0) - dnv / (one + cnv) - m / (one + dnv);
+        let dsn = (snv * (cn0 * dn0) + sn0 * snv2 * br) * inv;
+        let du = -r.d23 * dsn * (sn1 + sn0);
+        let rho1 = (r.u2 + r.d23 * (cn1 * cn1)).max(T::ZERO).sqrt();
+        let rho0 = c0.rho;
+        let rs = rho1 + rho0;
+        let drho = if rs > T::ZERO { du / rs } else { T::ZERO };
+        // increments (module docs)
+        let sprod = sn0 * snv * sn1;
+        let d = self.nc + n * (cn0 * cnv * cn1);
+        let th = (T::THREE * self.kphi * sprod).atan2(d);
+        let dz_red = cv.z + T::THREE * self.kz * sprod;
+        let dphi_red = phi_v + th;
+        let (dz, dphi) = if k == T::ZERO {
+            (dz_red, dphi_red)
+        } else {
+            let phi_per = self.phi_per + (pd - self.phidot0) * self.s_per;
+            (k * self.z_per + dz_red, k * phi_per + dphi_red)
+        };
+        let (sd, cd) = dphi.sin_cos();
+        let sh = (dphi * T::HALF).sin();
+        let px = drho * cd - T::TWO * rho0 * (sh * sh);
+        let py = rho1 * sd;
+        let (s0p, c0p) = phi0.sin_cos();
+        let out = [px * c0p - py * s0p, px * s0p + py * c0p, dz];
+        if out.iter().all(|x| x.is_finite()) {
+            Some(out)
+        } else {
+            None
+        }
+    }
+}

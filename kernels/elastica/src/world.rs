@@ -78,6 +78,17 @@
 //! fixed (u3 ≈ |M|²/(K0F)) it keeps the error bounded where the closed form loses digits.
 //! State, position and frame at σ = 0 are then the inputs exactly.
 //!
+//! Far from the canonical axis (u2 ≥ 64 max(1, u3 − u2): large |m|, nearly force-free) the
+//! positions do not difference r_c(s* + σ/μ̃) − r_c(s*) (two points √u0 from the axis, error
+//! ε μ̃ √u3): the displacement from s* comes from the addition theorems of sn cn dn, of the
+//! z-term (DLMF 22.16.27) and of the φ-term (`Rod::displacement_between` in grid.rs), with
+//! ρ − ρ0 = (u − u0)/(ρ + ρ0), u − u0 = −(u3 − u2)(sn − sn0)(sn + sn0) and
+//! ρe^{iφ} − ρ0e^{iφ0} = e^{iφ0}[(ρ − ρ0) cos Δφ − 2ρ0 sin²(Δφ/2) + iρ sin Δφ]; φ̇(0) there is
+//! (tP − λ(a − u3)/2)/u3 (eq. 2.25b at u = u3), since λ/2 + σ√(−u1 n_c)/2 cancels for |m| ≫ 1,
+//! and s* takes sn² = (u3 − u0)/(u3 − u2) from the state's own gaps (the shifted cubic of
+//! `state_roots`), since u3 − u0 from the rounded (λ, tP, a ≈ |m|²) cancels. The force-free
+//! positions are then used only for |σ| ≤ σ_d = μ̃ (6ε)^(1/3) (where F σ³/(6K0) ≤ ε μ̃).
+//!
 //! The loads of a force-free rod are the given F (kept as given, so a tiny F below the threshold
 //! still balances: M(σ) = M0 + F × (r(σ) − r0)) and that moment. Neglecting a small F costs, to
 //! leading order, |Δr| ≈ F|σ|³/(6K0) (the deflection of a cantilever under F): measured by the
@@ -99,8 +110,10 @@
 //! - f32 against f64 positions over |σ| ≤ 3 on 86 random and singular states, in
 //!   ε32 μ̃ max(1, |σ|/μ̃) (the issue-9 budget form, 64): max 31.7, p99 11.3, mean 4.1.
 //! - Large |m| (F → 0): the closed form's absolute position error grows like ε μ̃ √u3
-//!   (≈ 1e-8 m at F = 1.5e-9 N, K0 = 1.5 N m², |M| = 0.54 N m), the tangent's like ε u3; that is
-//!   why the force-free form is used near σ = 0 (module docs above, `near`).
+//!   (≈ 1e-8 m at F = 1.5e-9 N, K0 = 1.5 N m², |M| = 0.54 N m), the tangent's like ε u3; the
+//!   direct displacement (above) removes that for positions: test
+//!   `nearly_force_free_direct_displacement` (|m| ≈ 1e4, against f64 RK4): 0.01 ε μ̃; test
+//!   `displacement_between_matches_difference` (moderate rods): ≤ 7.0 ε max(1, |s|, √u3).
 //!
 //! Reproduce: `cargo test -p elastica --lib world -- --nocapture`.
 //!
@@ -108,9 +121,11 @@
 //! (`cargo test -p host-tests --test world_ivp -- --nocapture`; position in
 //! ε μ̃ max(1, |σ|/μ̃), frame in ε max(1, |σ|/μ̃), max f64 / f32, σ over several periods):
 //! random 9.0 / 5.6 (frames 7.4 / 6.4); F along t 10.6 / 11.4; M along F (point on the force's
-//! axis) 7.2 / 4.6; M·t = 0 4.0 / 5.7; force-free 1.0 / 1.3. Over the budget of 64: nearly
-//! force-free (|F| = ε|M|²/K0, |m|² = 1/ε) 6979 / 119, frames 1.6e8 / 2806 (the closed form's
-//! rounding ε μ̃ √u3 and ε u3 at u3 ≈ 1/ε, beyond the reach of the near-σ force-free blend);
+//! axis) 7.2 / 4.6; M·t = 0 4.0 / 5.7; force-free 1.0 / 1.3; nearly force-free
+//! (|F| = ε|M|²/K0, |m|² = 1/ε) positions 9.26 / 25.0 (p99 9.26 / 25.0, mean 1.11 / 3.35; were
+//! 6979 / 119 before the direct displacement). Over the budget of 64: nearly force-free frames
+//! 1.6e8 / 2806 (the canonical tangent and frame at u3 ≈ 1/ε: ρφ̇ = q/(2ρ) + λρ/2 of eq. 2.25b
+//! cancels λρ ≫ 1, error ≈ ε u3, beyond the reach of the near-σ force-free blend);
 //! t ∥ F ∥ M with |M|² > 4K0|F| (the stable straight twisted rod, a → 2, well conditioned):
 //! positions 1.3e7 / 57 (from the state's roots, was 8.8e7 / 2253 from the parameters'), frames
 //! 1.2e8 / 4846: the double root u2 = u3 = 0 of p3 made from rounded (λ, tP, a), which the θ ≈ 0

@@ -37,6 +37,9 @@ pub(crate) struct Elastic<T> {
     sigma_p: T,
     /// σ_f = μ̃ (2 ε max(1, u3))^(1/2): force-free frames for |σ| ≤ σ_f.
     sigma_f: T,
+    /// σ_d = μ̃ (6 ε)^(1/3): where the direct displacement ([`Elastic::disp_direct`]) applies,
+    /// the force-free positions are used only for |σ| ≤ σ_d (its error is ε μ̃ there).
+    sigma_d: T,
 }
 
 /// (λ, tP, a, u0, u̇, in-plane world r⊥ and t⊥ in the basis (b1, b2)) of a state.
@@ -101,7 +104,7 @@ fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, World
 /// (a − a_Min and u2 are quadratic in the distance of the state from those sets).
 /// A complex pair (rounding at an exact helix) is taken as the double root at its real part.
 /// `None` when the roots are not ordered u1 ≤ 0 ≤ u2 ≤ u3 beyond rounding.
-fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<RootData<T>> {
+fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<(RootData<T>, StateGaps<T>)> {
     let z = T::ZERO;
     let c2 = dl.u0 + dl.lambda * dl.lambda - T::c(4.0) * dl.tz;
     let c1 = -T::TWO * dl.uddot;
@@ -123,30 +126,51 @@ fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<RootData<T>> {
     if !(u0 + v1 <= tol && u2a >= -tol && g21 >= z && g32 >= z) {
         return None;
     }
+    let gaps = StateGaps {
+        v2: v2.min(z),
+        v3: v3.max(z),
+        g32,
+    };
     if u3 == z {
         // straight: u2 = u3 = 0
         let u1 = (u0 + v1).min(z);
-        return Some(RootData {
-            u1,
-            u2: z,
-            u3: z,
-            d21: -u1,
-            d23: z,
-            d31: -u1,
-            v1: T::TWO * dl.tz - v3,
-        });
+        return Some((
+            RootData {
+                u1,
+                u2: z,
+                u3: z,
+                d21: -u1,
+                d23: z,
+                d31: -u1,
+                v1: T::TWO * dl.tz - v3,
+            },
+            gaps,
+        ));
     }
     let u2 = u2a.max(z).min(u3);
     let u1 = (u0 + v1).min(z);
-    Some(RootData {
-        u1,
-        u2,
-        u3,
-        d21: g21,
-        d23: g32,
-        d31: g21 + g32,
-        v1: T::TWO * dl.tz - v3,
-    })
+    Some((
+        RootData {
+            u1,
+            u2,
+            u3,
+            d21: g21,
+            d23: g32,
+            d31: g21 + g32,
+            v1: T::TWO * dl.tz - v3,
+        },
+        gaps,
+    ))
+}
+
+/// u2 − u0 = v2 ≤ 0, u3 − u0 = v3 ≥ 0 and u3 − u2 from the state's shifted cubic
+/// ([`state_roots`]): accurate in absolute terms where u0 ≫ u3 − u2 (nearly force-free states),
+/// where u3 − u0 from the roots of the rounded (λ, tP, a) cancels.
+#[derive(Clone, Copy)]
+struct StateGaps<T> {
+    v2: T,
+    v3: T,
+    g32: T,
 }
 
 /// Whether the state's roots ([`state_roots`], passed here) are the better ones: where the
@@ -206,7 +230,7 @@ fn straight_rod<T: Real>(lambda: T, tp: T, a: T) -> Rod<T> {
 /// s* from the state (module docs of `world`): sn, cn, dn of the reduced phase from u0 and u̇,
 /// then F(Ψ | m) = sn R_F(cn², dn², 1) (DLMF 19.25.5). `None` when it is infinite (the
 /// homoclinic at the axis, cn = dn = 0).
-fn s_star<T: Real>(rod: &Rod<T>, u0: T, udot: T) -> Option<T> {
+fn s_star<T: Real>(rod: &Rod<T>, u0: T, udot: T, gaps: Option<StateGaps<T>>) -> Option<T> {
     let z = T::ZERO;
     let one = T::ONE;
     let r = &rod.r;
@@ -215,8 +239,12 @@ fn s_star<T: Real>(rod: &Rod<T>, u0: T, udot: T) -> Option<T> {
     }
     let (m, mc) = (rod.m, rod.mc);
     let clamp01 = |x: T| x.max(z).min(one);
-    let s2 = clamp01((r.u3 - u0) / r.d23);
-    let c2 = clamp01((u0 - r.u2) / r.d23);
+    // far from the axis (u0 ≫ u3 − u2) the state's gaps, else the rod's roots
+    let far = u0 >= T::c(64.0) * r.d23.max(one);
+    let (s2, c2) = match gaps {
+        Some(g) if far && g.g32 > z => (clamp01(g.v3 / g.g32), clamp01(-g.v2 / g.g32)),
+        _ => (clamp01((r.u3 - u0) / r.d23), clamp01((u0 - r.u2) / r.d23)),
+    };
     // p = sn cn dn = −u̇/(2 c_Ψ (u3 − u2))  (u̇ = −2 c_Ψ (u3 − u2) sn cn dn, eq. 2.34a)
     let p = -udot / (T::TWO * rod.c_psi * r.d23);
     let (sn, cn2) = if s2 <= c2 {
@@ -303,7 +331,9 @@ impl<T: Real> Elastic<T> {
         if !(dl.lambda * dl.lambda <= lim && dl.tp.abs() <= lim && dl.a.abs() <= lim) {
             return Ok(None);
         }
-        let sr = state_roots(&dl);
+        let sr_full = state_roots(&dl);
+        let sr = sr_full.map(|(r, _)| r);
+        let gaps = sr_full.map(|(_, g)| g);
         let rod = match sr {
             Some(r) if prefer_state_roots(&r, &dl) => {
                 crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
@@ -326,17 +356,17 @@ impl<T: Real> Elastic<T> {
             }
             _ => None,
         };
-        let main = Self::place(rod, &dl, k0, k3, frame0, moment, mu, (b1, b2, ek))?;
+        let main = Self::place(rod, &dl, (k0, k3), frame0, moment, mu, (b1, b2, ek), gaps)?;
         let pos = match pos_rod {
             Some(r) => Some(Self::place(
                 r,
                 &dl,
-                k0,
-                k3,
+                (k0, k3),
                 frame0,
                 moment,
                 mu,
                 (b1, b2, ek),
+                gaps,
             )?),
             None => None,
         };
@@ -348,17 +378,17 @@ impl<T: Real> Elastic<T> {
     fn place(
         mut rod: Rod<T>,
         dl: &Dimless<T>,
-        k0: T,
-        k3: T,
+        (k0, k3): (T, T),
         frame0: [[T; 3]; 3],
         moment: [T; 3],
         mu: T,
         basis: ([T; 3], [T; 3], [T; 3]),
+        gaps: Option<StateGaps<T>>,
     ) -> Result<Self, WorldError> {
         let z = T::ZERO;
         let (b1, b2, ek) = basis;
         let [d1, _, _] = frame0;
-        let s_star = match s_star(&rod, dl.u0, dl.udot) {
+        let s_star = match s_star(&rod, dl.u0, dl.udot, gaps) {
             Some(s) => s,
             None => {
                 // the homoclinic would need s* = ±∞: the state is on the coexisting straight rod
@@ -400,11 +430,13 @@ impl<T: Real> Elastic<T> {
         let u3 = fr.rod().r.u3;
         let sigma_p = mu * (T::c(6.0) * T::EPS * u3.sqrt().max(T::ONE)).cbrt();
         let sigma_f = mu * (T::TWO * T::EPS * u3.max(T::ONE)).sqrt();
+        let sigma_d = mu * (T::c(6.0) * T::EPS).cbrt();
         let ff = super::force_free::ForceFree::new(k0, k3, frame0, moment).ok();
         Ok(Elastic {
             ff,
             sigma_p,
             sigma_f,
+            sigma_d,
             frame: fr,
             mu,
             s_star,
@@ -488,12 +520,21 @@ impl<T: Real> Elastic<T> {
         [d1, d2, t]
     }
 
-    /// The force-free displacement where it is the more accurate one. Error models: the
-    /// elastic form's position error is about ε μ̃ max(1, √u3) (differences of canonical points
-    /// of size √u3; measured ≈ 0.1–1 of that at u3 = 1e8 in the unit test
-    /// `near_force_free_agrees`), the neglect of F costs F|σ|³/(6K0) = |σ|³/(6μ̃²): they cross
-    /// at σ_p.
+    /// The displacement where a form more accurate than differencing r_c applies: the direct
+    /// displacement from s* ([`Elastic::disp_direct`], far from the canonical axis) for
+    /// |σ| > σ_d, else the force-free one. Error models: the differenced elastic form's position
+    /// error is about ε μ̃ max(1, √u3) (differences of canonical points of size √u3; measured
+    /// ≈ 0.1–1 of that at u3 = 1e8 in the unit test `near_force_free_agrees`), the direct form's
+    /// about ε μ̃ max(1, |σ|/μ̃), the neglect of F costs F|σ|³/(6K0) = |σ|³/(6μ̃²): the
+    /// force-free form is used up to σ_p (differenced) or σ_d (direct).
     fn near(&self, sigma: T) -> Option<[T; 3]> {
+        // the direct displacement has no ε μ̃ √u3 error: the force-free form only where its
+        // neglect of F is below ε μ̃
+        if sigma.abs() > self.sigma_d {
+            if let Some(d) = self.disp_direct(sigma) {
+                return Some(d);
+            }
+        }
         match &self.ff {
             Some(f) if sigma.abs() <= self.sigma_p => Some(f.displacement(sigma)),
             _ => None,
@@ -519,9 +560,31 @@ impl<T: Real> Elastic<T> {
 
     /// The closed-form displacement only (no near-σ switch).
     pub(crate) fn displacement_elastic(&self, sigma: T) -> Result<[T; 3], WorldError> {
+        if let Some(d) = self.disp_direct(sigma) {
+            return Ok(d);
+        }
         let s = self.s_of(sigma)?;
         let rc = self.frame.rod().position(s)?;
         Ok(self.disp_from(sigma, rc))
+    }
+
+    /// The displacement from the anchor s* by the addition theorems
+    /// ([`Rod::displacement_between`]): no difference of two canonical points of size √u0
+    /// (nearly force-free states, where the axis is far from the rod). `None` where that form
+    /// does not apply; the caller then differences r_c(s* + σ/μ̃) − r_c(s*).
+    fn disp_direct(&self, sigma: T) -> Option<[T; 3]> {
+        if sigma == T::ZERO {
+            return Some([T::ZERO; 3]);
+        }
+        // only far from the axis (u2 ≫ u3 − u2), where the difference of two points cancels;
+        // elsewhere the exact path's difference is as accurate
+        let r = &self.frame.rod().r;
+        if !(r.u2 >= T::c(64.0) * r.d23.max(T::ONE)) {
+            return None;
+        }
+        let delta = sigma / self.mu;
+        let d = self.frame.rod().displacement_between(self.s_star, delta)?;
+        Some(scale(self.mu, self.rotate(d)))
     }
 
     pub(crate) fn tangent(&self, sigma: T) -> Result<[T; 3], WorldError> {
@@ -548,9 +611,10 @@ impl<T: Real> Elastic<T> {
         }
         let s = self.s_of(sigma)?;
         let smp = self.frame.sample(s, FrameWant::ORIENTATION)?;
-        Ok((
-            self.disp_from(sigma, smp.position),
-            self.frame_from(smp.orientation.d),
-        ))
+        let d = match self.disp_direct(sigma) {
+            Some(d) => d,
+            None => self.disp_from(sigma, smp.position),
+        };
+        Ok((d, self.frame_from(smp.orientation.d)))
     }
 }

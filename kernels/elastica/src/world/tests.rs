@@ -643,3 +643,119 @@ fn valid_input_never_nan() {
     let (c, d) = no_nan::<f32>(-8.0, 8.0);
     std::println!("f64: {a} finite, {b} errors; f32: {c} finite, {d} errors");
 }
+
+/// The displacement from s* by the addition theorems (`Rod::displacement_between`) equals the
+/// difference of two exact points where that difference does not cancel (moderate rods, the
+/// axis not far): within 16 eps·max(1, |s0|, |Δ|, √u3) over several periods and both signs.
+#[test]
+fn displacement_between_matches_difference() {
+    let params = [
+        (0.3, 0.2, 1.5),
+        (-4.0, -6.0, 21.31731),
+        (0.0, 0.0, 0.5),
+        (1.0, 0.9, 2.1),
+        (2.5, 1.0, 5.0),
+        (0.5, 0.5, 2.5),
+    ];
+    let mut used = 0;
+    let mut worst = 0.0f64;
+    for &(l, t, a) in &params {
+        let rod = Rod::<f64>::new(l, t, a).unwrap();
+        for i in 0..24 {
+            let s0 = -7.0 + 0.61 * f64::from(i);
+            for j in 0..24 {
+                let d = -20.0 + 1.73 * f64::from(j);
+                let Some(x) = rod.displacement_between(s0, d) else {
+                    continue;
+                };
+                used += 1;
+                let p1 = rod.position(s0 + d).unwrap();
+                let p0 = rod.position(s0).unwrap();
+                let sc = s0.abs().max(d.abs()).max(rod.r.u3.sqrt()).max(1.0);
+                let e = dist(x, sub(p1, p0)) / (f64::EPSILON * sc);
+                worst = worst.max(e);
+            }
+        }
+    }
+    std::println!("displacement_between vs difference: {used} points, max {worst:.2} eps·scale");
+    assert!(used > 1000, "{used}");
+    assert!(worst <= 16.0, "{worst}");
+}
+
+/// Nearly force-free (|F| = 1e-8 |M|²/K0, |m| ≈ 1e4: the canonical axis ≈ 1e4 μ̃ away): the
+/// world displacement agrees with an f64 RK4 integration of the Kirchhoff equations
+/// (r' = t, t' = M × t/K0, M' = F × t) within the issue-9 budget 64 eps·max(1, |σ|/μ̃)·μ̃
+/// (was 6.5e3 before the direct displacement and the stable φ̇(0)), beyond σ_p where the
+/// force-free switch used to answer with its F σ³/(6K0) error.
+#[test]
+fn nearly_force_free_direct_displacement() {
+    let k = Stiffness {
+        k0: 0.2635422967997964,
+        k3: 0.19536617174872212,
+    };
+    let t = [
+        0.9652964034396576,
+        0.16209420656844178,
+        -0.20476406350580506,
+    ];
+    let d1 = [
+        -0.10861969947148517,
+        0.9622232421342434,
+        0.24965614990099788,
+    ];
+    let f = [
+        -3.0268107307967333e-9,
+        7.0218573115928105e-9,
+        4.635556167015618e-9,
+    ];
+    let m = [
+        -0.42879446913075137,
+        -0.006002229493273085,
+        -0.22749614433363377,
+    ];
+    let rod = WorldRod::from_state(k, [0.0; 3], t, Some(d1), f, m).unwrap();
+    let mu = rod.unit_length().unwrap();
+    let mut worst = 0.0f64;
+    for s in [-1.1628200664556676, 0.9, 2.5] {
+        let n = 20000;
+        let h = s / f64::from(n);
+        let rhs = |y: [f64; 9]| -> [f64; 9] {
+            let tt = [y[3], y[4], y[5]];
+            let a = cross([y[6], y[7], y[8]], tt);
+            let b = cross(f, tt);
+            [
+                tt[0],
+                tt[1],
+                tt[2],
+                a[0] / k.k0,
+                a[1] / k.k0,
+                a[2] / k.k0,
+                b[0],
+                b[1],
+                b[2],
+            ]
+        };
+        let step = |y: [f64; 9], k: [f64; 9], c: f64| -> [f64; 9] {
+            let mut o = y;
+            for (oi, ki) in o.iter_mut().zip(k.iter()) {
+                *oi += c * ki;
+            }
+            o
+        };
+        let mut y = [0.0, 0.0, 0.0, t[0], t[1], t[2], m[0], m[1], m[2]];
+        for _ in 0..n {
+            let k1 = rhs(y);
+            let k2 = rhs(step(y, k1, 0.5 * h));
+            let k3 = rhs(step(y, k2, 0.5 * h));
+            let k4 = rhs(step(y, k3, h));
+            for i in 0..9 {
+                y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+        }
+        let p = rod.position(s).unwrap();
+        let e = dist(p, [y[0], y[1], y[2]]) / (f64::EPSILON * mu * (s.abs() / mu).max(1.0));
+        worst = worst.max(e);
+    }
+    std::println!("nearly force-free vs RK4: max {worst:.2} eps·max(1,|σ|/μ̃)·μ̃");
+    assert!(worst <= 64.0, "{worst}");
+}
