@@ -47,6 +47,8 @@ const BUDGET: f64 = 64.0;
 /// the kernel meets the budget there.
 ///
 /// Measured against the kernel at commit 0f9e4e5 (elastica world.rs, 2026-12-12), with the
+/// figures re-measured and tightened on 2026-12-13 after the state-root placement near straight
+/// rods (f32 'aligned, stable' positions and moments now within budget, entries removed), with the
 /// conditioning floor (`world position floor`:
 /// the spread of the reference itself under relative-eps perturbations of the inputs):
 /// - "t, F, M aligned" (straight twisted rod, a → 2, λ = tP: the straight rod and the homoclinic
@@ -75,18 +77,16 @@ const BUDGET: f64 = 64.0;
 ///   |t| = 1 at |m| ≈ 1e4; the frame kernel likewise) cancel about λρ digits-worth.
 type Shortfall = (&'static str, &'static str, &'static str, f64);
 const SHORTFALLS: &[Shortfall] = &[
-    ("t, F, M aligned", "f64", "position", 2.2e14), // measured 2.177e14
-    ("t, F, M aligned", "f64", "frame", 2.1e14),    // measured 2.098e14
-    ("t, F, M aligned", "f64", "moment", 1.2e14),   // measured 1.129e14
-    ("t, F, M aligned", "f32", "position", 3.0e6),  // measured 2.938e6
-    ("t, F, M aligned", "f32", "frame", 1.5e6),     // measured 1.469e6
-    ("t, F, M aligned", "f32", "moment", 7.5e5),    // measured 7.466e5
-    ("t, F, M aligned, stable", "f64", "position", 8.8e7), // measured 8.759e7
+    ("t, F, M aligned", "f64", "position", 6.4e10), // measured 6.312e10
+    ("t, F, M aligned", "f64", "frame", 8.4e11),    // measured 8.363e11
+    ("t, F, M aligned", "f64", "moment", 2.6e10),   // measured 2.500e10
+    ("t, F, M aligned", "f32", "position", 1.2e6),  // measured 1.182e6
+    ("t, F, M aligned", "f32", "frame", 1.1e6),     // measured 1.081e6
+    ("t, F, M aligned", "f32", "moment", 4.0e5),    // measured 3.977e5
+    ("t, F, M aligned, stable", "f64", "position", 1.26e7), // measured 1.255e7
     ("t, F, M aligned, stable", "f64", "frame", 1.21e8), // measured 1.209e8
-    ("t, F, M aligned, stable", "f64", "moment", 2.2e7), // measured 2.190e7
-    ("t, F, M aligned, stable", "f32", "position", 2.3e3), // measured 2253
+    ("t, F, M aligned, stable", "f64", "moment", 3.2e6), // measured 3.139e6
     ("t, F, M aligned, stable", "f32", "frame", 4.9e3), // measured 4846
-    ("t, F, M aligned, stable", "f32", "moment", 5.7e2), // measured 563.2
     ("nearly force-free", "f64", "frame", 1.6e8),   // measured 1.593e8
     ("nearly force-free", "f32", "frame", 2.9e3),   // measured 2806
 ];
