@@ -361,7 +361,10 @@ fn batch_matches_single() {
     for (i, o) in out.iter().enumerate() {
         let s = -2.0 + 0.5 * i as f64;
         let d = norm(sub(*o, rod.position(s).unwrap()));
-        assert!(d <= 32.0 * f64::EPSILON * s.abs().max(1.0).max(sq3), "k={i}: {d:e}");
+        assert!(
+            d <= 32.0 * f64::EPSILON * s.abs().max(1.0).max(sq3),
+            "k={i}: {d:e}"
+        );
     }
     let v = rod.positions_grid_vec::<8>(0.0, 1.0, 20).unwrap();
     assert_eq!(v.len(), 8);
