@@ -47,6 +47,7 @@ echo "wrote $out ($(grep -c '^| ' "$out") rows)"
 python3 - "$raw" > docs/accuracy-summary.md <<'PY'
 import sys, collections
 rows = collections.OrderedDict()
+seen = set()
 for line in open(sys.argv[1], errors="replace"):
     if "ACCURACY|" not in line:
         continue
@@ -55,6 +56,9 @@ for line in open(sys.argv[1], errors="replace"):
     if len(f) != 9:
         continue
     _, fn, prec, st, n, mx, p99, mean, unit = f
+    if (fn, prec, st) in seen:   # first line of a set wins, as in docs/accuracy.md
+        continue
+    seen.add((fn, prec, st))
     unit = unit.replace("|", "\\|")
     try:
         n, mx, p99, mean = int(n), float(mx), float(p99), float(mean)

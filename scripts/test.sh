@@ -37,6 +37,9 @@ step "kernels for Cortex-M4F and Cortex-M0"
 kernels=(-p elastica-real -p elastica-elliptic -p elastica-polyroots -p elastica)
 cargo build --release "${kernels[@]}" --target thumbv7em-none-eabihf
 cargo build --release "${kernels[@]}" --target thumbv6m-none-eabi
+# the code-size feature (docs/firmware.md): elastica/small forwards to the other kernels
+cargo build --release -p elastica --features elastica/small --target thumbv7em-none-eabihf
+cargo build --release -p elastica --features elastica/small --target thumbv6m-none-eabi
 
 step "no-panic link check (host-tests/firmware)"
 (cd host-tests/firmware && cargo build --release)
@@ -64,6 +67,9 @@ cargo clippy --workspace --all-targets -- -D warnings
 
 step "bench smoke run"
 cargo bench -p benches -- --test 2>&1 | tail -n 20
+
+step "instruction counts (callgrind, ≤ 5 % over docs/callgrind-baseline.tsv)"
+bash scripts/callgrind.sh --check
 
 passed=$(grep -E '^test result:' "$log/test.txt" | grep -Eo '[0-9]+ passed' | awk '{s+=$1} END {print s+0}')
 failed=$(grep -E '^test result:' "$log/test.txt" | grep -Eo '[0-9]+ failed' | awk '{s+=$1} END {print s+0}')
