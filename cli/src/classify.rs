@@ -14,21 +14,10 @@
 //! their core helix), and `s_g` = sign(p_G) (sign(g) of eq. 5.14, verified). `envelope` prints the four rods k = 1..4 of (ρH, ρG, a) as
 //! `[{"lambda", "tp", "a", "p_h"}, …]` with `null` for a branch that does not exist. `helix` and
 //! `from-z` print `{"lambda", "tp", "a"}`.
+use crate::args::{num, opt};
 use elastica::Rod;
 use elastica_real::Real;
 use std::process::ExitCode;
-
-fn num<T: Real>(x: T) -> String {
-    if x.is_finite() {
-        format!("{x:?}")
-    } else {
-        "null".to_string()
-    }
-}
-
-fn opt<T: Real>(x: Option<T>) -> String {
-    x.map_or_else(|| "null".to_string(), num)
-}
 
 /// Flags `--name value` into (name, value) pairs; `--f32` is a switch.
 fn flags(args: &[String], names: &[&str]) -> Result<(Vec<Option<f64>>, bool), String> {

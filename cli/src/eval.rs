@@ -26,6 +26,7 @@
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
+use crate::args::{num, opt, parse_list, parse_n};
 use elastica::{DomainError, FrameWant, Rod, Want};
 use elastica_real::Real;
 
@@ -48,22 +49,6 @@ struct Args {
     k0k3: f64,
     /// φE(0) (default 0).
     phi_e0: f64,
-}
-
-fn parse_list(v: &str) -> Result<Vec<f64>, String> {
-    v.split(',')
-        .map(|x| {
-            x.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("not a number: {x:?}"))
-        })
-        .collect()
-}
-
-fn parse_n<const N: usize>(flag: &str, v: &str) -> Result<[f64; N], String> {
-    let l = parse_list(v)?;
-    <[f64; N]>::try_from(l.as_slice())
-        .map_err(|_| format!("{flag} takes {N} comma-separated numbers"))
 }
 
 fn parse(args: &[String]) -> Result<Args, String> {
@@ -105,7 +90,7 @@ fn parse(args: &[String]) -> Result<Args, String> {
                 phi_e0 = r;
             }
             "--f32" => f32 = true,
-            "--s" => s = Some(parse_list(val()?)?),
+            "--s" => s = Some(parse_list(flag, val()?)?),
             "--branch" => {
                 branch = val()?
                     .trim()
@@ -148,19 +133,6 @@ fn usage() -> &'static str {
     "usage: elastica eval (--lambda L --tp T --a A | --from-roots U1,U2,U3 [--branch K] | \
      --from-z Z1,Z2,Z3,SG1,SG2 | --from-envelope RHOH,RHOG,A,K | --helix RHO0,PZ,SG) \
      [--k0k3 R] [--phi-e0 P] [--f32] --s s1,s2,..."
-}
-
-/// A number in round-trip form, `null` when not finite.
-fn num<T: Real>(x: T) -> String {
-    if x.is_finite() {
-        format!("{x:?}")
-    } else {
-        "null".to_string()
-    }
-}
-
-fn opt<T: Real>(x: Option<T>) -> String {
-    x.map_or_else(|| "null".to_string(), num)
 }
 
 fn build<T: Real>(spec: &Spec) -> Result<Rod<T>, DomainError> {

@@ -17,6 +17,7 @@
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
+use crate::args::{num, opt, parse_list, parse_n};
 use elastica::{Stiffness, WorldRod};
 use elastica_real::Real;
 
@@ -32,22 +33,6 @@ struct Args {
     d1: Option<[f64; 3]>,
     sigma: Vec<f64>,
     f32: bool,
-}
-
-fn parse_list(flag: &str, v: &str) -> Result<Vec<f64>, String> {
-    v.split(',')
-        .map(|x| {
-            x.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("{flag}: not a number: {x:?}"))
-        })
-        .collect()
-}
-
-fn parse3(flag: &str, v: &str) -> Result<[f64; 3], String> {
-    let l = parse_list(flag, v)?;
-    <[f64; 3]>::try_from(l.as_slice())
-        .map_err(|_| format!("{flag} takes 3 comma-separated numbers"))
 }
 
 fn parse(args: &[String]) -> Result<Args, String> {
@@ -72,11 +57,11 @@ fn parse(args: &[String]) -> Result<Args, String> {
         match flag.as_str() {
             "--k0" => k0 = Some(num(val()?)?),
             "--k3" => k3 = Some(num(val()?)?),
-            "--force" => force = Some(parse3(flag, val()?)?),
-            "--moment" => moment = Some(parse3(flag, val()?)?),
-            "--tangent" => tangent = Some(parse3(flag, val()?)?),
-            "--position" => position = parse3(flag, val()?)?,
-            "--d1" => d1 = Some(parse3(flag, val()?)?),
+            "--force" => force = Some(parse_n::<3>(flag, val()?)?),
+            "--moment" => moment = Some(parse_n::<3>(flag, val()?)?),
+            "--tangent" => tangent = Some(parse_n::<3>(flag, val()?)?),
+            "--position" => position = parse_n::<3>(flag, val()?)?,
+            "--d1" => d1 = Some(parse_n::<3>(flag, val()?)?),
             "--sigma" => sigma = Some(parse_list(flag, val()?)?),
             "--f32" => f32 = true,
             other => return Err(format!("unknown argument {other:?}")),
@@ -99,19 +84,6 @@ fn parse(args: &[String]) -> Result<Args, String> {
 fn usage() -> &'static str {
     "usage: elastica ivp --k0 K0 --k3 K3 --force fx,fy,fz --moment mx,my,mz --tangent tx,ty,tz \
      [--position x,y,z] [--d1 x,y,z] [--f32] --sigma s1,s2,..."
-}
-
-/// A number in round-trip form, `null` when not finite.
-fn num<T: Real>(x: T) -> String {
-    if x.is_finite() {
-        format!("{x:?}")
-    } else {
-        "null".to_string()
-    }
-}
-
-fn opt<T: Real>(x: Option<T>) -> String {
-    x.map_or_else(|| "null".to_string(), num)
 }
 
 fn vec3<T: Real>(v: [T; 3]) -> String {

@@ -5,6 +5,7 @@
 
 use std::process::ExitCode;
 
+mod args;
 mod classify;
 mod ellip;
 mod eval;
