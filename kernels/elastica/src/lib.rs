@@ -85,6 +85,7 @@ mod grid;
 mod loading;
 mod rod;
 mod roots;
+mod vec3;
 mod world;
 
 /// The README's code, compiled and run as a doctest so it cannot drift from the API.

@@ -16,6 +16,7 @@
 //!   b = sin ζ d1 + cos ζ d2 (accurate near inflexions, where M × t / κ is not).
 use crate::eval::Phase;
 use crate::frame::{Orientation, RodFrame};
+use crate::vec3::{cross, dot};
 use elastica_real::Real;
 
 /// Loads and geometry at one s (dimensionless, eq. 2.21 units).
@@ -78,18 +79,6 @@ pub struct FrameSample<T> {
     pub frenet: Option<[[T; 3]; 3]>,
     /// Loads (if asked).
     pub loading: Option<Loading<T>>,
-}
-
-fn cross<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
-    let [ax, ay, az] = a;
-    let [bx, by, bz] = b;
-    [ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx]
-}
-
-fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
-    let [ax, ay, az] = a;
-    let [bx, by, bz] = b;
-    ax * bx + ay * by + az * bz
 }
 
 impl<T: Real> RodFrame<T> {

@@ -161,7 +161,7 @@ mod force_free;
 mod ivp;
 #[cfg(test)]
 mod tests;
-mod vec;
+use crate::vec3 as vec;
 
 use force_free::ForceFree;
 use ivp::Elastic;

@@ -1,8 +1,8 @@
 //! The force-free world rod (F = 0, where the paper's scaling breaks down): M constant, t
 //! precessing about M̂ at ω = |M|/K0, the frame turned by R_M̂(ωσ) R_t0(βσ),
 //! β = (M·t)(1/K3 − 1/K0). Derivation in the module docs of `world`.
-use super::vec::{add, cross, dot, norm, scale, sub};
 use super::WorldError;
+use crate::vec3::{add, cross, dot, norm, scale, sub};
 use elastica_real::Real;
 
 /// Constants of the helix about M̂.

@@ -1,12 +1,12 @@
 //! The elastic world rod (F ≠ 0): initial-value map to the canonical rod (eq. 2.15–2.17), the
 //! abscissa s* (eq. 2.34a inverted, DLMF 19.25.5), the rigid transform, and evaluation.
-use super::vec::{combine, cross, dot, norm, scale, sub};
 use super::WorldError;
 use crate::domain::{a_min, param_limit};
 use crate::error::DomainError;
 use crate::frame::RodFrame;
 use crate::rod::Rod;
 use crate::roots::RootData;
+use crate::vec3::{combine, cross, dot, norm, scale, sub};
 use crate::FrameWant;
 use elastica_elliptic::raw;
 use elastica_polyroots::cubic_roots_with_gaps;
@@ -320,7 +320,7 @@ impl<T: Real> Elastic<T> {
         }
         let ek = scale(T::ONE / f, force);
         let ek = scale(T::ONE / norm(ek), ek);
-        let b1 = super::vec::perpendicular(ek);
+        let b1 = crate::vec3::perpendicular(ek);
         let b2 = cross(ek, b1);
         let [_, _, t] = frame0;
         let m = scale(T::ONE / muf, moment);
@@ -414,7 +414,7 @@ impl<T: Real> Elastic<T> {
         } else {
             (T::ONE, z)
         };
-        let ei = super::vec::add(scale(ca, b1), scale(sa, b2));
+        let ei = crate::vec3::add(scale(ca, b1), scale(sa, b2));
         let ej = sub(scale(ca, b2), scale(sa, b1));
         // φE(0): the turn about t from the canonical d1 (turned by R) to the given d1
         let w1 = combine(dc1, ei, ej, ek);
@@ -515,7 +515,7 @@ impl<T: Real> Elastic<T> {
         let [a, b, t] = d;
         let (a, b, t) = (self.rotate(a), self.rotate(b), self.rotate(t));
         // turn by δ about d3: d1 ← cos δ d1 + sin δ d2, d2 ← cos δ d2 − sin δ d1
-        let d1 = super::vec::add(scale(self.cd, a), scale(self.sd, b));
+        let d1 = crate::vec3::add(scale(self.cd, a), scale(self.sd, b));
         let d2 = sub(scale(self.cd, b), scale(self.sd, a));
         [d1, d2, t]
     }

@@ -1,4 +1,4 @@
-//! Three-vector helpers on `[T; 3]` (fixed-size destructuring only: no indexing, no panics).
+//! Three-vector helpers on `[T; 3]` for the crate (world rods, loads): fixed-size destructuring only, no indexing, no panics.
 use elastica_real::Real;
 
 /// a · b
