@@ -13,60 +13,12 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use benches::SplitMix64;
+use benches::polyroots::{coeffs, random_set};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use elastica_polyroots::{cubic_roots, quartic_roots};
 use elastica_real::Real;
 
 const N: usize = 256;
-
-/// Monic-times-lead coefficients (highest first) of the product of (x − r) and (x² − 2re x + re² + im²).
-fn coeffs(lead: f64, real: &[f64], pairs: &[(f64, f64)]) -> Vec<f64> {
-    let mut c = vec![lead];
-    let mut mul = |q: &[f64]| {
-        let mut n = vec![0.0; c.len() + q.len() - 1];
-        for (i, a) in c.iter().enumerate() {
-            for (j, b) in q.iter().enumerate() {
-                n[i + j] += a * b;
-            }
-        }
-        c = n;
-    };
-    for &r in real {
-        mul(&[1.0, -r]);
-    }
-    for &(re, im) in pairs {
-        mul(&[1.0, -2.0 * re, re * re + im * im]);
-    }
-    c
-}
-
-fn random_set(deg: usize, seed: u64) -> Vec<Vec<f64>> {
-    let mut g = SplitMix64::new(seed);
-    (0..N)
-        .map(|i| {
-            if i % 2 == 0 {
-                let mut real = vec![];
-                let mut pairs = vec![];
-                let mut left = deg;
-                while left > 0 {
-                    let s = if g.unit() < 0.5 { -1.0 } else { 1.0 };
-                    let mag = g.log_uniform(1e-3, 1e3);
-                    if left >= 2 && g.unit() < 0.3 {
-                        pairs.push((s * mag, g.log_uniform(1e-3, 1e3)));
-                        left -= 2;
-                    } else {
-                        real.push(s * mag);
-                        left -= 1;
-                    }
-                }
-                coeffs(g.log_uniform(1e-3, 1e3), &real, &pairs)
-            } else {
-                (0..=deg).map(|_| g.uniform(-1.0, 1.0)).collect()
-            }
-        })
-        .collect()
-}
 
 fn hard_cubics() -> Vec<Vec<f64>> {
     let mut v = vec![

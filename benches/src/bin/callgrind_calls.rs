@@ -144,58 +144,11 @@ fn arcs<T: Real>(rod: &Rod<T>) -> Vec<T> {
         .collect()
 }
 
-/// Coefficients (highest first) of lead·∏(x − r)·∏(x² − 2re x + re² + im²).
-fn coeffs(lead: f64, real: &[f64], pairs: &[(f64, f64)]) -> Vec<f64> {
-    let mut c = vec![lead];
-    let mut mul = |q: &[f64]| {
-        let mut n = vec![0.0; c.len() + q.len() - 1];
-        for (i, a) in c.iter().enumerate() {
-            for (j, b) in q.iter().enumerate() {
-                n[i + j] += a * b;
-            }
-        }
-        c = n;
-    };
-    for &r in real {
-        mul(&[1.0, -r]);
-    }
-    for &(re, im) in pairs {
-        mul(&[1.0, -2.0 * re, re * re + im * im]);
-    }
-    c
-}
-
-/// The `random` polynomial set of `benches/benches/polyroots.rs` (same seeds): half from
-/// random roots with magnitudes 1e-3…1e3 (some complex pairs), half with coefficients
-/// uniform in [−1, 1].
+/// The `random` polynomial set of `benches/benches/polyroots.rs` (same seeds), as arrays.
 fn poly_set<const K: usize>(seed: u64) -> Vec<[f64; K]> {
-    let deg = K - 1;
-    let mut g = SplitMix64::new(seed);
-    (0..N_POINTS)
-        .map(|i| {
-            let c = if i % 2 == 0 {
-                let mut real = vec![];
-                let mut pairs = vec![];
-                let mut left = deg;
-                while left > 0 {
-                    let s = if g.unit() < 0.5 { -1.0 } else { 1.0 };
-                    let mag = g.log_uniform(1e-3, 1e3);
-                    if left >= 2 && g.unit() < 0.3 {
-                        pairs.push((s * mag, g.log_uniform(1e-3, 1e3)));
-                        left -= 2;
-                    } else {
-                        real.push(s * mag);
-                        left -= 1;
-                    }
-                }
-                coeffs(g.log_uniform(1e-3, 1e3), &real, &pairs)
-            } else {
-                (0..=deg).map(|_| g.uniform(-1.0, 1.0)).collect()
-            };
-            let mut a = [0.0; K];
-            a.copy_from_slice(&c);
-            a
-        })
+    benches::polyroots::random_set(K - 1, seed)
+        .iter()
+        .map(|c| core::array::from_fn(|i| c.get(i).copied().unwrap_or(0.0)))
         .collect()
 }
 
