@@ -306,12 +306,42 @@ impl<T: Real> Rod<T> {
         }
     }
 
-    pub(crate) fn displacement_between(&self, s0: T, delta: T) -> Option<[T; 3]> {
+    /// What [`Rod::displacement_from`] needs of the anchor s0 (sn cn dn, ρ, sin φ, cos φ there),
+    /// computed once per anchor (a world rod keeps the one of its s*). `None` on the rods
+    /// where the addition form does not apply (straight, helix, homoclinic, axis crossing, no
+    /// Jacobi precompute) or for a non-finite s0.
+    pub(crate) fn displacement_anchor(&self, s0: T) -> Option<Anchor<T>> {
         let sg = &self.sing;
         if sg.straight || sg.helix || sg.homoclinic || sg.axis || self.jac.is_none() {
             return None;
         }
-        if !(s0.is_finite() && delta.is_finite() && self.s_per > T::ZERO) {
+        if !(s0.is_finite() && self.s_per > T::ZERO) {
+            return None;
+        }
+        let p0 = self.phase_unchecked(s0);
+        let c0 = self.cyl_at(&p0);
+        let (sin_phi, cos_phi) = c0.phi?.sin_cos();
+        Some(Anchor {
+            sn: p0.sn,
+            cn: p0.cn,
+            dn: p0.dn,
+            rho: c0.rho,
+            sin_phi,
+            cos_phi,
+        })
+    }
+
+    /// r(s0 + δ) − r(s0) without differencing two points (see the module docs); the one-shot
+    /// form of [`Rod::displacement_anchor`] + [`Rod::displacement_from`], for the tests.
+    #[cfg(test)]
+    pub(crate) fn displacement_between(&self, s0: T, delta: T) -> Option<[T; 3]> {
+        let a = self.displacement_anchor(s0)?;
+        self.displacement_from(&a, delta)
+    }
+
+    /// r(s0 + δ) − r(s0) from the anchor of s0 ([`Rod::displacement_anchor`]).
+    pub(crate) fn displacement_from(&self, a: &Anchor<T>, delta: T) -> Option<[T; 3]> {
+        if !delta.is_finite() {
             return None;
         }
         let one = T::ONE;
@@ -342,11 +372,8 @@ impl<T: Real> Rod<T> {
         // cancels where the two terms are large and nearly opposite (|m| ≫ 1)
         let pd = self.phidot0_stable();
         let phi_v = cv.phi? + (pd - self.phidot0) * dl;
-        let p0 = self.phase_unchecked(s0);
-        let c0 = self.cyl_at(&p0);
-        let phi0 = c0.phi?;
         let (m, n) = (self.m, self.n);
-        let (sn0, cn0, dn0) = (p0.sn, p0.cn, p0.dn);
+        let (sn0, cn0, dn0) = (a.sn, a.cn, a.dn);
         let (snv, cnv, dnv) = (pv.sn, pv.cn, pv.dn);
         // δ_den = 1 − m sn0² snv² = dn0² + m cnv² sn0² (DLMF 22.8, no cancellation)
         let den = dn0 * dn0 + m * (cnv * cnv) * (sn0 * sn0);
@@ -361,7 +388,7 @@ impl<T: Real> Rod<T> {
         let dsn = (snv * (cn0 * dn0) + sn0 * snv2 * br) * inv;
         let du = -r.d23 * dsn * (sn1 + sn0);
         let rho1 = (r.u2 + r.d23 * (cn1 * cn1)).max(T::ZERO).sqrt();
-        let rho0 = c0.rho;
+        let rho0 = a.rho;
         let rs = rho1 + rho0;
         let drho = if rs > T::ZERO { du / rs } else { T::ZERO };
         // increments (module docs)
@@ -380,7 +407,7 @@ impl<T: Real> Rod<T> {
         let sh = (dphi * T::HALF).sin();
         let px = drho * cd - T::TWO * rho0 * (sh * sh);
         let py = rho1 * sd;
-        let (s0p, c0p) = phi0.sin_cos();
+        let (s0p, c0p) = (a.sin_phi, a.cos_phi);
         let out = [px * c0p - py * s0p, px * s0p + py * c0p, dz];
         if out.iter().all(|x| x.is_finite()) {
             Some(out)
@@ -388,4 +415,15 @@ impl<T: Real> Rod<T> {
             None
         }
     }
+}
+
+/// The anchor of [`Rod::displacement_from`]: the s0-dependent values, computed once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Anchor<T> {
+    sn: T,
+    cn: T,
+    dn: T,
+    rho: T,
+    sin_phi: T,
+    cos_phi: T,
 }

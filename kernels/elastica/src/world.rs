@@ -31,14 +31,14 @@
 //!   taken and d1 decides φE. The world basis of the plane ⟂ e_k is the world axis least aligned
 //!   with e_k, projected and normalized, and e_k × that.
 //! - Translation: r(σ) = r0 + μ̃ R (r_c(s* + σ/μ̃) − r_c(s*)), so r(0) = r0 exactly.
-//! - Frame: the canonical frame at s* with φE(0) = 0 (K0/K3 enters [`Rod::with_frame`]), turned
+//! - Frame: the canonical frame at s* with φE(0) = 0 (K0/K3 enters [`Rod::with_frame`](crate::Rod::with_frame)), turned
 //!   by R, is then turned about t by the angle δ from its d1 to the given d1 (φE(0) = δ; a turn of
 //!   φE(0) turns d1, d2 about d3 by the same angle for every s, eq. 2.3).
 //! - Loads: F is constant; M(σ) = M0 + F × (r(σ) − r0) (eq. 2.9b–2.10; equal to
 //!   μ̃F·R(e_k × r_c + λ e_k) of eq. 2.22, and exactly M0 at σ = 0).
 //!
 //! Documented decisions at the singular places:
-//! - Roots of p3: from (λ, tP, a) by [`Rod::new`] (their small u2 then comes from
+//! - Roots of p3: from (λ, tP, a) by [`Rod::new`](crate::Rod::new) (their small u2 then comes from
 //!   u1 u2 u3 = −(2tP − λa)² with full relative accuracy). Near a helix (u3 − u2 ≤ ε^(1/4) u3) and
 //!   near a homoclinic with the point at its bottom (u2 − u1 ≤ ε^(1/4)(u3 − u1), u0 ≤ 4(u2 − u1))
 //!   the rounded (λ, tP, a) fix the close pair only to √ε (a − a_Min and the gap are quadratic
@@ -48,7 +48,7 @@
 //!   (`elastica_polyroots::cubic_roots_with_gaps`).
 //! - Rounding may put the computed a a few ulps below a_Min(λ, tP) (helices, straight rods),
 //!   although a state always has a ≥ a_Min. If a ≥ a_Min − 64 ε (4 + u0 + λ² + tP²) the rod is
-//!   built at a = a_Min (or the next representable a above it that [`Rod::new`] accepts); below
+//!   built at a = a_Min (or the next representable a above it that [`Rod::new`](crate::Rod::new) accepts); below
 //!   that `Domain(BelowMinimum)` is returned.
 //! - At a = 2, tP = λ, |λ| < 2 the straight rod u ≡ 0 coexists with the homoclinic (ERRATA C5).
 //!   A state exactly on the axis with t = e_k is the straight rod (the homoclinic only tends to the
@@ -81,7 +81,7 @@
 //! Far from the canonical axis (u2 ≥ 64 max(1, u3 − u2): large |m|, nearly force-free) the
 //! positions do not difference r_c(s* + σ/μ̃) − r_c(s*) (two points √u0 from the axis, error
 //! ε μ̃ √u3): the displacement from s* comes from the addition theorems of sn cn dn, of the
-//! z-term (DLMF 22.16.27) and of the φ-term (`Rod::displacement_between` in grid.rs), with
+//! z-term (DLMF 22.16.27) and of the φ-term (`Rod::displacement_from` in grid.rs, its anchor at s* kept per rod), with
 //! ρ − ρ0 = (u − u0)/(ρ + ρ0), u − u0 = −(u3 − u2)(sn − sn0)(sn + sn0) and
 //! ρe^{iφ} − ρ0e^{iφ0} = e^{iφ0}[(ρ − ρ0) cos Δφ − 2ρ0 sin²(Δφ/2) + iρ sin Δφ]; φ̇(0) there is
 //! (tP − λ(a − u3)/2)/u3 (eq. 2.25b at u = u3), since λ/2 + σ√(−u1 n_c)/2 cancels for |m| ≫ 1,
@@ -129,7 +129,7 @@
 //! t ∥ F ∥ M with |M|² > 4K0|F| (the stable straight twisted rod, a → 2, well conditioned):
 //! positions 1.3e7 / 57 (from the state's roots, was 8.8e7 / 2253 from the parameters'), frames
 //! 1.2e8 / 4846: the double root u2 = u3 = 0 of p3 made from rounded (λ, tP, a), which the θ ≈ 0
-//! frame constants of [`Rod::with_frame`] are built from (they disagree with the state's roots,
+//! frame constants of [`Rod::with_frame`](crate::Rod::with_frame) are built from (they disagree with the state's roots,
 //! so the frames keep the parameters' rod: a second placement, `Shape::Split`); t ∥ F ∥ M unstable
 //! (|M|² < 4K0|F|) 6.3e10 / 1.2e6 against a conditioning floor of 2.7e6 / 9.2e5.
 //!

@@ -30,8 +30,8 @@ pub(crate) struct Elastic<T> {
     /// cos δ, sin δ: the turn about d3 from the canonical d1 (φE(0) = 0) to the given d1.
     cd: T,
     sd: T,
-    /// The force-free rod from the same state, used for positions at |σ| ≤ σ_x (see
-    /// [`Elastic::sigma_x`]); `None` when |M|/K0 overflows.
+    /// The force-free rod from the same state, used for positions at |σ| ≤ σ_p, frames at |σ| ≤ σ_f (see
+    /// `sigma_p`, `sigma_f`, `sigma_d`); `None` when |M|/K0 overflows.
     ff: Option<super::force_free::ForceFree<T>>,
     /// σ_p = μ̃ (6 ε max(1, √u3))^(1/3): force-free positions for |σ| ≤ σ_p.
     sigma_p: T,
@@ -40,6 +40,10 @@ pub(crate) struct Elastic<T> {
     /// σ_d = μ̃ (6 ε)^(1/3): where the direct displacement ([`Elastic::disp_direct`]) applies,
     /// the force-free positions are used only for |σ| ≤ σ_d (its error is ε μ̃ there).
     sigma_d: T,
+    /// The anchor s* of the direct displacement ([`Elastic::disp_direct`]), kept only far from
+    /// the canonical axis (u2 ≥ 64 max(1, u3 − u2)), where differencing two points cancels;
+    /// elsewhere the exact path's difference is as accurate.
+    anchor: Option<crate::grid::Anchor<T>>,
 }
 
 /// (λ, tP, a, u0, u̇, in-plane world r⊥ and t⊥ in the basis (b1, b2)) of a state.
@@ -432,8 +436,15 @@ impl<T: Real> Elastic<T> {
         let sigma_f = mu * (T::TWO * T::EPS * u3.max(T::ONE)).sqrt();
         let sigma_d = mu * (T::c(6.0) * T::EPS).cbrt();
         let ff = super::force_free::ForceFree::new(k0, k3, frame0, moment).ok();
+        let rr = &fr.rod().r;
+        let anchor = if rr.u2 >= T::c(64.0) * rr.d23.max(T::ONE) {
+            fr.rod().displacement_anchor(s_star)
+        } else {
+            None
+        };
         Ok(Elastic {
             ff,
+            anchor,
             sigma_p,
             sigma_f,
             sigma_d,
@@ -569,21 +580,16 @@ impl<T: Real> Elastic<T> {
     }
 
     /// The displacement from the anchor s* by the addition theorems
-    /// ([`Rod::displacement_between`]): no difference of two canonical points of size √u0
+    /// ([`Rod::displacement_from`], anchored once at s*): no difference of two canonical points of size √u0
     /// (nearly force-free states, where the axis is far from the rod). `None` where that form
     /// does not apply; the caller then differences r_c(s* + σ/μ̃) − r_c(s*).
     fn disp_direct(&self, sigma: T) -> Option<[T; 3]> {
         if sigma == T::ZERO {
             return Some([T::ZERO; 3]);
         }
-        // only far from the axis (u2 ≫ u3 − u2), where the difference of two points cancels;
-        // elsewhere the exact path's difference is as accurate
-        let r = &self.frame.rod().r;
-        if !(r.u2 >= T::c(64.0) * r.d23.max(T::ONE)) {
-            return None;
-        }
+        let a = self.anchor.as_ref()?;
         let delta = sigma / self.mu;
-        let d = self.frame.rod().displacement_between(self.s_star, delta)?;
+        let d = self.frame.rod().displacement_from(a, delta)?;
         Some(scale(self.mu, self.rotate(d)))
     }
 
