@@ -46,6 +46,14 @@
 //!   p3(u0 + v) = u̇² + 2ü v + (4t_z − u0 − λ²) v² − v³ with u̇ = 2r⊥·t, ü = 2(|t⊥|² + r⊥·(m × t))
 //!   (exact Taylor form of the cubic), solved with the gaps computed directly
 //!   (`elastica_polyroots::cubic_roots_with_gaps`).
+//! - Near a straight rod (u3 ≤ max(ε^(1/4), 1/64)(u3 − u1): the stable straight twisted rod
+//!   t ∥ F ∥ M, |M|² > 4K0|F|, perturbed) the small roots u2 ≤ u3 of the rounded (λ, tP, a) are
+//!   off by ε (a double root at the straight rod: radius off by √ε), so the state's roots are
+//!   used, and the frame's θ ≈ 0 constants, all of size θ² ≈ u3, are made from the state as well
+//!   instead of from a and λ − tP (which carry an absolute ε): with d = e_k − t,
+//!   2 − a = |d|² − u0, δ⁻ = 2 − a + u3 = |d|² + (u3 − u0), δ⁻' = 2 − a + u2 = |d|² + (u2 − u0)
+//!   (refined by ERRATA B14), λ − tP = (m − tP t)·d − tP|d|²/2 (not m·d: the part of d along t,
+//!   −|d|²/2, carries the normalizations' ε), and ψ(0) from tP − (a − u3)λ/2 = λδ⁻/2 − (λ − tP).
 //! - Rounding may put the computed a a few ulps below a_Min(λ, tP) (helices, straight rods),
 //!   although a state always has a ≥ a_Min. If a ≥ a_Min − 64 ε (4 + u0 + λ² + tP²) the rod is
 //!   built at a = a_Min (or the next representable a above it that [`Rod::new`](crate::Rod::new) accepts); below
@@ -126,11 +134,7 @@
 //! 6979 / 119 before the direct displacement). Over the budget of 64: nearly force-free frames
 //! 1.6e8 / 2806 (the canonical tangent and frame at u3 ≈ 1/ε: ρφ̇ = q/(2ρ) + λρ/2 of eq. 2.25b
 //! cancels λρ ≫ 1, error ≈ ε u3, beyond the reach of the near-σ force-free blend);
-//! t ∥ F ∥ M with |M|² > 4K0|F| (the stable straight twisted rod, a → 2, well conditioned):
-//! positions 1.3e7 / 57 (from the state's roots, was 8.8e7 / 2253 from the parameters'), frames
-//! 1.2e8 / 4846: the double root u2 = u3 = 0 of p3 made from rounded (λ, tP, a), which the θ ≈ 0
-//! frame constants of [`Rod::with_frame`](crate::Rod::with_frame) are built from (they disagree with the state's roots,
-//! so the frames keep the parameters' rod: a second placement, `Shape::Split`); t ∥ F ∥ M unstable
+//! t ∥ F ∥ M unstable
 //! (|M|² < 4K0|F|) 6.3e10 / 1.2e6 against a conditioning floor of 2.7e6 / 9.2e5.
 //!
 //! # Tolerances
@@ -281,9 +285,6 @@ impl From<EvalError> for WorldError {
 #[allow(clippy::large_enum_variant)]
 enum Shape<T> {
     Elastic(Elastic<T>),
-    /// Positions from the first placement (the state's roots), frames from the second (the
-    /// parameters' roots): near straight rods, see `ivp::near_straight`.
-    Split(Elastic<T>, Elastic<T>),
     ForceFree(ForceFree<T>),
 }
 
@@ -399,8 +400,7 @@ impl<T: Real> WorldRod<T> {
         }
         let frame0 = unit_frame(tangent, d1)?;
         let shape = match Elastic::new(k0, k3, frame0, force, moment)? {
-            Some((e, None)) => Shape::Elastic(e),
-            Some((e, Some(p))) => Shape::Split(p, e),
+            Some(e) => Shape::Elastic(e),
             None => Shape::ForceFree(ForceFree::new(k0, k3, frame0, moment)?),
         };
         Ok(WorldRod {
@@ -425,7 +425,7 @@ impl<T: Real> WorldRod<T> {
     /// ```
     pub fn params(&self) -> Option<(T, T, T)> {
         match &self.shape {
-            Shape::Elastic(e) | Shape::Split(_, e) => Some(e.params()),
+            Shape::Elastic(e) => Some(e.params()),
             Shape::ForceFree(_) => None,
         }
     }
@@ -441,7 +441,7 @@ impl<T: Real> WorldRod<T> {
     /// ```
     pub fn unit_length(&self) -> Option<T> {
         match &self.shape {
-            Shape::Elastic(e) | Shape::Split(_, e) => Some(e.mu),
+            Shape::Elastic(e) => Some(e.mu),
             Shape::ForceFree(_) => None,
         }
     }
@@ -462,7 +462,7 @@ impl<T: Real> WorldRod<T> {
     /// ```
     pub fn s_offset(&self) -> Option<T> {
         match &self.shape {
-            Shape::Elastic(e) | Shape::Split(_, e) => Some(e.s_star),
+            Shape::Elastic(e) => Some(e.s_star),
             Shape::ForceFree(_) => None,
         }
     }
@@ -479,7 +479,7 @@ impl<T: Real> WorldRod<T> {
     fn displacement(&self, sigma: T) -> Result<[T; 3], WorldError> {
         Self::check_sigma(sigma)?;
         match &self.shape {
-            Shape::Elastic(e) | Shape::Split(e, _) => e.displacement(sigma),
+            Shape::Elastic(e) => e.displacement(sigma),
             Shape::ForceFree(f) => Ok(f.displacement(sigma)),
         }
     }
@@ -524,7 +524,7 @@ impl<T: Real> WorldRod<T> {
     pub fn tangent(&self, sigma: T) -> Result<[T; 3], WorldError> {
         Self::check_sigma(sigma)?;
         match &self.shape {
-            Shape::Elastic(e) | Shape::Split(_, e) => e.tangent(sigma),
+            Shape::Elastic(e) => e.tangent(sigma),
             Shape::ForceFree(f) => Ok(f.tangent(sigma)),
         }
     }
@@ -543,7 +543,7 @@ impl<T: Real> WorldRod<T> {
     pub fn frame(&self, sigma: T) -> Result<[[T; 3]; 3], WorldError> {
         Self::check_sigma(sigma)?;
         match &self.shape {
-            Shape::Elastic(e) | Shape::Split(_, e) => e.frame(sigma),
+            Shape::Elastic(e) => e.frame(sigma),
             Shape::ForceFree(f) => Ok(f.frame(sigma)),
         }
     }
@@ -568,7 +568,6 @@ impl<T: Real> WorldRod<T> {
         Self::check_sigma(sigma)?;
         let (d, frame) = match &self.shape {
             Shape::Elastic(e) => e.displacement_frame(sigma)?,
-            Shape::Split(p, e) => (p.displacement(sigma)?, e.frame(sigma)?),
             Shape::ForceFree(f) => (f.displacement(sigma), f.frame(sigma)),
         };
         let position = vec::add(self.r0, d);

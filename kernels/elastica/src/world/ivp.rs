@@ -3,7 +3,7 @@
 use super::WorldError;
 use crate::domain::{a_min, param_limit};
 use crate::error::DomainError;
-use crate::frame::RodFrame;
+use crate::frame::{RodFrame, Term};
 use crate::rod::Rod;
 use crate::roots::RootData;
 use crate::vec3::{combine, cross, dot, norm, scale, sub};
@@ -64,6 +64,12 @@ struct Dimless<T> {
     uddot: T,
     /// 2tP − λa = 2 m⊥·t⊥ − λ u0 (= σ√(−u1 u2 u3))
     q: T,
+    /// |t − e_k|² = 2 − 2 t_z = 2(1 − cos θ) at the state, from the vectors (no cancellation as
+    /// t → e_k; then a − 2 = u0 − |t − e_k|²)
+    w2: T,
+    /// λ − tP = m·(e_k − t) = (m − tP t)·(e_k − t) − tP |t − e_k|²/2, from the vectors (no
+    /// cancellation as t → e_k)
+    cm: T,
 }
 
 /// Rod::new with the documented clamp of a up to a_Min (module docs of `world`).
@@ -181,10 +187,8 @@ struct StateGaps<T> {
 /// rounded (λ, tP, a) would fix a close pair of roots only to √ε, and the state sits next to that
 /// pair (so u0 + v has no cancellation): near a helix (u3 − u2 ≤ ε^(1/4) u3, u0 between them),
 /// near a homoclinic with the point at its bottom, next to the axis (u2 − u1 ≤ ε^(1/4)(u3 − u1)
-/// and u0 ≤ 4(u2 − u1)). Not near straight rods (u2, u3, u0 all near 0): there the state's roots
-/// fix the positions (host-tests world_ivp "t, F, M aligned, stable", f32: 2253 → 57 ε μ̃) but the
-/// frame, built from the rounded (λ, tP, a) near θ = 0, then disagrees with them (4846 → 4.7e7).
-/// Only for moderate parameters (λ² + |tP| + u0 ≤ 64). Elsewhere the roots from (λ, tP, a) are kept: their small u2 comes from
+/// and u0 ≤ 4(u2 − u1)). Near straight rods (u2, u3, u0 all near 0) see [`near_straight`]
+/// (the state's roots with the θ ≈ 0 frame constants from the state). Only for moderate parameters (λ² + |tP| + u0 ≤ 64). Elsewhere the roots from (λ, tP, a) are kept: their small u2 comes from
 /// u1 u2 u3 = −(2tP − λa)² with full relative accuracy, which u0 + v2 (absolute error ε u0)
 /// cannot match.
 fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
@@ -200,19 +204,107 @@ fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
     near_helix || near_homoclinic
 }
 
-/// Near a straight rod: u3 ≤ ε^(1/4)(u3 − u1) by both the parameters' and the state's roots, and
-/// the parameters' roots were kept (`prefer_state_roots` false). There the double root
-/// u2 = u3 = 0 of the rounded (λ, tP, a) puts the radius √u3 off by √ε, while the state's roots
-/// are accurate; but the frame constants of [`Rod::with_frame`] near θ = 0 are made from
-/// (λ, tP, a) and agree with the parameters' roots only. So the positions use a second
-/// placement on the state's roots (host-tests world_ivp "t, F, M aligned, stable").
+/// Near a straight rod: u3 ≤ max(ε^(1/4), 1/64)(u3 − u1) by both the parameters' and the state's
+/// roots, and the parameters' roots were not preferred (`prefer_state_roots` false). There the
+/// small roots u2 ≤ u3 of the rounded (λ, tP, a) are off by ε (a double root u2 = u3 = 0 at the
+/// straight rod: the radius √u3 off by √ε), while u0 + v of the state's shifted cubic are accurate
+/// to ε u3; so the rod is built on the state's roots, with the θ ≈ 0 frame constants made from
+/// the state too ([`theta_zero_constants`]; the frame constants of [`Rod::with_frame`] come from
+/// (λ, tP, a), whose 2 − a + u2 and λ − tP carry an absolute ε against their size u3).
+/// host-tests world_ivp "t, F, M aligned, stable".
 fn near_straight<T: Real>(rp: &RootData<T>, rs: &RootData<T>, dl: &Dimless<T>) -> bool {
-    let q4 = T::EPS.sqrt().sqrt();
+    let q4 = T::EPS.sqrt().sqrt().max(T::c(1.0 / 64.0));
     !prefer_state_roots(rs, dl)
         && rp.u3 <= q4 * rp.d31
         && rs.u3 <= q4 * rs.d31
         && rs.u3 > T::ZERO
         && dl.lambda * dl.lambda + dl.tp.abs() + dl.u0 <= T::c(64.0)
+}
+
+/// Refine the small root δ⁻' of δ (δ + g1)(g2 − δ) = c4 from a direct estimate (the same two
+/// fixed-point steps δ ← c4/((δ + g1)(g2 − δ)) as the frame's own refinement, ERRATA B14), only
+/// where δ < (g1 ∧ g2)/4, where they contract.
+fn refine_minus<T: Real>(direct: T, c4: T, g1: T, g2: T) -> T {
+    let z = T::ZERO;
+    let mut d = direct.max(z);
+    if !(d < T::c(0.25) * g1.min(g2) && g1 > z && g2 > z) {
+        return d;
+    }
+    for _ in 0..2 {
+        let den = (d + g1) * (g2 - d);
+        if den > z {
+            d = c4 / den;
+        }
+    }
+    d
+}
+
+/// Near θ = 0 on the state's roots (a stable straight twisted rod, |λ| > 2, perturbed): the
+/// frame constants that [`Rod::with_frame`] makes from the rounded (λ, tP, a) — δ⁻ = 2 − a + u3,
+/// δ⁻' = 2 − a + u2, λ − tP and the sign of tP − (a − u3)λ/2 for ψ(0) — are all of the size
+/// θ² ≈ u3 while a and λ − tP carry an absolute rounding of ε: θ (and so the tangent and the
+/// Kabsch rotation) would be off by √ε. From the state without cancellation instead:
+/// 2 − a = |t − e_k|² − u0, so δ⁻ = |t − e_k|² + (u3 − u0), δ⁻' = |t − e_k|² + (u2 − u0) (then
+/// refined by δ⁻'(δ⁻' + u3 − u2)(u2 − u1 − δ⁻') = 4(λ − tP)², ERRATA B14), λ − tP = m·(e_k − t),
+/// tP − (a − u3)λ/2 = λδ⁻/2 − (λ − tP). With them the ψ⁻ term (B5a), its per-period increment
+/// and ψ(0) are rebuilt; ψ⁺ (δ⁺ ≈ 4) and the rest of the frame are kept. These are consistent
+/// with the state's roots: 1 − z_θ(s*) = (δ⁻' + (u3 − u2) cn²)/2 = |t − e_k|²/2 exactly in the
+/// unrefined form, so the canonical tangent at s* is the state's own.
+fn theta_zero_constants<T: Real>(fr: &mut RodFrame<T>, dl: &Dimless<T>, g: &StateGaps<T>) {
+    let z = T::ZERO;
+    let two = T::TWO;
+    let rod = *fr.rod();
+    let r = rod.r;
+    let cm = dl.cm;
+    let dminus = dl.w2 + g.v3;
+    if rod.sing.straight || rod.sing.homoclinic || cm == z || !(dminus > z) {
+        return;
+    }
+    let dmp = refine_minus(dl.w2 + g.v2, T::c(4.0) * cm * cm, r.d23, r.d21);
+    fr.dminus_p = dmp;
+    let nm = r.d23 / dminus;
+    let nmc = dmp / dminus;
+    fr.minus = if nmc > z || nm == z {
+        Term::Carlson {
+            lin: cm / dminus,
+            crj: cm * nm / (T::THREE * dminus * rod.c_psi),
+            pc: nmc,
+            pn: nm,
+        }
+    } else {
+        Term::Stair { at_zero: false }
+    };
+    fr.minus_per = if rod.s_per.is_finite() {
+        match fr.minus {
+            Term::Carlson { lin, crj, pc, .. } => {
+                lin * rod.s_per + two * crj * raw::carlson_rj(z, rod.mc, T::ONE, pc)
+            }
+            _ => T::PI,
+        }
+    } else {
+        z
+    };
+    // ψ(0) = sign(tP − (a − u3)λ/2) π/2, 0 where sin θ(0) = 0 (eq. 2.44, B16)
+    let st0 = fr.dplus * (dmp + r.d23);
+    fr.psi0 = if !(st0 > z) {
+        z
+    } else if rod.lambda * dminus * T::HALF - cm < z {
+        -T::FRAC_PI_2
+    } else {
+        T::FRAC_PI_2
+    };
+    // ζ(0) from φE(0) with that ψ(0), as the frame does (the angle from n(0) to d1(0) about t(0))
+    let st = if st0 > z {
+        (st0 * T::c(0.25)).sqrt()
+    } else {
+        z
+    };
+    let [d1, _, t0] = RodFrame::euler_matrix(fr.psi0, r.v1 * T::HALF, st, fr.phi_e0);
+    let [_, ty, tz] = t0;
+    let rx = r.u3.sqrt() * tz - rod.lambda * ty;
+    let nx = if rx > z { T::ONE } else { -T::ONE };
+    let [d1x, d1y, d1z] = d1;
+    fr.zeta0 = ((d1y * tz - d1z * ty) * nx).atan2(d1x * nx);
 }
 
 /// The straight rod u ≡ 0 at a = 2, tP = λ (coexisting with the homoclinic for |λ| < 2,
@@ -291,7 +383,7 @@ impl<T: Real> Elastic<T> {
         frame0: [[T; 3]; 3],
         force: [T; 3],
         moment: [T; 3],
-    ) -> Result<Option<(Self, Option<Self>)>, WorldError> {
+    ) -> Result<Option<Self>, WorldError> {
         let z = T::ZERO;
         let f = norm(force);
         if !(f > z) {
@@ -352,29 +444,26 @@ impl<T: Real> Elastic<T> {
                 (Err(e), _) => return Err(e),
             },
         };
-        // near a straight rod (u2, u3, u0 all near 0 against u3 − u1) the positions come from the
-        // state's roots, the frame from the parameters (see `near_straight`)
-        let pos_rod = match sr {
-            Some(r) if near_straight(&rod.r, &r, &dl) => {
-                Some(Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q))
+        // near a straight rod (u2, u3, u0 all near 0 against u3 − u1) the state's roots, with the
+        // frame's θ ≈ 0 constants from the state too (see `near_straight`)
+        let (rod, theta0) = match (sr, gaps) {
+            (Some(r), Some(g)) if near_straight(&rod.r, &r, &dl) => {
+                (Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q), Some(g))
             }
-            _ => None,
+            _ => (rod, None),
         };
-        let main = Self::place(rod, &dl, (k0, k3), frame0, moment, mu, (b1, b2, ek), gaps)?;
-        let pos = match pos_rod {
-            Some(r) => Some(Self::place(
-                r,
-                &dl,
-                (k0, k3),
-                frame0,
-                moment,
-                mu,
-                (b1, b2, ek),
-                gaps,
-            )?),
-            None => None,
-        };
-        Ok(Some((main, pos)))
+        let main = Self::place(
+            rod,
+            &dl,
+            (k0, k3),
+            frame0,
+            moment,
+            mu,
+            (b1, b2, ek),
+            gaps,
+            theta0,
+        )?;
+        Ok(Some(main))
     }
 
     /// The rigid placement of a canonical rod on the state: s*, the rotation about e_k, φE(0).
@@ -388,6 +477,7 @@ impl<T: Real> Elastic<T> {
         mu: T,
         basis: ([T; 3], [T; 3], [T; 3]),
         gaps: Option<StateGaps<T>>,
+        theta0: Option<StateGaps<T>>,
     ) -> Result<Self, WorldError> {
         let z = T::ZERO;
         let (b1, b2, ek) = basis;
@@ -401,7 +491,10 @@ impl<T: Real> Elastic<T> {
                 z
             }
         };
-        let fr = rod.with_frame(k0 / k3, z)?;
+        let mut fr = rod.with_frame(k0 / k3, z)?;
+        if let Some(g) = &theta0 {
+            theta_zero_constants(&mut fr, dl, g);
+        }
         let smp = fr.sample(s_star, FrameWant::ORIENTATION)?;
         let rc0 = smp.position;
         let [dc1, _, tc] = smp.orientation.d;
@@ -474,6 +567,13 @@ impl<T: Real> Elastic<T> {
         let rp = cross(m, ek);
         let uddot = T::TWO * ((tb1 * tb1 + tb2 * tb2) + dot(rp, cross(m, t)));
         let q = T::TWO * (mb1 * tb1 + mb2 * tb2) - lambda * u0;
+        // d = e_k − t: its part along t is −|d|²/2 for unit vectors, but the rounding of the
+        // normalizations puts ε there, and m·d would carry |m| ε; with m = tP t + m_t (m_t ⟂ t),
+        // λ − tP = m·d = −tP |d|²/2 + m_t·d has no such term (m_t·d: error ε |d| |m|)
+        let ekt = sub(ek, t);
+        let w2 = dot(ekt, ekt);
+        let m_t = sub(m, scale(tp, t));
+        let cm = dot(m_t, ekt) - tp * w2 * T::HALF;
         let all = lambda.is_finite()
             && tp.is_finite()
             && a.is_finite()
@@ -494,6 +594,8 @@ impl<T: Real> Elastic<T> {
             tz,
             uddot,
             q,
+            w2,
+            cm,
         })
     }
 
@@ -599,6 +701,13 @@ impl<T: Real> Elastic<T> {
         }
         let s = self.s_of(sigma)?;
         Ok(self.rotate(self.frame.rod().tangent(s)?))
+    }
+
+    /// The closed-form frame only (no near-σ switch).
+    #[cfg(test)]
+    pub(crate) fn frame_elastic(&self, sigma: T) -> Result<[[T; 3]; 3], WorldError> {
+        let s = self.s_of(sigma)?;
+        Ok(self.frame_from(self.frame.orientation(s)?.d))
     }
 
     pub(crate) fn frame(&self, sigma: T) -> Result<[[T; 3]; 3], WorldError> {

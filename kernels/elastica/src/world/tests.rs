@@ -759,3 +759,60 @@ fn nearly_force_free_direct_displacement() {
     std::println!("nearly force-free vs RK4: max {worst:.2} eps·max(1,|σ|/μ̃)·μ̃");
     assert!(worst <= 64.0, "{worst}");
 }
+
+/// Max over the near-straight stable states of (frame at s* from the closed form, no near-σ
+/// switch, against the input frame; canonical tangent of the rod against the frame's d3 at s*),
+/// in ε. States: t, F̂ = cos ε t + sin ε p, M̂ = cos ε t + sin ε q with |M| = 3√(K0|F|) (the
+/// sleeping top, host-tests world_ivp "t, F, M aligned, stable"), ε from 1e-2 to 1e-12.
+fn near_straight_frames<T: Real>() -> (f64, f64) {
+    let mut g = Rng(0xD1B5_4A32_D192_ED03);
+    let perp = |g: &mut Rng, t: [f64; 3]| {
+        let v = g.unit();
+        let w = sub(v, scale(dot(v, t), t));
+        scale(1.0 / norm(w), w)
+    };
+    let (mut fmax, mut tmax) = (0.0f64, 0.0f64);
+    for _ in 0..4 {
+        for e in [1e-2f64, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12] {
+            let t = g.unit();
+            let (p, q) = (perp(&mut g, t), perp(&mut g, t));
+            let (k0, k3, fm) = (g.range(0.5, 2.0), g.range(0.5, 2.0), g.range(0.5, 2.0));
+            let f = scale(fm, add(scale(e.cos(), t), scale(e.sin(), p)));
+            let m = scale(
+                3.0 * (k0 * fm).sqrt(),
+                add(scale(e.cos(), t), scale(e.sin(), q)),
+            );
+            let frame0 = super::unit_frame(c3::<T>(t), Some(c3::<T>(p))).unwrap();
+            let el = ivp::Elastic::new(T::c(k0), T::c(k3), frame0, c3::<T>(f), c3::<T>(m))
+                .unwrap()
+                .unwrap();
+            let fr = el.frame_elastic(T::ZERO).unwrap();
+            for i in 0..3 {
+                fmax = fmax.max(dist(f3(fr[i]), f3(frame0[i])));
+            }
+            let tc = el.frame.rod().tangent(el.s_star).unwrap();
+            let oc = el.frame.orientation(el.s_star).unwrap().d[2];
+            tmax = tmax.max(dist(f3(tc), f3(oc)));
+        }
+    }
+    let eps = T::EPS.to_f64();
+    (fmax / eps, tmax / eps)
+}
+
+/// Near a stable straight twisted rod the rod is built on the state's roots and the frame's
+/// θ ≈ 0 constants (δ⁻, δ⁻', λ − tP, ψ(0)) from the state (`ivp::theta_zero_constants`): the
+/// closed-form frame at s* gives back the input frame and agrees with the rod's own tangent.
+/// From the rounded (λ, tP, a) these were off by ε/θ²: up to 1.4e7 ε (f64, ε = 1e-8).
+#[test]
+fn near_straight_stable_frames_match_state() {
+    let (f64f, f64t) = near_straight_frames::<f64>();
+    let (f32f, f32t) = near_straight_frames::<f32>();
+    std::println!(
+        "near straight: frame(s*) vs input f64 {f64f:.2} / f32 {f32f:.2} eps; rod tangent vs frame d3 f64 {f64t:.2} / f32 {f32t:.2} eps"
+    );
+    assert!(
+        f64f <= 64.0 && f32f <= 64.0,
+        "frame(s*) {f64f} / {f32f} eps"
+    );
+    assert!(f64t <= 64.0 && f32t <= 64.0, "tangent {f64t} / {f32t} eps");
+}
