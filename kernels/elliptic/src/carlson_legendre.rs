@@ -18,11 +18,19 @@
 //!   correction of ρ measured 25 % slower for F at −0.1 ulp mean error. E's R_D tail is
 //!   expanded about the same point (R_F's mean), so both tails share r, ρ and the Z_j.
 //!
-//! Arguments stay in (0, 4], so no power-of-4 scaling is needed. Worst case of the loop (after
+//! The same first step holds for any three roots u, v, w ≥ 0 of the arguments (u², v², w²):
+//! u² + λ₀ = (u + v)(u + w) and cyclically ([`rf_roots`], [`rf_rd3_roots`]). F(φ|m) and
+//! E(φ|m) use it for m < 0 (roots c, 1, Δ with Δ > 1: by homogeneity the imaginary-modulus
+//! transformation DLMF 19.7.5 without rounding c/Δ) and for the complementary amplitude of
+//! the period reduction (roots √m_c |sin r|, √m_c, Δ), within [`roots_ok`].
+//!
+//! Arguments stay in (0, 4] on the Legendre triple, so no power-of-4 scaling is needed (the
+//! root form keeps them in [2^-108, 2^50] by [`roots_ok`]). Worst case of the loop (after
 //! the closed-form step), at the smallest c + Δ the callers let through ([`w_min`]): 6
 //! duplications for F and 7 for E in `f64`, 6 and 6 in `f32` (unit test
 //! `legendre_fast_path_iterations`); on the bench set (φ < π/2, m < 0.999) 0.8 / 1.1 on
 //! average in `f64`, 0.3 / 0.5 in `f32`.
+use crate::carlson_common::recip_prod_dw;
 use crate::carlson_rd::rj_q;
 use crate::carlson_rf::rf_q;
 use crate::carlson_rf::series_f_t;
@@ -42,10 +50,82 @@ pub(crate) fn w_min<T: Real>() -> T {
 /// the one that descends from Δ² (the distinguished argument of R_D(c², 1, Δ²)).
 #[inline(always)]
 fn first_step<T: Real>(c: T, d: T) -> (T, T, T) {
-    let p = T::ONE + c;
-    let q = T::ONE + d;
-    let w = c + d;
-    (p * w, p * q, q * w)
+    first_step_roots(c, T::ONE, d)
+}
+
+/// The closed-form first step for any three roots u, v, w ≥ 0 (the arguments u², v², w²):
+/// λ₀ = uv + vw + wu and u² + λ₀ = (u + v)(u + w), v² + λ₀ = (u + v)(v + w),
+/// w² + λ₀ = (u + w)(v + w), returned in that order (so the third descends from w²), without
+/// cancellation. With (u, v, w) = (c, 1, Δ) this is [`first_step`] operation for operation.
+#[inline(always)]
+fn first_step_roots<T: Real>(u: T, v: T, w: T) -> (T, T, T) {
+    let uv = u + v;
+    let uw = u + w;
+    let vw = v + w;
+    (uv * uw, uv * vw, uw * vw)
+}
+
+/// Whether the root form ([`rf_roots`], [`rf_rd3_roots`]) takes the roots u, v, w ≥ 0: the
+/// largest M within [2^-24, 2^24] (every argument, sum and result of the loop and the series
+/// then stays normal and finite in `f32` and `f64`) and the two others summing to at least
+/// [`w_min`]·M (the scale-free form of the Legendre condition c + Δ ≥ w_min with M = 1, which
+/// bounds the duplications: unit test `root_form_iterations`). Elsewhere the callers use the
+/// general kernels with their scaling and limit forms.
+#[inline(always)]
+pub(crate) fn roots_ok<T: Real>(u: T, v: T, w: T) -> bool {
+    let big = |a: T, b: T| if a > b { a } else { b };
+    let small = |a: T, b: T| if a < b { a } else { b };
+    let m = big(big(u, v), w);
+    let two = small(small(u + v, u + w), v + w);
+    m <= T::c(16777216.0) && m >= T::c(5.960464477539063e-8) && two >= w_min::<T>() * m
+}
+
+/// R_F(u², v², w²) from the roots u, v, w ≥ 0 with [`roots_ok`]: the closed-form first step
+/// ([`first_step_roots`]), the duplication loop and the series of [`rf_legendre`].
+/// Symmetric in u, v, w. Used for F(φ|m) with m < 0 (roots c, Δ, 1 with Δ > 1: the
+/// imaginary-modulus transformation DLMF 19.7.5 is this homogeneity of R_F) and for the
+/// complementary amplitude of the period reduction (roots √m_c |s|, √m_c, Δ).
+#[inline(always)]
+pub(crate) fn rf_roots<T: Real>(u: T, v: T, w: T) -> T {
+    let (x, y, z) = first_step_roots(u, v, w);
+    let (x, y, z, _, _, _) = duplicate::<T, false>(x, y, z, rf_q::<T>());
+    T::TWO * rf_series(x, y, z)
+}
+
+/// Stopping factor of the duplication for [`rf_rd3_roots`] where the R_D part carries a
+/// large share of the result (E(φ|m) for m < 0, the complementary amplitude of E): the
+/// degree-9 (`f64`) / degree-7 (`f32`) tail of [`rf_rd3_series`] truncates below ε/16 for
+/// |Z_j| ≤ 1/43 / 1/10 (the largest omitted coefficient ≈ 0.39 times |Z|^10 / |Z|^8), where
+/// [`rj_q`] (tuned for degree 11 / 9) would leave up to ≈ 0.4 ulp / 0.1 ulp of E at weight 1.
+#[inline(always)]
+pub(crate) fn rd_tail_q<T: Real>() -> T {
+    if T::MANTISSA_DIGITS > 24 {
+        T::c(43.0)
+    } else {
+        T::c(10.0)
+    }
+}
+
+/// (R_F(u², v², w²), R_D(u², v², w²)/3) from the roots u, v, w ≥ 0 with [`roots_ok`] and
+/// w > 0 (w² the distinguished argument of R_D), from one duplication loop run to the
+/// tolerance 1/`qf` ([`rj_q`] or [`rd_tail_q`]): the head
+/// R_D = 3/(w (w² + λ₀)) + R_D(x₁, y₁, z₁)/4 with w² + λ₀ = (u + w)(v + w), as in
+/// [`rf_rd3_legendre`] (which is this with (c, 1, Δ) and [`rj_q`]).
+#[inline(always)]
+pub(crate) fn rf_rd3_roots<T: Real>(u: T, v: T, w: T, qf: T) -> (T, T) {
+    let (x, y, z) = first_step_roots(u, v, w);
+    // the head 1/(w (u + w)(v + w)) as a double word (it carries 3/4 or more of R_D/3 when
+    // the arguments are close, and R_D may dominate the caller's sum): exact sums, the
+    // reciprocal of their product by `recip_prod_dw`, one FMA remainder for the division by w
+    let (a, ae) = u.two_sum(w);
+    let (b, be) = v.two_sum(w);
+    let (q, ql) = recip_prod_dw((a, ae), (b, be));
+    let hh = q / w;
+    let hl = ((-hh).mul_add(w, q) + ql) / w;
+    let (x, y, z, sum, fac, _) = duplicate::<T, true>(x, y, z, qf);
+    let (f, d3) = rf_rd3_series(x, y, z);
+    let dtail = sum + fac * d3;
+    (T::TWO * f, hh + (hl + T::TWO * dtail))
 }
 
 /// R_F(c², Δ², 1) for 0 ≤ c ≤ Δ ≤ 1, c + Δ ≥ [`w_min`] (c = cos φ, Δ = √(1 − m sin²φ),
@@ -157,6 +237,18 @@ fn rf_rd3_series<T: Real>(x: T, y: T, z: T) -> (T, T) {
     (rho + rho * tf, r3 + r3 * td)
 }
 
+/// Number of duplications of the root form (R_D at the [`rd_tail_q`] tolerance), for the
+/// unit test of the worst case.
+#[cfg(test)]
+pub(crate) fn roots_iterations<T: Real>(u: T, v: T, w: T, rd: bool) -> u32 {
+    let (x, y, z) = first_step_roots(u, v, w);
+    if rd {
+        duplicate::<T, true>(x, y, z, rd_tail_q::<T>()).5
+    } else {
+        duplicate::<T, false>(x, y, z, rf_q::<T>()).5
+    }
+}
+
 /// Number of duplications of the fast path (for the unit test of the worst case).
 #[cfg(test)]
 pub(crate) fn legendre_iterations<T: Real>(c: T, d: T, rd: bool) -> u32 {
@@ -224,5 +316,66 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Worst-case duplication count of the root form over every (u, v, 1) on log grids down
+    /// to the smallest pair sum [`roots_ok`] accepts (the largest root scaled to 1; the
+    /// distinguished argument of R_D in each of the three places), and the root form against
+    /// the general kernels at scales 2^-20 … 2^20.
+    #[test]
+    fn root_form_iterations() {
+        fn worst<T: Real>(rd: bool) -> u32 {
+            let mut worst = 0;
+            let mut u = T::ONE;
+            while u > w_min::<T>() * T::c(0.25) {
+                let mut v = T::ONE;
+                while v > w_min::<T>() * T::c(0.25) {
+                    for (a, b, c) in [(u, v, T::ONE), (u, T::ONE, v), (T::ONE, u, v)] {
+                        if roots_ok(a, b, c) {
+                            worst = worst.max(roots_iterations(a, b, c, rd));
+                        }
+                    }
+                    v = v * T::c(0.7);
+                }
+                u = u * T::c(0.7);
+            }
+            worst
+        }
+        let w = [
+            worst::<f64>(false),
+            worst::<f64>(true),
+            worst::<f32>(false),
+            worst::<f32>(true),
+        ];
+        assert_eq!(w, [6, 7, 6, 6]);
+    }
+
+    #[test]
+    fn root_form_matches_general_kernels() {
+        for scale in [9.5367431640625e-7, 1.0, 1048576.0] {
+            for &(u, v, w) in &[
+                (0.3f64, 1.0, 2.5),
+                (0.0, 1.0, 10.0),
+                (1e-9, 0.5, 1.0),
+                (0.7, 0.7, 0.7),
+                (1e-12, 1e-10, 1.0),
+                (2.0, 0.01, 0.5),
+            ] {
+                let (u, v, w) = (u * scale, v * scale, w * scale);
+                assert!(roots_ok(u, v, w));
+                let g = crate::carlson_rf::rf(u * u, v * v, w * w);
+                let f = rf_roots(u, v, w);
+                assert!((f - g).abs() <= 8e-16 * g, "R_F {u} {v} {w}: {f} {g}");
+                let (f2, rd3) = rf_rd3_roots(u, v, w, rd_tail_q::<f64>());
+                let g2 = crate::carlson_rd::rd(u * u, v * v, w * w) / 3.0;
+                assert!((f2 - g).abs() <= 8e-16 * g, "R_F(E) {u} {v} {w}: {f2} {g}");
+                assert!(
+                    (rd3 - g2).abs() <= 2e-15 * g2,
+                    "R_D {u} {v} {w}: {rd3} {g2}"
+                );
+            }
+        }
+        assert!(!roots_ok(1e-30f64, 1e-30, 1.0));
+        assert!(!roots_ok(0.5f64, 1.0, 3e7));
     }
 }

@@ -1,6 +1,6 @@
 //! Incomplete elliptic integral of the second kind E(φ|m) (DLMF 19.2.5), in Carlson form
 //! without cancellation.
-use crate::carlson_legendre::{rf_rd3_legendre, w_min};
+use crate::carlson_legendre::{rd_tail_q, rf_rd3_legendre, rf_rd3_roots, roots_ok, w_min};
 use crate::carlson_rd::rd;
 use crate::carlson_rf::rf;
 use crate::ellip_e::e_m_mc;
@@ -16,7 +16,11 @@ use elastica_real::Real;
 ///
 /// Method: for |φ| ≤ π/2 no reduction; otherwise φ = kπ + r, |r| ≤ π/2 (two-term π). With
 /// s = sin r, c = cos r, Δ² = 1 − m s² formed without cancellation:
-/// - m ≤ 0: E = s R_F(c², Δ², 1) + (|m|/3) s³ R_D(c², Δ², 1) (DLMF 19.25.9), both terms ≥ 0;
+/// - m ≤ 0: E = s R_F(c², Δ², 1) + (|m|/3) s³ R_D(c², Δ², 1) (DLMF 19.25.9), both terms ≥ 0,
+///   for m < 0 from one loop started in closed form from the roots c, Δ, 1 (Δ > 1: by
+///   homogeneity the imaginary-modulus transformation DLMF 19.7.5 to m′ = −m/m_c, without
+///   rounding c/Δ, 1/Δ; R_D's first term as a double word, the loop run to the tighter
+///   tolerance `rd_tail_q` because R_D carries most of E for m ≪ −1);
 /// - 0 < m ≤ 1: E = m_c s R_F(c², Δ², 1) + (m m_c/3) s³ R_D(c², 1, Δ²) + m s c/Δ
 ///   (DLMF 19.25.10 rearranged), all terms ≥ 0, so E stays accurate as m → 1, φ → π/2
 ///   (where the textbook s R_F − (m/3) s³ R_D cancels). R_F and R_D come from one
@@ -26,7 +30,10 @@ use elastica_real::Real;
 ///
 /// For k ≠ 0, E = 2kE(m) + E(r) when r and k have the same sign; otherwise (where that sum
 /// would cancel) E = sign k ((2|k| − 1) E(m) + H) with H = E(m) − |E(r)| = ∫_|r|^(π/2) Δ dθ
-/// in Carlson form with terms ≥ 0 (see the code). Near m = 1 use [`ellip_einc_mc`].
+/// in Carlson form with terms ≥ 0 (see the code), R_F and R_D from one loop started in closed
+/// form from the roots √m_c |sin r|, √m_c, Δ. Outside the root form's range
+/// (`carlson_legendre::roots_ok`) the general R_F and R_D. E(m) comes from `ellip_e`.
+/// Near m = 1 use [`ellip_einc_mc`].
 ///
 /// Accuracy (ulps against MPFR, `cargo test -p host-tests --test elliptic_legendre --
 /// --nocapture`, the 8 sets of [`crate::ellip_f()`]): `f64` max 2.72 (m < 0), P99 ≤ 2.00,
@@ -89,7 +96,18 @@ pub(crate) fn einc_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
         let d2 = delta2(s, c, m, mc);
         let x = mc * (s * s);
         let c3 = c * c * c;
-        let h = if m >= T::ZERO {
+        // the roots √m_c |s|, √m_c, Δ: one loop for R_F and R_D from the closed-form step
+        let sm = mc.sqrt();
+        let (u, d) = (sm * s.abs(), d2.sqrt());
+        let h = if roots_ok(u, sm, d) {
+            if m >= T::ZERO {
+                let (f, rd3) = rf_rd3_roots(u, d, sm, rd_tail_q::<T>());
+                mc * c * f + m * mc * c3 * rd3
+            } else {
+                let (f, rd3) = rf_rd3_roots(u, sm, d, rd_tail_q::<T>());
+                c * f - m * c3 * rd3 - m * s.abs() * c / d
+            }
+        } else if m >= T::ZERO {
             mc * c * rf(x, d2, mc) + m * mc / T::THREE * c3 * rd(x, d2, mc)
         } else {
             c * rf(x, d2, mc) - m / T::THREE * c3 * rd(x, mc, d2) - m * s.abs() * c / d2.sqrt()
@@ -111,13 +129,21 @@ pub(crate) fn einc_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
     let c2 = c * c;
     let d2 = delta2(s, c, m, mc);
     let s3 = s * s * s;
+    let d = d2.sqrt();
     if m > T::ZERO && mc > T::ZERO {
         // fast path: one duplication loop for R_F and R_D, first step in closed form
-        let d = d2.sqrt();
         if c + d >= w_min::<T>() {
             let (f, rd3) = rf_rd3_legendre(c, d);
             return mc * s * f + m * mc * s3 * rd3 + m * s * c / d;
         }
+    } else if m < T::ZERO && roots_ok(c, d, T::ONE) {
+        // m < 0: the same loop from the roots c, Δ, 1 (Δ > 1), R_D's distinguished argument 1
+        // (homogeneity: the imaginary-modulus transformation DLMF 19.7.5 without rounding
+        // c/Δ, 1/Δ); E = s (R_F + t R_D(c², Δ², 1)/3) with t = |m| s² = Δ² − 1 (the same
+        // rounded t as in Δ², one rounding fewer than via s³), both terms ≥ 0
+        let (f, rd3) = rf_rd3_roots(c, d, T::ONE, rd_tail_q::<T>());
+        let t = -m * (s * s);
+        return s * (f + t * rd3);
     }
     if m <= T::ZERO {
         s * rf(c2, d2, T::ONE) - m / T::THREE * s3 * rd(c2, d2, T::ONE)

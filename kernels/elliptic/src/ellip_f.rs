@@ -1,6 +1,6 @@
 //! Incomplete elliptic integral of the first kind F(φ|m) (DLMF 19.2.4), via
 //! F = sin φ R_F(cos²φ, 1 − m sin²φ, 1) (DLMF 19.25.5).
-use crate::carlson_legendre::{rf_legendre, w_min};
+use crate::carlson_legendre::{rf_legendre, rf_roots, roots_ok, w_min};
 use crate::carlson_rf::rf;
 use crate::ellip_k::k_mc;
 use crate::legendre_reduce::{delta2, reduce};
@@ -15,13 +15,20 @@ use elastica_real::Real;
 ///
 /// Method: for |φ| ≤ π/2 no reduction; otherwise φ = kπ + r (|r| ≤ π/2, two-term π).
 /// F(r|m) = sin r · R_F(cos²r, Δ², 1) (DLMF 19.25.5) with Δ² = m_c + m cos²r (m ≥ 0) or
-/// 1 + |m| sin²r (m < 0) — no cancellation, one R_F. For 0 ≤ m ≤ 1 the R_F is the Legendre
-/// fast path (`carlson_legendre`): the first duplication step in closed form from the known
-/// roots c, Δ, 1 (DLMF 19.26.18; the half-argument transformation of sn), 0.8 further steps
-/// on average in `f64` (6 at most), one series tail. For k ≠ 0, F = 2kK + F(r) when r and k
-/// have the same sign; otherwise (where that sum would cancel) F = sign k ((2|k| − 1) K + G)
-/// with G = K − |F(r)| = cos r · R_F(m_c sin²r, m_c, Δ²) (the complementary amplitude,
-/// sn(K − u) = cn u / dn u), both terms ≥ 0. Near m = 1 use [`ellip_f_mc`].
+/// 1 + |m| sin²r (m < 0) — no cancellation, one R_F. The R_F is the Legendre fast path
+/// (`carlson_legendre`): the first duplication step in closed form from the known roots
+/// c, Δ, 1 (DLMF 19.26.18; the half-argument transformation of sn), 0.8 further steps on
+/// average in `f64` (6 at most), one series tail; for m < 0 (Δ > 1) the same step from the
+/// same roots, which by homogeneity is the imaginary-modulus transformation (DLMF 19.7.5,
+/// m′ = −m/m_c ∈ (0, 1)) without rounding c/Δ and 1/Δ. For k ≠ 0, F = 2kK + F(r) when r
+/// and k have the same sign; otherwise (where that sum would cancel)
+/// F = sign k ((2|k| − 1) K + G) with G = K − |F(r)| = cos r · R_F(m_c sin²r, m_c, Δ²)
+/// (the complementary amplitude, sn(K − u) = cn u / dn u), both terms ≥ 0, G from the
+/// roots √m_c |sin r|, √m_c, Δ by the same closed-form step. Outside the root form's range
+/// (`carlson_legendre::roots_ok`: the largest root in [2^-24, 2^24], the two others summing
+/// to ≥ 2^-60 of it; e.g. m < −2^48) the general R_F with its scaling and limit forms.
+/// K comes from `ellip_k`.
+/// Near m = 1 use [`ellip_f_mc`].
 ///
 /// Accuracy (ulps against MPFR, `cargo test -p host-tests --test elliptic_legendre --
 /// --nocapture`, 8 sets: uniform, m → 1, φ → (2k+1)π/2, φ = kπ, tiny m, large φ, m < 0,
@@ -105,7 +112,15 @@ pub(crate) fn f_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
         // (the complementary amplitude, sn(K − u) = cn u/dn u, by homogeneity), both terms
         // of F = sign(k) ((2|k| − 1) K + G) are ≥ 0.
         let (s, c) = (red.s, red.c);
-        let g = c * rf(mc * (s * s), mc, delta2(s, c, m, mc));
+        let d2 = delta2(s, c, m, mc);
+        // the roots √m_c |s|, √m_c, Δ of the three arguments: the closed-form first step
+        let sm = mc.sqrt();
+        let (u, d) = (sm * s.abs(), d2.sqrt());
+        let g = if roots_ok(u, sm, d) {
+            c * rf_roots(u, sm, d)
+        } else {
+            c * rf(mc * (s * s), mc, d2)
+        };
         let v = (T::TWO * red.k.abs() - T::ONE) * k_mc(mc) + g;
         return if red.k > T::ZERO { v } else { -v };
     }
@@ -121,12 +136,17 @@ pub(crate) fn f_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
 #[inline(always)]
 pub(crate) fn f_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
     let d2 = delta2(s, c, m, mc);
+    let d = d2.sqrt();
     if m >= T::ZERO {
         // fast path: Δ² = m_c + m c² ∈ [c², 1], first duplication step in closed form
-        let d = d2.sqrt();
         if c + d >= w_min::<T>() {
             return s * rf_legendre(c, d);
         }
+    } else if roots_ok(c, T::ONE, d) {
+        // m < 0: Δ² = 1 + |m| s² > 1, the same closed-form step from the roots c, 1, Δ (by
+        // homogeneity this is the imaginary-modulus transformation DLMF 19.7.5 to
+        // m' = −m/m_c ∈ (0, 1), R_F(c², Δ², 1) = R_F(c²/Δ², 1/Δ², 1)/Δ, without rounding c/Δ)
+        return s * rf_roots(c, T::ONE, d);
     }
     s * rf(c * c, d2, T::ONE)
 }

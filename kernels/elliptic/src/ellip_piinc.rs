@@ -2,8 +2,8 @@
 //! (DLMF 19.25.14) with cancellation-free rewrites for n < 0 and the principal value for
 //! n sin²φ > 1.
 use crate::carlson_rc::rc;
-use crate::carlson_rf::rf;
 use crate::carlson_rj::rj_mul_s3;
+use crate::ellip_f::f_red;
 use crate::ellip_pi::pi_c;
 use crate::legendre_reduce::{delta2, reduce, reduce_dw};
 use crate::{Error, Result};
@@ -28,6 +28,12 @@ use elastica_real::Real;
 ///   cancels like √|n|);
 /// - n sin²r > 1 (principal value): Π = s R_C(c²Δ², (1 − n s²)(1 − ν s²)) −
 ///   (ν/3) s³ R_J(c², Δ², 1, 1 − ν s²) with ν = m/n (DLMF 19.7.9 in Carlson form).
+///
+/// The R_F term (and F of the N-transformation) is F's fast path (`ellip_f`: the first
+/// duplication step in closed form from the roots c, Δ, 1, also for m < 0); R_J is the
+/// general kernel (the fused Legendre R_J of `carlson_rod` measured no faster on this mix
+/// under callgrind, 2061 against 2043 instructions per call in `f64`, and 3.7 ulp against 2.7
+/// on the n, m → 1, φ → π/2 set, where p → 0 slows its duplication).
 ///
 /// Extreme magnitudes (|n|, |m| up to the largest finite values): every product is formed
 /// from quotients (n/(1−n), m_c/(1−n), ν = m/n), the coefficient·R_J products through exact
@@ -107,7 +113,7 @@ pub(crate) fn piinc_red<T: Real>(s: T, sl: T, c: T, cl: T, n: T, nc: T, m: T, mc
     let c2 = c * c;
     let d2 = delta2(s, c, m, mc);
     if n == T::ZERO {
-        return s * rf(c2, d2, T::ONE);
+        return f_red(s, c, m, mc);
     }
     let s2 = s * s;
     let p = if nc < T::ZERO {
@@ -143,7 +149,8 @@ pub(crate) fn piinc_red<T: Real>(s: T, sl: T, c: T, cl: T, n: T, nc: T, m: T, mc
     } else {
         T::ONE - n * s2
     };
-    s * rf(c2, d2, T::ONE) + rj_mul_s3(n / T::THREE, s, c2, d2, T::ONE, p)
+    // the R_F part by F's fast path (closed-form first duplication step from the roots)
+    f_red(s, c, m, mc) + rj_mul_s3(n / T::THREE, s, c2, d2, T::ONE, p)
 }
 
 /// 1 − n sin²φ for n > 1 from the smaller of sin φ and cos φ, with the square as an exact
@@ -177,7 +184,7 @@ fn piinc_ntrans<T: Real>(s: T, c: T, c2: T, d2: T, n: T, nc: T, m: T, mc: T) -> 
     let omn = nc; // 1 − n > 3/2
     let rn = -n / omn; // ∈ (1/3, 1)
     let big_nc = mc / omn;
-    let f = s * rf(c2, d2, T::ONE);
+    let f = f_red(s, c, m, mc);
     let pp = d2 / omn + rn * c2;
     let t2 = rj_mul_s3(rn * big_nc / T::THREE, s, c2, d2, T::ONE, pp);
     let x = s * c / d2.sqrt();
