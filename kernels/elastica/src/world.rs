@@ -54,6 +54,9 @@
 //!   2 − a = |d|² − u0, δ⁻ = 2 − a + u3 = |d|² + (u3 − u0), δ⁻' = 2 − a + u2 = |d|² + (u2 − u0)
 //!   (refined by ERRATA B14), λ − tP = (m − tP t)·d − tP|d|²/2 (not m·d: the part of d along t,
 //!   −|d|²/2, carries the normalizations' ε), and ψ(0) from tP − (a − u3)λ/2 = λδ⁻/2 − (λ − tP).
+//!   These frame constants are taken from the state wherever the rod is built on the state's
+//!   roots (near a helix or a homoclinic too: near the unstable straight twisted rod, |λ| < 2,
+//!   the states at the homoclinic's bottom take that path).
 //! - Rounding may put the computed a a few ulps below a_Min(λ, tP) (helices, straight rods),
 //!   although a state always has a ≥ a_Min. If a ≥ a_Min − 64 ε (4 + u0 + λ² + tP²) the rod is
 //!   built at a = a_Min (or the next representable a above it that [`Rod::new`](crate::Rod::new) accepts); below
@@ -128,14 +131,18 @@
 //! Against the independent MPFR integration of the world-frame Kirchhoff equations
 //! (`cargo test -p host-tests --test world_ivp -- --nocapture`; position in
 //! ε μ̃ max(1, |σ|/μ̃), frame in ε max(1, |σ|/μ̃), max f64 / f32, σ over several periods):
-//! random 9.0 / 5.6 (frames 7.4 / 6.4); F along t 10.6 / 11.4; M along F (point on the force's
-//! axis) 7.2 / 4.6; M·t = 0 4.0 / 5.7; force-free 1.0 / 1.3; nearly force-free
+//! random 5.4 / 4.6 (frames 7.1 / 6.4); F along t 12.6 / 11.4; M along F (point on the force's
+//! axis) 4.6 / 6.0; M·t = 0 6.4 / 4.7; force-free 1.0 / 1.3; nearly force-free
 //! (|F| = ε|M|²/K0, |m|² = 1/ε) positions 9.26 / 25.0 (p99 9.26 / 25.0, mean 1.11 / 3.35; were
-//! 6979 / 119 before the direct displacement). Over the budget of 64: nearly force-free frames
-//! 1.6e8 / 2806 (the canonical tangent and frame at u3 ≈ 1/ε: ρφ̇ = q/(2ρ) + λρ/2 of eq. 2.25b
-//! cancels λρ ≫ 1, error ≈ ε u3, beyond the reach of the near-σ force-free blend);
-//! t ∥ F ∥ M unstable
-//! (|M|² < 4K0|F|) 6.3e10 / 1.2e6 against a conditioning floor of 2.7e6 / 9.2e5.
+//! 6979 / 119 before the direct displacement); t ∥ F ∥ M with |M|² > 4K0|F| (the stable
+//! straight twisted rod, well conditioned: floor 1.5 / 1.2) positions 3.7 / 3.5, frames
+//! 6.6 / 7.8, moments 0.34 / 0.25 (were 1.3e7 / 57, 1.2e8 / 4846, 3.1e6 / 14 with the θ ≈ 0
+//! frame constants from the rounded (λ, tP, a), see the roots decision above). Over the budget
+//! of 64: nearly force-free frames 1.6e8 / 2806 (the canonical tangent and frame at
+//! u3 ≈ 1/ε: ρφ̇ = q/(2ρ) + λρ/2 of eq. 2.25b cancels λρ ≫ 1, error ≈ ε u3, beyond the reach
+//! of the near-σ force-free blend); t ∥ F ∥ M unstable (|M|² < 4K0|F|, the straight rod meets
+//! the homoclinic) positions 1.5e6 / 1.1e6, frames 1.5e6 / 8.2e5 against a conditioning floor
+//! of 2.7e6 / 9.2e5 (each state within 1.33× of its own floor; were 6.3e10 / 1.2e6).
 //!
 //! # Tolerances
 //!

@@ -239,8 +239,8 @@ fn refine_minus<T: Real>(direct: T, c4: T, g1: T, g2: T) -> T {
     d
 }
 
-/// Near θ = 0 on the state's roots (a stable straight twisted rod, |λ| > 2, perturbed): the
-/// frame constants that [`Rod::with_frame`] makes from the rounded (λ, tP, a) — δ⁻ = 2 − a + u3,
+/// The frame on the state's roots (applied wherever the rod is built on them; it matters near
+/// θ = 0, a straight twisted rod perturbed, stable or not): the frame constants that [`Rod::with_frame`] makes from the rounded (λ, tP, a) — δ⁻ = 2 − a + u3,
 /// δ⁻' = 2 − a + u2, λ − tP and the sign of tP − (a − u3)λ/2 for ψ(0) — are all of the size
 /// θ² ≈ u3 while a and λ − tP carry an absolute rounding of ε: θ (and so the tangent and the
 /// Kabsch rotation) would be off by √ε. From the state without cancellation instead:
@@ -430,9 +430,15 @@ impl<T: Real> Elastic<T> {
         let sr_full = state_roots(&dl);
         let sr = sr_full.map(|(r, _)| r);
         let gaps = sr_full.map(|(_, g)| g);
+        // on the state's roots, the frame's θ ≈ 0 constants from the state too
+        // (`theta_zero_constants`: consistent with those roots, and accurate near θ = 0; near
+        // the unstable straight twisted rod, whose states near the homoclinic's bottom take this
+        // path: host-tests world_ivp "t, F, M aligned" f64 6.3e10 → 1.5e6 ε μ̃, floor 2.7e6)
+        let mut on_state = false;
         let rod = match sr {
             Some(r) if prefer_state_roots(&r, &dl) => {
                 crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
+                on_state = true;
                 Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
             }
             _ => match (canonical_rod(dl.lambda, dl.tp, dl.a, dl.u0), sr) {
@@ -450,7 +456,7 @@ impl<T: Real> Elastic<T> {
             (Some(r), Some(g)) if near_straight(&rod.r, &r, &dl) => {
                 (Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q), Some(g))
             }
-            _ => (rod, None),
+            _ => (rod, if on_state { gaps } else { None }),
         };
         let main = Self::place(
             rod,

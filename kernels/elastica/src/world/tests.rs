@@ -802,7 +802,8 @@ fn near_straight_frames<T: Real>() -> (f64, f64) {
 /// Near a stable straight twisted rod the rod is built on the state's roots and the frame's
 /// θ ≈ 0 constants (δ⁻, δ⁻', λ − tP, ψ(0)) from the state (`ivp::theta_zero_constants`): the
 /// closed-form frame at s* gives back the input frame and agrees with the rod's own tangent.
-/// From the rounded (λ, tP, a) these were off by ε/θ²: up to 1.4e7 ε (f64, ε = 1e-8).
+/// Measured (f64 / f32): frame 3.00 / 3.17 ε, tangent 1.08 / 1.98 ε; with the frame from the
+/// rounded (λ, tP, a) (commit de74655) 8.5e7 / 4307 ε and 4.2e7 / 3173 ε (off by about ε/θ²).
 #[test]
 fn near_straight_stable_frames_match_state() {
     let (f64f, f64t) = near_straight_frames::<f64>();
