@@ -225,12 +225,24 @@ impl<T: Real> Rod<T> {
             zero
         };
         let rhodot = -r.d23 * ph.sn * ph.dn * self.c_psi * cn_over_rho;
-        // ρφ̇ = (tP − (a−u)λ/2)/ρ = q/(2ρ) + λρ/2 (eq. 2.25b), with q/(2ρ) in the bounded form
-        // σ√(−u1 u3)/2 · √u2/ρ (q² = −u1 u2 u3 and ρ² ≥ u2): no q/ρ blow-up where ρ → 0 while
-        // q rounds away from 0 (homoclinics at large s, near-straight rods).
+        // ρφ̇ = (tP − (a−u)λ/2)/ρ (eq. 2.25b) in one of two forms, the one with the smaller
+        // terms (their rounding is the error, both are divided by 2ρ):
+        // - near the axis q/(2ρ) + λρ/2, with q/(2ρ) in the bounded form σ√(−u1 u3)/2 · √u2/ρ
+        //   (q² = −u1 u2 u3 and ρ² ≥ u2): no q/ρ blow-up where ρ → 0 while q rounds away from 0
+        //   (homoclinics at large s, near-straight rods); terms |q| + |λ|u;
+        // - far from it (c3 − λ(u3 − u2) sn²)/(2ρ), c3 = 2tP − λ(a − u3) per rod: terms
+        //   2|tP| + |λ|(|a − u3| + (u3 − u2) sn²), where the first form's two terms are each
+        //   ≈ |λ|u/2ρ and cancel to O(1) (nearly force-free rods, u2 ≈ u3 ≫ 1).
         let rphid = if rho > zero {
-            let ratio = (self.sqrt_u2 / rho).min(T::ONE);
-            self.q_half_13 * ratio + self.lambda * rho * T::HALF
+            let lam_d = self.lambda * r.d23 * sn2;
+            let far = self.c3_size + lam_d.abs();
+            let near = self.q.abs() + (self.lambda * cyl.u).abs();
+            if far < near {
+                (self.c3 - lam_d) / (T::TWO * rho)
+            } else {
+                let ratio = (self.sqrt_u2 / rho).min(T::ONE);
+                self.q_half_13 * ratio + self.lambda * rho * T::HALF
+            }
         } else {
             zero
         };
@@ -318,8 +330,13 @@ impl<T: Real> Rod<T> {
     /// Accuracy: budget |t − t_ref| ≤ 32 eps·max(1, |s|) (the issue-4 scale of the positions;
     /// host-tests `rod_tangent` against the MPFR reference tangent), which also bounds
     /// ||t| − 1|; measured ≤ 9.2 (f64) and ≤ 7.2 (f32) in those units over all singular sets
-    /// (crate docs). ||t| − 1| is not 1 ulp: ρφ̇ = q/(2ρ) + λρ/2 is a sum of terms that can
-    /// exceed 1 for large λ, a.
+    /// (crate docs). ||t| − 1| is not 1 ulp: ρφ̇ is a sum of terms that can exceed 1 for large
+    /// λ, a. Near the axis it is q/(2ρ) + λρ/2 (bounded as ρ → 0), elsewhere
+    /// (c3 − λ(u3 − u2) sn²)/(2ρ) with the per-rod c3 = 2tP − λ(a − u3), whichever has the smaller
+    /// terms: far from the axis (u2 ≈ u3 ≫ 1, nearly force-free world rods) the first form's two
+    /// terms are each ≈ |λ| u3/(2ρ) and cancel to O(1) (`WorldRod::tangent` on host-tests
+    /// world_ivp's "nearly force-free" states, f64, u3 ≈ 1e4: 2.4e3 eps with the first form,
+    /// 14 with the second; ≤ 26 up to u3 ≈ 1e14 on a rod built from the state's roots).
     ///
     /// ```
     /// let rod = elastica::Rod::new(-4.0f64, -6.0, 21.31731).unwrap();

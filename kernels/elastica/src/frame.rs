@@ -16,7 +16,12 @@
 //!   and θ = atan2(sin θ, z_θ) never cancel. δ⁺ and δ⁻' are refined through the exact
 //!   identities p3(a ± 2) = −4(λ ± tP)² (ERRATA B14):
 //!   δ⁺ (δ⁺ + u3 − u2)(δ⁺ + u3 − u1) = 4(λ + tP)², δ⁻' (δ⁻' + u3 − u2)(u2 − u1 − δ⁻') = 4(λ − tP)²,
-//!   so they keep full relative accuracy as λ → ∓tP.
+//!   so they keep full relative accuracy as λ → ∓tP. The direct estimate of δ⁻' is
+//!   (2 − a) + u2 with the exact 2 − a, or (2 − (a − u3)) − (u3 − u2) from the root differences
+//!   where those terms are the smaller (a ≈ u2 ≫ 1, nearly force-free rods: the first form's
+//!   absolute error ε u2 in sin θ put world_ivp "nearly force-free" frames at ε |m|²).
+//!   Nowhere else does the frame use a or u2 themselves: cos θ, δ⁺, δ⁻, the ψ± coefficients and
+//!   characteristics come from a − u3, u3 − u2, u3 − u1 and λ ± tP.
 //! - ψ⁻ = (λ − tP)/δ⁻ · s' + (λ − tP) n⁻/(3 δ⁻ c_Ψ) · sn³ R_J(cn², dn², 1, n⁻_c + n⁻ cn²)
 //!   (B5a with Π(n,Ψ,m) = w + (n/3) sn³ R_J(cn², dn², 1, 1 − n sn²), DLMF 19.25.14),
 //!   δ⁻ = 2 − a + u3, n⁻ = (u3 − u2)/δ⁻, n⁻_c = δ⁻'/δ⁻. The coefficient (∝ √n⁻_c as λ → tP) is
@@ -426,8 +431,17 @@ impl<T: Real> RodFrame<T> {
             // λ = tP: a − 2 is a root; not the middle one, so it is u1 and δ⁻' = u2 − u1
             r.d21
         } else {
-            // 2 − a + u2 with the exact 2 − a (not (2 − a + u3) − (u3 − u2), which cancels)
-            let direct = crate::dd::Dd::new(two).add_t(-a).add_t(r.u2).t();
+            // 2 − a + u2 from the smaller terms: with the exact 2 − a (terms |a| + u2), or as
+            // (2 − (a − u3)) − (u3 − u2) from the root differences (terms 2 + |a − u3| + u3 − u2)
+            // where u2 ≈ a ≫ 1 (nearly force-free rods: 2 − a + u2 = O(1) from a ≈ u2 ≈ |m|²,
+            // an error ε|m|² in cos θ's complement); where the second form cancels
+            // (δ⁻' ≪ u3 − u2) the refinement below restores it
+            let by_roots = two + r.v1.abs() + r.d23;
+            let direct = if by_roots < a.abs() + r.u2 {
+                dminus - r.d23
+            } else {
+                crate::dd::Dd::new(two).add_t(-a).add_t(r.u2).t()
+            };
             refine(direct, four * cm * cm, r.d23, r.d21, false)
         };
         fr.dminus_p = dminus_p;

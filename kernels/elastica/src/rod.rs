@@ -144,6 +144,13 @@ pub struct Rod<T> {
     /// √u2/ρ ≤ 1 (eq. 2.25b, q² = −u1 u2 u3), so ρφ̇ stays finite as ρ → 0 on homoclinics.
     pub(crate) q_half_13: T,
     pub(crate) sqrt_u2: T,
+    /// c3 = q + λu3 = 2tP − λ(a − u3) = 2tP − λ v1: the far-from-axis form of ρφ̇,
+    /// 2ρ·ρφ̇ = c3 − λ(u3 − u2) sn² (eq. 2.25b with u = u3 − (u3 − u2) sn²), whose terms
+    /// are O(|tP| + |λ|(|v1| + u3 − u2)) where q/(2ρ) and λρ/2 are each O(|λ| u3)
+    /// (nearly force-free rods, u2 ≈ u3 ≫ 1: ρφ̇ = O(1) from terms ~ u3).
+    pub(crate) c3: T,
+    /// 2|tP| + |λ v1|: the size of c3's terms (picks the form of ρφ̇ in `tangent_at`).
+    pub(crate) c3_size: T,
 }
 
 impl<T: Real> Rod<T> {
@@ -296,6 +303,8 @@ impl<T: Real> Rod<T> {
                 z
             },
             sqrt_u2: if r.u2 > z { r.u2.sqrt() } else { z },
+            c3: T::TWO * tp - lambda * r.v1,
+            c3_size: T::TWO * tp.abs() + (lambda * r.v1).abs(),
         }
     }
 
