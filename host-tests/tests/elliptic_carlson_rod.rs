@@ -1,5 +1,5 @@
 //! Precision of the fused rod kernels `raw::carlson_rd_rj_rod`, `raw::carlson_rj2_rod`,
-//! `raw::carlson_rj_rod` (R_D(c², Δ², 1) and R_J(c², Δ², 1, p) from c = |cn|, Δ = dn, p) in
+//! `raw::carlson_rd_rod`, `raw::carlson_rj_rod` (R_D(c², Δ², 1) and R_J(c², Δ², 1, p) from c = |cn|, Δ = dn, p) in
 //! f64 and f32, in ulps of the precision under test against the `mp_elliptic` references
 //! (log-variable trapezoid at 320 bits, independent of duplication) at the exact c², Δ² (the
 //! kernels take c and Δ, never a rounded c²). Budgets as the general kernels (issue 2):
@@ -192,6 +192,15 @@ fn run<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
                 &s,
                 |p| (ref_rd(p), 1.0),
                 |p| Ok::<T, ()>(raw::carlson_rd_rj_rod(t(p[0]), t(p[1]), t(p[2])).0),
+            ),
+            RD_BUDGET,
+        ));
+        out.push((
+            measure(
+                "rod_rd",
+                &s,
+                |p| (ref_rd(p), 1.0),
+                |p| Ok::<T, ()>(raw::carlson_rd_rod(t(p[0]), t(p[1]))),
             ),
             RD_BUDGET,
         ));

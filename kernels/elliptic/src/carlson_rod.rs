@@ -18,7 +18,20 @@
 //!   with one reciprocal 1/d_m per p (e_m, 1 + e_m and the term all multiply by it). It runs
 //!   until each integral's own stopping test holds (4^-n Q max|A − x_j| < A_n for its mean A,
 //!   Q = `rj_q`, as in the general kernels), then each integral takes its series tail about its
-//!   own mean (DLMF 19.36.2 to degree 11 in `f64`, 9 in `f32`, the mean as a double word).
+//!   own mean (DLMF 19.36.2 to degree 11 in `f64`, 9 in `f32`). The tail weighs 4^-(n+1) of
+//!   the result after n loop steps, so for n ≥ 1 it is formed plainly (no double-word mean, no
+//!   compensated A^(−3/2)); −20 % instructions for R_D + R_J at +0.0 ulp measured.
+//! - Where the arguments are spread (min(x, y) < z/4: c + Δ → 0, i.e. m → 1 with cn → 0) the
+//!   steps run in double word (λ from `lambda_dw`, R_D's term a double-word reciprocal): there
+//!   the plain loop loses up to 4 ulp in R_D, as do the general kernels (3.35 ulp measured on
+//!   the rod's m → 1 set). Generic rod points never take these steps.
+//!
+//! Functions: [`rd_rj_rod`] (position: z and φ terms), [`rj2_rod`] (frame: ψ⁺ and ψ⁻),
+//! [`rd_rod`], [`rj_rod`] (one term), [`rd_rjn_rod`] (any number of R_J beside an optional R_D).
+//! Instructions per call on the generic bench rod (callgrind, `benches/src/bin/
+//! callgrind_carlson_rod.rs`): `f64` 1248 for R_D + R_J against 1891 for `carlson_rd` +
+//! `carlson_rj` (0.66×), 1568 for two R_J against 2115 (0.74×); `f32` 1118 / 1605 (0.70×),
+//! 1344 / 1759 (0.76×).
 //!
 //! Domain of the fast path: 0 ≤ c, Δ ≤ 1 (any order: the integrals are symmetric in their
 //! first arguments; the rod has c ≤ Δ), c + Δ ≥ 2^-60, and 2^-120 ≤ p ≤ 2^20 (the rod's
@@ -65,10 +78,11 @@ fn fast_ok<T: Real>(c: T, d: T, p: T) -> bool {
 ///
 /// Accuracy (host-tests `elliptic_carlson_rod`, against MPFR at the exact c², Δ², 7 sets:
 /// generic, m → 1, cn → 0, m = 1, p → 0, p up to 2^20, p ≈ c², Δ², 1): R_D max 1.37 ulp `f64`,
-/// 1.28 `f32`; R_J max 3.28 / 2.58 for p ≤ 2 (the rod's range; worst at m = 1) and 3.78 /
+/// 1.47 `f32`; R_J max 3.28 / 2.58 for p ≤ 2 (the rod's range; worst at m = 1) and 3.78 /
 /// 3.99 at p up to 2^20 (as the general kernel there: 3.81 / 3.99). Budgets 3 and 4. The
 /// general kernels on (fl(c²), fl(Δ²), 1), today's rod path, measure R_D 3.35 / 3.01 on the
-/// same sets (m → 1), where the plain duplication loses up to 4 ulp (see `fused`).
+/// same sets (m → 1), where the plain duplication loses up to 4 ulp (see the spread steps in
+/// the source).
 ///
 /// ```
 /// use elastica_elliptic::raw::{carlson_rd, carlson_rd_rj_rod, carlson_rj};
@@ -99,6 +113,16 @@ pub fn rj2_rod<T: Real>(c: T, d: T, p1: T, p2: T) -> (T, T) {
     (r1, r2)
 }
 
+/// R_D(c², Δ², 1) alone (the rod's z term where its φ term vanishes, k_φ = 0). Domain and
+/// fast path as [`rd_rj_rod`] without p. Accuracy: as the R_D of [`rd_rj_rod`].
+#[inline]
+pub fn rd_rod<T: Real>(c: T, d: T) -> T {
+    if !fast_ok(c, d, T::ONE) {
+        return general_rd_rj(c, d, T::ONE).0;
+    }
+    fused::<T, true, 0>(c, d, []).0
+}
+
 /// R_J(c², Δ², 1, p) alone (the frame's ζ term, a frame term beside no other). Domain and
 /// fast path as [`rd_rj_rod`]. Accuracy: as the R_J of [`rd_rj_rod`].
 #[inline]
@@ -108,6 +132,24 @@ pub fn rj_rod<T: Real>(c: T, d: T, p: T) -> T {
     }
     let (_, [r]) = fused::<T, false, 1>(c, d, [p]);
     r
+}
+
+/// The general form: R_D(c², Δ², 1) if `RD` (else 0) and R_J(c², Δ², 1, p_k) for each of the
+/// `N` values p_k, from one loop (e.g. a frame sample's position and its ψ⁺, ψ⁻ and ζ terms:
+/// `RD = true, N = 4`). Domain and fast path as [`rd_rj_rod`] (every p_k in it, else the
+/// general kernels for all). Accuracy: as [`rd_rj_rod`] (the same code; host-tests measure
+/// N = 0, 1, 2).
+#[inline]
+pub fn rd_rjn_rod<T: Real, const RD: bool, const N: usize>(c: T, d: T, ps: [T; N]) -> (T, [T; N]) {
+    if !(fast_ok(c, d, T::ONE) && ps.iter().all(|&p| fast_ok(c, d, p))) {
+        let rd = if RD {
+            general_rd_rj(c, d, T::ONE).0
+        } else {
+            T::ZERO
+        };
+        return (rd, ps.map(|p| general_rj(c, d, p)));
+    }
+    fused::<T, RD, N>(c, d, ps)
 }
 
 #[cold]
@@ -311,7 +353,12 @@ fn fused<T: Real, const RD: bool, const NJ: usize>(c: T, d: T, ps: [T; NJ]) -> (
         // R_D = 3(hd + hdl) + 3 Σ + 4^-n R_D(x_n, y_n, z_n); 3·hd exactly as a double word
         // (the sum Σ dominates for c + Δ → 0: add it to hd exactly first)
         let (hi, lo) = hd.two_sum(sum_d);
-        let lo = lo + ((hdl + sum_dc) + fac * rd_tail(x, y, z) * T::c(1.0 / 3.0));
+        let tail = if n == 0 {
+            rd_tail::<T, true>(x, y, z)
+        } else {
+            rd_tail::<T, false>(x, y, z)
+        };
+        let lo = lo + ((hdl + sum_dc) + fac * tail * T::c(1.0 / 3.0));
         let (h3, e3) = (hi + hi).two_sum(hi);
         h3 + (e3 + T::THREE * lo)
     } else {
@@ -320,7 +367,12 @@ fn fused<T: Real, const RD: bool, const NJ: usize>(c: T, d: T, ps: [T; NJ]) -> (
     let out = js.map(|j| {
         // R_J = 6(head + head_l) + 6 Σ + 4^-n R_J(x_n, y_n, z_n, p_n); 6·head as a double word
         let (hi, lo) = j.head.two_sum(j.sum);
-        let lo = lo + (j.head_l + fac * rj_tail(x, y, z, j.p) * T::c(1.0 / 6.0));
+        let tail = if n == 0 {
+            rj_tail::<T, true>(x, y, z, j.p)
+        } else {
+            rj_tail::<T, false>(x, y, z, j.p)
+        };
+        let lo = lo + (j.head_l + fac * tail * T::c(1.0 / 6.0));
         let (h3, e3) = (hi + hi).two_sum(hi);
         (h3 + h3) + ((e3 + e3) + T::c(6.0) * lo)
     });
@@ -336,14 +388,23 @@ fn sqrt_dw2<T: Real>(a: (T, T)) -> (T, T) {
     (s, (((a.0 - ss) - se) + a.1) / (s + s))
 }
 
-/// R_D(x, y, z) by its series about the mean A = (x + y + 3z)/5 (double word), for arguments
-/// within the R_D/R_J tolerance (as the tail of `carlson_rd`).
+/// R_D(x, y, z) by its series about the mean A = (x + y + 3z)/5, for arguments within the
+/// R_D/R_J tolerance (as the tail of `carlson_rd`). With `DW` the mean is a double word and
+/// A^(−3/2) is formed with its roundings removed (`rsqrt3_mul1p`), as in the general kernel,
+/// where the tail is most of the result; without, plainly as (1/A)·√(1/A): the fused loop's
+/// tail weighs 4^-(n+1) of the result, ≤ 1/16 once the loop has run (n ≥ 1), so its roundings
+/// (≈ 2 ulp of the tail) reach the result as ≤ 0.13 ulp, and the plain form saves about 70
+/// instructions per tail (callgrind, `f64`).
 #[inline(always)]
-fn rd_tail<T: Real>(x: T, y: T, z: T) -> T {
-    let (s1, e1) = x.two_sum(y);
-    let (z3, ez) = (z + z).two_sum(z);
-    let (s2, e2) = s1.two_sum(z3);
-    let (a, al) = div_small_dw(s2, (e1 + ez) + e2, 5);
+fn rd_tail<T: Real, const DW: bool>(x: T, y: T, z: T) -> T {
+    let (a, al) = if DW {
+        let (s1, e1) = x.two_sum(y);
+        let (z3, ez) = (z + z).two_sum(z);
+        let (s2, e2) = s1.two_sum(z3);
+        div_small_dw(s2, (e1 + ez) + e2, 5)
+    } else {
+        ((x + y + T::THREE * z) * T::c(0.2), T::ZERO)
+    };
     let inv = T::ONE / a;
     let xx = ((a - x) + al) * inv;
     let yy = ((a - y) + al) * inv;
@@ -354,18 +415,27 @@ fn rd_tail<T: Real>(x: T, y: T, z: T) -> T {
     let e3 = (T::THREE * xy - T::c(8.0) * z2) * zz;
     let e4 = T::THREE * (xy - z2) * z2;
     let e5 = xy * z2 * zz;
-    let t = series_j_t(e2, e3, e4, e5) - T::c(1.5) * al * inv;
-    rsqrt3_mul1p(a, t)
+    let t = series_j_t(e2, e3, e4, e5);
+    if DW {
+        rsqrt3_mul1p(a, t - T::c(1.5) * al * inv)
+    } else {
+        let r = inv * inv.sqrt();
+        r + r * t
+    }
 }
 
-/// R_J(x, y, z, p) by its series about the mean A = (x + y + z + 2p)/5 (double word), for
-/// arguments within the R_J tolerance (as the tail of `carlson_rj`).
+/// R_J(x, y, z, p) by its series about the mean A = (x + y + z + 2p)/5, for arguments within
+/// the R_J tolerance (as the tail of `carlson_rj`); `DW` as in [`rd_tail`].
 #[inline(always)]
-fn rj_tail<T: Real>(x: T, y: T, z: T, p: T) -> T {
-    let (s1, e1) = x.two_sum(y);
-    let (s2, e2) = s1.two_sum(z);
-    let (s3, e3) = s2.two_sum(p + p);
-    let (a, al) = div_small_dw(s3, (e1 + e2) + e3, 5);
+fn rj_tail<T: Real, const DW: bool>(x: T, y: T, z: T, p: T) -> T {
+    let (a, al) = if DW {
+        let (s1, e1) = x.two_sum(y);
+        let (s2, e2) = s1.two_sum(z);
+        let (s3, e3) = s2.two_sum(p + p);
+        div_small_dw(s3, (e1 + e2) + e3, 5)
+    } else {
+        ((x + y + z + (p + p)) * T::c(0.2), T::ZERO)
+    };
     let inv = T::ONE / a;
     let xx = ((a - x) + al) * inv;
     let yy = ((a - y) + al) * inv;
@@ -377,8 +447,13 @@ fn rj_tail<T: Real>(x: T, y: T, z: T, p: T) -> T {
     let e3 = xyz + T::TWO * e2 * pp + T::c(4.0) * p2 * pp;
     let e4 = (T::TWO * xyz + e2 * pp + T::THREE * p2 * pp) * pp;
     let e5 = xyz * p2;
-    let t = series_j_t(e2, e3, e4, e5) - T::c(1.5) * al * inv;
-    rsqrt3_mul1p(a, t)
+    let t = series_j_t(e2, e3, e4, e5);
+    if DW {
+        rsqrt3_mul1p(a, t - T::c(1.5) * al * inv)
+    } else {
+        let r = inv * inv.sqrt();
+        r + r * t
+    }
 }
 
 /// Number of duplications of the fast path after the closed-form step (unit test).
@@ -481,6 +556,12 @@ mod tests {
                     assert!((a - rj0).abs() <= 4e-15 * rj0, "R_J(1) {phi} {m} {nu}");
                     assert!((b - rj20).abs() <= 4e-15 * rj20, "R_J(2) {phi} {m} {nu}");
                     assert_eq!(rj_rod(c, d, p), rj2_rod(c, d, p, p).0);
+                    let (rd3, [a3, b3, c3]) = rd_rjn_rod::<f64, true, 3>(c, d, [p, p2, 1.0]);
+                    let rj30 = crate::carlson_rj::rj(c2, d2, 1.0, 1.0);
+                    assert!((rd3 - rd0).abs() <= 4e-15 * rd0, "R_D(3) {phi} {m}");
+                    assert!((a3 - rj0).abs() <= 4e-15 * rj0, "R_J(3) {phi} {m} {nu}");
+                    assert!((b3 - rj20).abs() <= 4e-15 * rj20, "R_J(3) {phi} {m} {nu}");
+                    assert!((c3 - rj30).abs() <= 4e-15 * rj30, "R_J(3) {phi} {m} {nu}");
                 }
             }
         }

@@ -1,0 +1,98 @@
+//! Instruction counts of the fused rod kernels against the general kernels on a rod's
+//! arguments, for `valgrind --tool=callgrind` (noise-free, unlike the criterion bench
+//! `carlson_rod` on a shared host):
+//!
+//!   cargo build --release -p benches --bin callgrind_carlson_rod
+//!   valgrind --tool=callgrind --toggle-collect='*measured*' target/release/callgrind_carlson_rod f64 fused_rd_rj
+//!
+//! Cases: `general_rd_rj`, `fused_rd_rj`, `general_rj_rj`, `fused_rj2`, `sin_cos` (one libm
+//! sin_cos per point, the unit of issue 8's goals), each over the 256 points of the generic bench
+//! rod (λ, tP, a) = (0.3, 0.2, 1.5) as in `benches/carlson_rod.rs`; the count per point is the
+//! total over 256.
+use elastica::Rod;
+use elastica_elliptic::raw;
+use elastica_real::Real;
+use std::hint::black_box;
+
+fn points<T: Real>(rod: &Rod<T>) -> Vec<[T; 5]> {
+    let k = rod.constants();
+    let span = k.s_per.map_or(50.0, |p| 10.0 * p.to_f64());
+    let fc = rod.with_frame(T::ONE, T::ZERO).ok().map(|f| f.constants());
+    let (np, nm) = fc.map_or((T::c(-0.5), T::c(0.5)), |f| {
+        (
+            f.n_plus.unwrap_or(T::c(-0.5)).max(-T::ONE),
+            f.n_minus.unwrap_or(T::c(0.5)).min(T::c(0.999)),
+        )
+    });
+    (0..256)
+        .filter_map(|i| {
+            let s = T::c(-span + 2.0 * span * ((i as f64 * 0.618_033_988_75) % 1.0));
+            let ph = rod.phase(s).ok()?;
+            let c = ph.cn.abs();
+            let sn2 = ph.sn * ph.sn;
+            Some([
+                c,
+                ph.dn,
+                k.nc + k.n * c * c,
+                T::ONE - np * sn2,
+                T::ONE - nm * sn2,
+            ])
+        })
+        .collect()
+}
+
+#[inline(never)]
+fn measured<T: Real>(case: &str, pts: &[[T; 5]]) {
+    for &[c, d, p, p1, p2] in pts {
+        let (c, d, p, p1, p2) = black_box((c, d, p, p1, p2));
+        match case {
+            "general_rd_rj" => {
+                let (x, y) = (c * c, d * d);
+                black_box((
+                    raw::carlson_rd(x, y, T::ONE),
+                    raw::carlson_rj(x, y, T::ONE, p),
+                ));
+            }
+            "fused_rd_rj" => {
+                black_box(raw::carlson_rd_rj_rod(c, d, p));
+            }
+            "general_rj_rj" => {
+                let (x, y) = (c * c, d * d);
+                black_box((
+                    raw::carlson_rj(x, y, T::ONE, p1),
+                    raw::carlson_rj(x, y, T::ONE, p2),
+                ));
+            }
+            "fused_rj2" => {
+                black_box(raw::carlson_rj2_rod(c, d, p1, p2));
+            }
+            "sin_cos" => {
+                black_box(p.sin_cos());
+            }
+            _ => {}
+        }
+    }
+}
+
+fn main() {
+    let prec = std::env::args().nth(1).unwrap_or_default();
+    let case = std::env::args().nth(2).unwrap_or_default();
+    let (l, t, a) = (0.3f64, 0.2f64, 1.5f64);
+    if prec == "info" {
+        if let Ok(rod) = Rod::<f64>::new(l, t, a) {
+            let k = rod.constants();
+            println!("m={} n={} nc={}", k.m, k.n, k.nc);
+            for p in points(&rod).iter().take(40) {
+                println!("{:?}", p);
+            }
+        }
+        return;
+    }
+    if prec == "f32" {
+        if let Ok(rod) = Rod::<f32>::new(l as f32, t as f32, a as f32) {
+            measured(&case, &points(&rod));
+        }
+    } else if let Ok(rod) = Rod::<f64>::new(l, t, a) {
+        measured(&case, &points(&rod));
+    }
+}
