@@ -10,8 +10,9 @@ use elastica_elliptic as ell;
 use elastica_real::Real;
 use host_tests::mp_elliptic as mp;
 use host_tests::points_elliptic::{
-    self as pts, assert_budgets_with, measure, rt, Outcome, Shortfall,
+    self as pts, assert_budgets_with, measure, rt, Outcome, Set, Shortfall,
 };
+use host_tests::rng::Rng;
 
 const N64: usize = 300;
 const N32: usize = 150;
@@ -28,9 +29,62 @@ const SHORTFALLS: &[Shortfall] = &[
     ("ellip_pi_c", "f64", "nc,mc->0", 5.7), // budget 4, measured 5.612
 ];
 
+/// Dense sets of the negative side, which the shared sets sample thinly: m ∈ [−1, 0) (the
+/// negative-side pieces), m ∈ [−16, −1) and −m log-uniform in (1, 2^20) (the imaginary-modulus
+/// transformation through the pieces of m_c' = 1/m_c and its logarithmic form).
+fn neg_m<T: Real>(n: usize) -> Vec<Set<f64>> {
+    let mut r = Rng::new(0x4b21);
+    let near = (0..n).map(|_| rt::<T>(r.uniform(-1.0, 0.0))).collect();
+    let mut r = Rng::new(0x4b22);
+    let mid = (0..n).map(|_| rt::<T>(r.uniform(-16.0, -1.0))).collect();
+    let mut r = Rng::new(0x4b23);
+    let far = (0..n)
+        .map(|_| rt::<T>(-r.log_uniform(1.0, 1048576.0)))
+        .collect();
+    vec![
+        Set {
+            name: "m:[-1,0)",
+            pts: near,
+            pv: false,
+        },
+        Set {
+            name: "m:[-16,-1)",
+            pts: mid,
+            pv: false,
+        },
+        Set {
+            name: "-m:(1,2^20)",
+            pts: far,
+            pv: false,
+        },
+    ]
+}
+
+/// The same from m_c: m_c ∈ (1, 2] and m_c ∈ (2, 2^20) log-uniform.
+fn neg_mc<T: Real>(n: usize) -> Vec<Set<f64>> {
+    let mut r = Rng::new(0x4c21);
+    let near = (0..n).map(|_| rt::<T>(r.uniform(1.0, 2.0))).collect();
+    let mut r = Rng::new(0x4c22);
+    let far = (0..n)
+        .map(|_| rt::<T>(r.log_uniform(2.0, 1048576.0)))
+        .collect();
+    vec![
+        Set {
+            name: "mc:(1,2]",
+            pts: near,
+            pv: false,
+        },
+        Set {
+            name: "mc:(2,2^20)",
+            pts: far,
+            pv: false,
+        },
+    ]
+}
+
 fn run_ke<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
     let mut out = Vec::new();
-    for s in pts::complete_m::<T>(n) {
+    for s in pts::complete_m::<T>(n).into_iter().chain(neg_m::<T>(n)) {
         out.push((
             measure(
                 "ellip_k",
@@ -50,7 +104,7 @@ fn run_ke<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
             E_BUDGET,
         ));
     }
-    for s in pts::complete_mc::<T>(n) {
+    for s in pts::complete_mc::<T>(n).into_iter().chain(neg_mc::<T>(n)) {
         out.push((
             measure(
                 "ellip_k_mc",

@@ -1,7 +1,8 @@
 //! K(m) and E(m) at the seams of their piecewise polynomials (kernels/elliptic/src/
-//! complete_tables.rs): every multiple of 1/64 in [0, 1) and the m_c switch at 6/64, each
-//! approached within a few ulps from both sides, from m and from m_c, in f64 and f32, against
-//! the MPFR AGM references (`host_tests::mp_elliptic`). Budget: 2 ulps (issue 2).
+//! complete_tables.rs): every multiple of 1/64 in [−1, 1) and the m_c switch at 6/64, each
+//! approached within a few ulps from both sides, from m and from m_c (m_c = 1 − s, which for
+//! the negative side s = −k/64 is 1 + k/64), in f64 and f32, against the MPFR AGM references
+//! (`host_tests::mp_elliptic`). Budget: 2 ulps (issue 2).
 //!
 //! `cargo test -p host-tests --test elliptic_complete_pieces -- --nocapture`
 use elastica_elliptic as ell;
@@ -12,34 +13,64 @@ use host_tests::ulp::ulp_error;
 
 const BUDGET: f64 = 2.0;
 
-/// Points of precision T at and within 4 ulps of each seam s (as m, and as m_c = 1 − s).
-fn seam_points<T: Real>() -> Vec<f64> {
-    let mut out = Vec::new();
+/// Points of precision T at and within 4 ulps of each seam: the multiples s = k/64 of [0, 1)
+/// (read as m, and as m_c for the seams 1 − s), the negative side s = −k/64, k = 1..=64 (as m),
+/// and its m_c = 1 + k/64 (as m_c). Returns (points read as m, points read as m_c).
+fn seam_points<T: Real>() -> (Vec<f64>, Vec<f64>) {
+    let mut pos = Vec::new();
+    let mut neg = Vec::new();
+    let mut neg_mc = Vec::new();
     for k in 0..64u32 {
-        let s = T::c(k as f64 / 64.0);
-        let mut up = s;
-        let mut dn = s;
-        out.push(s.to_f64());
-        for _ in 0..4 {
-            up = next_up(up);
-            dn = next_dn(dn);
-            out.push(up.to_f64());
-            if dn >= T::ZERO {
-                out.push(dn.to_f64());
-            }
-        }
+        around::<T>(k as f64 / 64.0, &mut pos);
+        around::<T>(-((k + 1) as f64) / 64.0, &mut neg);
+        around::<T>(1.0 + (k + 1) as f64 / 64.0, &mut neg_mc);
     }
-    out
+    let m_pts = pos
+        .iter()
+        .copied()
+        .filter(|&x| (0.0..1.0).contains(&x))
+        .chain(neg.iter().copied().filter(|&x| x < 0.0))
+        .collect();
+    let mc_pts = pos
+        .iter()
+        .copied()
+        .filter(|&x| x >= 0.0)
+        .chain(neg_mc.iter().copied().filter(|&x| x > 1.0))
+        .collect();
+    (m_pts, mc_pts)
 }
 
+/// s (rounded to T) and the 4 points of T above and below it.
+fn around<T: Real>(s: f64, out: &mut Vec<f64>) {
+    let s = T::c(s);
+    let mut up = s;
+    let mut dn = s;
+    out.push(s.to_f64());
+    for _ in 0..4 {
+        up = next_up(up);
+        dn = next_dn(dn);
+        out.push(up.to_f64());
+        out.push(dn.to_f64());
+    }
+}
+
+/// The next point of T above x (x ≥ 0), or above by at most one ulp (x < 0).
 fn next_up<T: Real>(x: T) -> T {
     if x == T::ZERO {
         return T::MIN_POSITIVE;
     }
+    if x < T::ZERO {
+        return -next_dn(-x);
+    }
     x + x.abs() * T::EPS * T::c(0.5) * T::c(1.0 + 1e-3)
 }
 
+/// The next point of T below x (x > 0; at or below the smallest normal: −1, filtered out), or
+/// below by at most one ulp (x < 0).
 fn next_dn<T: Real>(x: T) -> T {
+    if x < T::ZERO {
+        return -next_up(-x);
+    }
     if x <= T::MIN_POSITIVE {
         return -T::ONE;
     }
@@ -47,7 +78,7 @@ fn next_dn<T: Real>(x: T) -> T {
 }
 
 fn check<T: Real>() {
-    let pts = seam_points::<T>();
+    let (m_pts, mc_pts) = seam_points::<T>();
     let mut worst = Vec::new();
     for (name, use_mc, is_e) in [
         ("ellip_k(m)", false, false),
@@ -57,10 +88,7 @@ fn check<T: Real>() {
     ] {
         let mut errs = Vec::new();
         let mut bad = (0.0f64, 0.0f64);
-        for &x in &pts {
-            if x < 0.0 || (!use_mc && x >= 1.0) {
-                continue;
-            }
+        for &x in if use_mc { &mc_pts } else { &m_pts } {
             let xt = T::c(x);
             let (got, r) = match (use_mc, is_e) {
                 (false, false) => (ell::ellip_k(xt), mp::ellip_k(x)),

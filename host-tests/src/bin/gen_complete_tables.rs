@@ -21,6 +21,10 @@
 //!   S_E, R_E (the terms that vanish at m_c = 0 to an absolute tolerance scaled by their
 //!   weight in the result).
 //!
+//! - m ∈ [−1, 0) (the fast path of m < 0; DLMF 19.7.5 maps m < −1 into (1/2, 1)): the same
+//!   fits on aligned groups of the 1/64 grid of −m, grouped while 1 − c ≥ `RATIO_NEG`
+//!   half-widths (`k_neg_piece`, `e_neg_piece`).
+//!
 //! Function values are MPFR at `host_tests::PREC` = 320 bits by the AGM (`mp_elliptic::k_agm_mp`,
 //! `e_agm_mp`). The output is Rust source: one `match` on the piece index per function and
 //! precision, fixed-size coefficient arrays, no indexing (no panic path).
@@ -46,6 +50,10 @@ const RATIO: f64 = 14.0;
 /// Cells at or above this index use m_c for t (t = (1 − c) − m_c, exact for m ≥ 1/2).
 const MC_CELL: u32 = 32;
 const CHECK_POINTS: usize = 512;
+/// Negative side: cells j = ⌊−64 m⌋ of u = −m ∈ (0, 1] (j = 64 only at m = −1, kept in the
+/// last piece), grouped while (1 − c) ≥ `RATIO_NEG` half-widths.
+const NEG_CELLS: u32 = 64;
+const RATIO_NEG: f64 = 14.0;
 
 fn fl(x: f64) -> Float {
     Float::with_val(PREC, x)
@@ -231,6 +239,92 @@ fn pieces() -> Vec<(u32, u32)> {
     out
 }
 
+/// The pieces of the negative side m ∈ [−1, 0): (first cell, cells) aligned groups of the
+/// 1/64 grid of u = −m.
+fn neg_pieces() -> Vec<(u32, u32)> {
+    let mut out = Vec::new();
+    let mut cell = 0;
+    while cell < NEG_CELLS {
+        let mut w = 32;
+        loop {
+            let aligned = cell % w == 0 && cell + w <= NEG_CELLS;
+            let c = -(cell as f64 + w as f64 / 2.0) / GRID as f64;
+            let h = w as f64 / (2.0 * GRID as f64);
+            if w == 1 || (aligned && (1.0 - c) >= RATIO_NEG * h) {
+                break;
+            }
+            w /= 2;
+        }
+        out.push((cell, w));
+        cell += w;
+    }
+    out
+}
+
+fn emit_neg_table(
+    out: &mut String,
+    name: &str,
+    f: &dyn Fn(&Float) -> Float,
+    what: &str,
+    stats: &mut String,
+) {
+    let ps = neg_pieces();
+    writeln!(out, "/// {what} on m ∈ [−1, 0): the piece of cell j = ⌊−{GRID} m⌋ (j = {NEG_CELLS} only at m = −1), as a").unwrap();
+    writeln!(out, "/// polynomial in t = m − c (c the dyadic centre: t exact by Sterbenz within the piece, else").unwrap();
+    writeln!(out, "/// rounded by at most ulp(c)/2, harmless as the derivative is bounded); `None` for j outside the table.").unwrap();
+    writeln!(out, "#[inline]").unwrap();
+    writeln!(
+        out,
+        "pub(crate) fn {name}<T: Real>(j: i32, m: T) -> Option<T> {{"
+    )
+    .unwrap();
+    for (bits, label) in [(53u32, "f64"), (24u32, "f32")] {
+        if bits == 53 {
+            writeln!(out, "    if T::MANTISSA_DIGITS > 24 {{").unwrap();
+        } else {
+            writeln!(out, "    }} else {{").unwrap();
+        }
+        writeln!(out, "        Some(match j {{").unwrap();
+        let mut degs = Vec::new();
+        let mut worst = 0.0f64;
+        for &(cell, w) in &ps {
+            let c = -(cell as f64 + w as f64 / 2.0) / GRID as f64;
+            let h = w as f64 / (2.0 * GRID as f64);
+            let (co, err) = best_fit(f, c, h, bits, None);
+            degs.push(co.len() - 1);
+            worst = worst.max(err * 2f64.powi(bits as i32 - 1));
+            let last = if cell + w == NEG_CELLS {
+                cell + w
+            } else {
+                cell + w - 1
+            };
+            let arm = if last == cell {
+                format!("{cell}")
+            } else {
+                format!("{cell}..={last}")
+            };
+            writeln!(
+                out,
+                "            {arm} => horner(&{}, m - T::c({})),",
+                arr(&co),
+                lit(c)
+            )
+            .unwrap();
+        }
+        writeln!(out, "            _ => return None,").unwrap();
+        writeln!(out, "        }})").unwrap();
+        writeln!(
+            stats,
+            "{name} {label}: {} pieces, degrees {:?}, max fit error {worst:.3} ulp(1)",
+            ps.len(),
+            degs
+        )
+        .unwrap();
+    }
+    writeln!(out, "    }}").unwrap();
+    writeln!(out, "}}\n").unwrap();
+}
+
 fn lit(x: f64) -> String {
     let s = format!("{x:e}");
     // keep the literal obviously an f64
@@ -363,6 +457,7 @@ fn main() {
          //! GENERATED FILE, do not edit: `{CMD}` (source host-tests/src/bin/gen_complete_tables.rs,\n\
          //! MPFR at 320 bits; method in its module docs: Chebyshev-interpolant fits, after Fukushima 2009).\n\
          //! Pieces: base grid 1/{GRID} on m ∈ [0, {CELLS}/{GRID}), grouped while 1 − c ≥ {RATIO} half-widths;\n\
+         //! on m ∈ [−1, 0) the grid of −m, grouped while 1 − c ≥ {RATIO_NEG} half-widths;\n\
          //! each fit's error with rounded coefficients is below 2^-(p+3) relative (p = 24, 53).\n\
          use elastica_real::Real;\n"
     )
@@ -420,6 +515,8 @@ fn main() {
         "(S_E, R_E) with E = 1 + m_c (S_E + L R_E), L = −ln m_c (A&S 17.3.36).",
         &mut stats,
     );
+    emit_neg_table(&mut out, "k_neg_piece", &k_of_m, "K(m)", &mut stats);
+    emit_neg_table(&mut out, "e_neg_piece", &e_of_m, "E(m)", &mut stats);
     std::fs::write(&path, out).unwrap();
     // the committed file is rustfmt-clean, so regenerating reproduces it byte for byte
     let ok = std::process::Command::new("rustfmt")

@@ -1,9 +1,7 @@
 //! Complete elliptic integral of the second kind E(m) (DLMF 19.2.8).
 use crate::agm::{e_small, kc_small};
-use crate::carlson_rd::rd;
-use crate::carlson_rf::rf;
-use crate::ellip_k::complete_tables::{e_log, e_piece, GRID, MC_LOG};
-use crate::ellip_k::{mul_sqrt, sqrt_plus_div};
+use crate::ellip_k::complete_tables::{e_log, e_neg_piece, e_piece, GRID, MC_LOG};
+use crate::ellip_k::{half_pi_plus, mul_sqrt, small_m, sqrt_plus_div};
 use crate::{Error, Result};
 use elastica_real::Real;
 
@@ -13,23 +11,24 @@ use elastica_real::Real;
 /// (DLMF 19.7.5). Near m = 1 use [`ellip_e_mc`].
 ///
 /// Method (Fukushima, Celest. Mech. Dyn. Astron. 105, 2009: piecewise polynomials): for
+/// |m| < 2^-27 (`f64`) / 2^-13 (`f32`) E = π/2 − (π/8) m with π/2 compensated; for
 /// 0 ≤ m < 58/64 the polynomial in t = m − c of the piece holding ⌊64 m⌋ (23 pieces, degree
-/// 8–9 in `f64`, 3–4 in `f32`, near-minimax fits generated in MPFR by
-/// `host-tests/src/bin/gen_complete_tables.rs`); for m_c ≤ 6/64 the logarithmic form
-/// E = 1 + m_c (S(m_c) + L R(m_c)), L = −ln m_c (A&S 17.3.36), its first terms alone for
-/// m_c < 2^-18 (`f64`) / 2^-10 (`f32`); for −1 ≤ m < 0
-/// E = R_F(0, m_c, 1) − (m/3) R_D(0, m_c, 1) (DLMF 19.25.1, both terms positive); for m < −1 the
-/// imaginary-modulus transformation (DLMF 19.7.5) with a compensated √m_c, and for
+/// 8–9 in `f64`, 3–4 in `f32`), for −1 ≤ m < 0 the piece holding ⌊−64 m⌋ (7 pieces, degree
+/// 8–9 / 3–4), near-minimax fits generated in MPFR by `host-tests/src/bin/gen_complete_tables.rs`;
+/// for m_c ≤ 6/64 the logarithmic form E = 1 + m_c (S(m_c) + L R(m_c)), L = −ln m_c
+/// (A&S 17.3.36), its first terms alone for m_c < 2^-18 (`f64`) / 2^-10 (`f32`); for m < −1
+/// the imaginary-modulus transformation (DLMF 19.7.5) with a compensated √m_c, and for
 /// m_c > 64/6 E = √m_c + (S + L R)/√m_c directly.
 ///
 /// Measured accuracy (max ulps vs MPFR AGM, `cargo test -p host-tests --test elliptic_complete
-/// -- --nocapture`): `f64` uniform 1.50, m → 1 0.50, m < 0 0.75, from m_c ≤ 1.37; `f32` uniform
-/// 1.54, m → 1 0.68, m < 0 1.06, from m_c ≤ 1.21 (budget 2).
+/// -- --nocapture`): `f64` uniform 0.94, m → 1 0.50, tiny m 0.64, −1 ≤ m < 0 0.98,
+/// −16 ≤ m < −1 1.60, m < 0 to −1e300 0.75, from m_c ≤ 1.28; `f32` uniform 0.88, m → 1 0.68,
+/// −1 ≤ m < 0 1.02, −16 ≤ m < −1 1.67, m < 0 to −1e30 1.39, from m_c ≤ 1.04 (budget 2).
 ///
-/// Speed (`cargo bench -p benches --bench elliptic -- ellip_e`, 256 points m ∈ [0, 0.999),
-/// median of 3 runs on a shared 2-core host): `f64` 7.5 ns per call (`ellip` 1.2: 12.5 ns),
-/// `f32` 5.9 ns (14.8 ns); instructions per call under callgrind 89 (`ellip` 91) in `f64`,
-/// 80 (92) in `f32`.
+/// Speed on the committed vector mix (host-tests/vectors/ellipe_*.csv, 240 points: uniform
+/// (−1, 1), tiny m, m → 1, m to −1e286; `cargo run --release -- ellip ellipe --time`, loaded
+/// 2-core host): `f64` 78.9 ns per call (with R_F − (m/3) R_D for −1 ≤ m < 0: 344.7), `f32`
+/// 49.6 (195.6); see docs/report.md for the comparison with `ellip`.
 ///
 /// Errors: [`Error::NotFinite`] for NaN and +∞; [`Error::Domain`] for m > 1.
 ///
@@ -85,10 +84,19 @@ pub(crate) fn e_m_mc<T: Real>(m: T, mc: T) -> T {
         }
         return e_log_form(mc);
     }
+    if m.abs() < small_m::<T>() {
+        // E = (π/2)(1 − m/4 − 3m²/64 − …): the m² term is below ε/16 relative
+        return half_pi_plus(-m * T::c(core::f64::consts::FRAC_PI_8));
+    }
     if m >= T::ZERO {
         // 0 ≤ m < 58/64: the polynomial of the piece ⌊64 m⌋ (exact index and argument); the
         // index 58 can only come from m = fl(1 − m_c) rounded up to 58/64
         return e_piece((m * T::c(GRID)).to_i32_sat(), m, mc).unwrap_or_else(|| e_log_form(mc));
+    }
+    if m >= -T::ONE {
+        // −1 ≤ m < 0 (m exact: from m_c ∈ (1, 2], m = 1 − m_c is exact by Sterbenz): the
+        // polynomial of the negative-side piece ⌊−64 m⌋ (index 64 only at m = −1)
+        return e_neg_piece((-m * T::c(GRID)).to_i32_sat(), m).unwrap_or_else(|| e_negative(m, mc));
     }
     e_negative(m, mc)
 }
@@ -116,10 +124,7 @@ fn e_negative<T: Real>(m: T, mc: T) -> T {
         let (s, r) = e_log(T::ONE / mc);
         return sqrt_plus_div(s + mc.ln() * r, mc);
     }
-    if m < -T::ONE {
-        // DLMF 19.7.5: E(m) = √m_c E(m'), m' = −m/m_c, m_c' = 1/m_c
-        return mul_sqrt(e_m_mc(-m / mc, T::ONE / mc), mc);
-    }
-    // DLMF 19.25.1: E = R_F(0, m_c, 1) − (m/3) R_D(0, m_c, 1); for m ≤ 0 both terms are positive
-    rf(T::ZERO, mc, T::ONE) - m / T::THREE * rd(T::ZERO, mc, T::ONE)
+    // DLMF 19.7.5: E(m) = √m_c E(m'), m' = −m/m_c, m_c' = 1/m_c (also the fallback of
+    // −1 ≤ m < 0, unreachable: m' ∈ (0, 1/2] there)
+    mul_sqrt(e_m_mc(-m / mc, T::ONE / mc), mc)
 }

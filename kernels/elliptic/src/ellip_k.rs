@@ -1,6 +1,6 @@
 //! Complete elliptic integral of the first kind K(m) (DLMF 19.2.8): piecewise polynomials
-//! (Fukushima 2009) for 0 ≤ m < 1, Carlson R_F for m < 0.
-use complete_tables::{k_log, k_piece, GRID, MC_LOG};
+//! (Fukushima 2009) for −1 ≤ m < 1, the imaginary-modulus transformation for m < −1.
+use complete_tables::{k_log, k_neg_piece, k_piece, GRID, MC_LOG};
 
 /// The generated coefficient tables of K and E (declared here, not in lib.rs, so that the
 /// complete integrals keep to their own files).
@@ -15,22 +15,27 @@ use elastica_real::Real;
 /// K(m) = K(−m/(1−m)) / √(1−m) (DLMF 19.7.5). Near m = 1 use [`ellip_k_mc`].
 ///
 /// Method (Fukushima, Celest. Mech. Dyn. Astron. 105, 2009: piecewise polynomials): for
+/// |m| < 2^-27 (`f64`) / 2^-13 (`f32`) K = π/2 + (π/8) m with π/2 compensated; for
 /// 0 ≤ m < 58/64 the polynomial in t = m − c of the piece holding ⌊64 m⌋ (23 pieces, degree
-/// 8–10 in `f64`, 4–5 in `f32`, near-minimax fits generated in MPFR by
-/// `host-tests/src/bin/gen_complete_tables.rs`); for m_c ≤ 6/64 the logarithmic form
-/// K = P(m_c) + L (1/2 + Q(m_c)), L = −ln m_c (A&S 17.3.34, P and Q fitted the same way);
-/// for m < 0 Carlson's K = R_F(0, m_c, 1) (DLMF 19.25.1), and for m_c > 2^18 the
-/// imaginary-modulus transformation with the logarithmic form and a compensated 1/√m_c.
+/// 8–10 in `f64`, 4–5 in `f32`), for −1 ≤ m < 0 the piece holding ⌊−64 m⌋ (7 pieces, degree
+/// 9–10 / 4), near-minimax fits generated in MPFR by `host-tests/src/bin/gen_complete_tables.rs`;
+/// for m_c ≤ 6/64 the logarithmic form K = P(m_c) + L (1/2 + Q(m_c)), L = −ln m_c
+/// (A&S 17.3.34, P and Q fitted the same way); for m < −1 the imaginary-modulus transformation
+/// K(m) = K(m')/√m_c, m_c' = 1/m_c (DLMF 19.7.5) through the pieces of m_c' or its logarithmic
+/// form (L = ln m_c), with a compensated 1/√m_c.
 /// No loops: a fixed count of operations per branch.
 ///
 /// Measured accuracy (max ulps vs MPFR AGM, `cargo test -p host-tests --test elliptic_complete
-/// -- --nocapture`): `f64` uniform 1.28, m → 1 1.17, m < 0 1.01, from m_c ≤ 1.39; `f32` uniform
-/// 1.29, m → 1 1.43, m < 0 1.88, from m_c ≤ 1.0 (budget 2).
+/// -- --nocapture`): `f64` uniform 0.99, m → 1 1.17, tiny m 0.80, −1 ≤ m < 0 0.99,
+/// −16 ≤ m < −1 1.60, −m ∈ (1, 2^20) 1.45, m < 0 to −1e300 1.01, from m_c ≤ 1.66; `f32` uniform
+/// 0.96, m → 1 1.43, −1 ≤ m < 0 0.83, −16 ≤ m < −1 1.42, m < 0 to −1e30 1.88, from m_c ≤ 1.78
+/// (budget 2). For m < −1 the error of K(m') (≤ 1 ulp) is scaled by the ratio of the ulps of
+/// K(m') and K(m) (up to 2), hence the larger figures there.
 ///
-/// Speed (`cargo bench -p benches --bench elliptic -- ellip_k`, 256 points m ∈ [0, 0.999),
-/// median of 3 runs on a shared 2-core host): `f64` 9.3 ns per call (`ellip` 1.2: 15.7 ns),
-/// `f32` 5.5 ns (15.2 ns); instructions per call under callgrind 92 (`ellip` 96) in `f64`,
-/// 75 (94) in `f32`.
+/// Speed on the committed vector mix (host-tests/vectors/ellipk_*.csv, 240 points: uniform
+/// (−1, 1), tiny m, m → 1, m to −1e286; `cargo run --release -- ellip ellipk --time`, loaded
+/// 2-core host): `f64` 92.8 ns per call (with R_F for m < 0: 181.8), `f32` 83.0
+/// (122.5); see docs/report.md for the comparison with `ellip`.
 ///
 /// Errors: [`Error::NotFinite`] for NaN and +∞; [`Error::Domain`] for m > 1.
 ///
@@ -92,12 +97,42 @@ pub(crate) fn k_m_mc<T: Real>(m: T, mc: T) -> T {
         }
         return k_log_form(mc);
     }
+    if m.abs() < small_m::<T>() {
+        // K = (π/2)(1 + m/4 + 9m²/64 + …): the m² term is below ε/16 relative
+        return half_pi_plus(m * T::c(core::f64::consts::FRAC_PI_8));
+    }
     if m >= T::ZERO {
         // 0 ≤ m < 58/64: the polynomial of the piece ⌊64 m⌋ (exact index and argument); the
         // index 58 can only come from m = fl(1 − m_c) rounded up to 58/64
         return k_piece((m * T::c(GRID)).to_i32_sat(), m, mc).unwrap_or_else(|| k_log_form(mc));
     }
-    k_negative(mc)
+    if m >= -T::ONE {
+        // −1 ≤ m < 0 (m exact: from m_c ∈ (1, 2], m = 1 − m_c is exact by Sterbenz): the
+        // polynomial of the negative-side piece ⌊−64 m⌋ (index 64 only at m = −1)
+        return k_neg_piece((-m * T::c(GRID)).to_i32_sat(), m)
+            .unwrap_or_else(|| k_negative(mc, T::ZERO));
+    }
+    k_negative(mc, T::ZERO)
+}
+
+/// |m| below which K and E are π/2 (1 ± m/4): 2^-27 in `f64`, 2^-13 in `f32` (the m² terms,
+/// 9m²/64 and 3m²/64 relative, stay below ε/16).
+#[inline(always)]
+pub(crate) fn small_m<T: Real>() -> T {
+    if T::MANTISSA_DIGITS > 24 {
+        T::c(7.450580596923828e-9) // 2^-27
+    } else {
+        T::c(1.220703125e-4) // 2^-13
+    }
+}
+
+/// π/2 + d for |d| ≪ 1 with the rounding of π/2 in T compensated (the result is π/2 + d
+/// correctly rounded but for the final addition; fl(π/2) alone is 0.28 ulp off in `f64`).
+#[inline(always)]
+pub(crate) fn half_pi_plus<T: Real>(d: T) -> T {
+    // π/2 − fl_T(π/2): the f64 difference of the two roundings plus the f64 rounding error
+    let lo = T::c((core::f64::consts::FRAC_PI_2 - T::FRAC_PI_2.to_f64()) + 6.123233995736766e-17);
+    T::FRAC_PI_2 + (lo + d)
 }
 
 /// A&S 17.3.34 for 0 < m_c ≤ 6/64: K = P(m_c) + L (1/2 + Q(m_c)), L = −ln m_c (the L/2 term
@@ -109,19 +144,26 @@ fn k_log_form<T: Real>(mc: T) -> T {
     (p + l * q) + l * T::HALF
 }
 
-/// K for m < 0 (m_c > 1): Carlson R_F, or the imaginary-modulus transformation for large m_c.
+/// K for m < −1 (m_c > 2; m_c + m_c_lo = 1 − m, m_c_lo a rounding correction or 0) by the
+/// imaginary-modulus transformation DLMF 19.7.5: K(m) = K(m')/√m_c with m_c' = 1/m_c < 1/2,
+/// m' = 1 − m_c' ∈ (1/2, 1): the pieces of m_c' (t from m_c', exact by Sterbenz) for
+/// m_c' > 6/64, else the logarithmic form with L = −ln m_c' = ln m_c taken from m_c itself.
+/// The rounding of m_c' = fl(1/m_c) moves K(m') by at most 0.23 of its relative error
+/// (|m_c' ∂ln K/∂m_c'| ≤ 0.23 on m_c' ≤ 1/2); m_c_lo enters L and the final 1/√m_c.
 #[inline(never)]
-fn k_negative<T: Real>(mc: T) -> T {
-    if mc > T::c(262144.0) {
-        // DLMF 19.7.5: K(m) = K(m') / √m_c, m_c' = 1/m_c ≤ 2^-18 (the logarithmic form with
-        // L = −ln m_c' = ln m_c taken from m_c itself)
-        let x = T::ONE / mc;
-        let l = mc.ln();
+fn k_negative<T: Real>(mc: T, mc_lo: T) -> T {
+    let x = T::ONE / mc;
+    let rel = mc_lo / mc;
+    let k = if x <= T::c(MC_LOG) {
+        let l = mc.ln() + rel;
         let (p, q) = k_log(x);
-        return div_sqrt((p + l * q) + l * T::HALF, mc);
-    }
-    // K = R_F(0, m_c, 1) (DLMF 19.25.1)
-    crate::carlson_rf::rf(T::ZERO, mc, T::ONE)
+        (p + l * q) + l * T::HALF
+    } else {
+        let mp = T::ONE - x;
+        k_piece((mp * T::c(GRID)).to_i32_sat(), mp, x).unwrap_or_else(|| k_log_form(x))
+    };
+    let r = div_sqrt(k, mc);
+    r - r * (T::HALF * rel)
 }
 
 /// (r, r_lo) with r = fl(√x) and r + r_lo = √x to O(ε²) (x − r² exact by Dekker's product).
