@@ -25,8 +25,11 @@ const PV_BUDGET: f64 = 32.0;
 /// 2026-12-12): each set listed asserts its measured max (rounded up to 0.1 ulp) instead of the
 /// issue budget, prints a `SHORTFALL` line, and is reported in the issue note. Delete an entry
 /// once the kernel meets the budget there (the `SHORTFALL` line shows the current figure).
+/// Π_c f64 n_c, m_c → 0 re-measured on 2026-12-21 after Π's R_J/3 − n_c R_J/3 form (5.612 →
+/// 4.612): at its worst point R_J(0, 6.7e-9, 1, 8.8e-9) itself is 3.12 ulp off, × 4/3 from the
+/// ulps of R_J to those of R_J/3.
 const SHORTFALLS: &[Shortfall] = &[
-    ("ellip_pi_c", "f64", "nc,mc->0", 5.7), // budget 4, measured 5.612
+    ("ellip_pi_c", "f64", "nc,mc->0", 4.7), // budget 4, measured 4.612 (R_J 3.12 ulp at the worst point)
 ];
 
 /// Dense sets of the negative side, which the shared sets sample thinly: m ∈ [−1, 0) (the

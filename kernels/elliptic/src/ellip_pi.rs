@@ -1,6 +1,6 @@
 //! Complete elliptic integral of the third kind Π(n|m) (DLMF 19.2.8), via
 //! Π = K + (n/3) R_J(0, m_c, 1, 1 − n) (DLMF 19.25.2) and cancellation-free rewrites.
-use crate::carlson_rj::rj_mul_s3;
+use crate::carlson_rj::{rj, rj_mul_s3};
 use crate::ellip_k::k_mc;
 use crate::{Error, Result};
 use elastica_real::Real;
@@ -119,7 +119,31 @@ pub(crate) fn pi_c<T: Real>(n: T, nc: T, m: T, mc: T) -> T {
     if n == T::ZERO {
         return k_mc(mc);
     }
+    if nc <= T::HALF {
+        if let Some(v) = pi_near1(nc, mc) {
+            return v;
+        }
+    }
     k_mc(mc) + rj_mul_s3(n / T::THREE, T::ONE, T::ZERO, mc, T::ONE, nc)
+}
+
+/// Π = K + (n/3) R_J(0, m_c, 1, n_c) for 1/2 ≤ n < 1 with n = 1 − n_c taken from n_c (exact
+/// there; a caller's n rounded from 1 − n_c is not used): (n/3) R_J = R_J/3 − n_c R_J/3 with
+/// R_J/3 rounded once and its rounding error carried to the final sum, so that the R_J term,
+/// which dominates as n_c → 0, is rounded once beyond R_J itself (`n/3` and the product
+/// `(n/3) R_J` were two more roundings: Π_c n_c, m_c → 0 f64 5.61 ulp). `None` where R_J is
+/// not in the range of a plain product (then [`rj_mul_s3`] scales it).
+#[inline]
+fn pi_near1<T: Real>(nc: T, mc: T) -> Option<T> {
+    let r = rj(T::ZERO, mc, T::ONE, nc);
+    let lim = T::MIN_POSITIVE * T::c(2.305843009213694e18); // 2^61 above the smallest normal
+    if !(r.is_finite() && r >= lim) {
+        return None;
+    }
+    let q = r / T::THREE;
+    let (p, pe) = q.two_prod(T::THREE);
+    let e = ((r - p) - pe) / T::THREE;
+    Some(q + ((e - q * nc) + k_mc(mc)))
 }
 
 /// Π(n|m) for n < min(m, −1/2) with p = m_c/(1−n) < min(m_c, 1)/8: the N-transformed
