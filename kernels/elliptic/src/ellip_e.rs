@@ -28,7 +28,8 @@ use elastica_real::Real;
 /// Speed on the committed vector mix (host-tests/vectors/ellipe_*.csv, 240 points: uniform
 /// (−1, 1), tiny m, m → 1, m to −1e286; `cargo run --release -- ellip ellipe --time`, loaded
 /// 2-core host): `f64` 78.9 ns per call (with R_F − (m/3) R_D for −1 ≤ m < 0: 344.7), `f32`
-/// 49.6 (195.6); see docs/report.md for the comparison with `ellip`.
+/// 49.6 (195.6). Against `ellip` 1.2 on the same mix (`elastica report --quick`, same loaded
+/// host; peer time / ours): `f64` 1.21× (0.33× with R_F, R_D), `f32` 1.15× (0.31×).
 ///
 /// Errors: [`Error::NotFinite`] for NaN and +∞; [`Error::Domain`] for m > 1.
 ///

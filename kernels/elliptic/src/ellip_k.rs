@@ -35,7 +35,8 @@ use elastica_real::Real;
 /// Speed on the committed vector mix (host-tests/vectors/ellipk_*.csv, 240 points: uniform
 /// (−1, 1), tiny m, m → 1, m to −1e286; `cargo run --release -- ellip ellipk --time`, loaded
 /// 2-core host): `f64` 92.8 ns per call (with R_F for m < 0: 181.8), `f32` 83.0
-/// (122.5); see docs/report.md for the comparison with `ellip`.
+/// (122.5). Against `ellip` 1.2 on the same mix (`elastica report --quick`, same loaded host;
+/// peer time / ours): `f64` 1.39× (0.95× with R_F), `f32` 1.17× (0.70×).
 ///
 /// Errors: [`Error::NotFinite`] for NaN and +∞; [`Error::Domain`] for m > 1.
 ///
@@ -109,10 +110,9 @@ pub(crate) fn k_m_mc<T: Real>(m: T, mc: T) -> T {
     if m >= -T::ONE {
         // −1 ≤ m < 0 (m exact: from m_c ∈ (1, 2], m = 1 − m_c is exact by Sterbenz): the
         // polynomial of the negative-side piece ⌊−64 m⌋ (index 64 only at m = −1)
-        return k_neg_piece((-m * T::c(GRID)).to_i32_sat(), m)
-            .unwrap_or_else(|| k_negative(mc, T::ZERO));
+        return k_neg_piece((-m * T::c(GRID)).to_i32_sat(), m).unwrap_or_else(|| k_negative(mc));
     }
-    k_negative(mc, T::ZERO)
+    k_negative(mc)
 }
 
 /// |m| below which K and E are π/2 (1 ± m/4): 2^-27 in `f64`, 2^-13 in `f32` (the m² terms,
@@ -144,26 +144,24 @@ fn k_log_form<T: Real>(mc: T) -> T {
     (p + l * q) + l * T::HALF
 }
 
-/// K for m < −1 (m_c > 2; m_c + m_c_lo = 1 − m, m_c_lo a rounding correction or 0) by the
-/// imaginary-modulus transformation DLMF 19.7.5: K(m) = K(m')/√m_c with m_c' = 1/m_c < 1/2,
-/// m' = 1 − m_c' ∈ (1/2, 1): the pieces of m_c' (t from m_c', exact by Sterbenz) for
-/// m_c' > 6/64, else the logarithmic form with L = −ln m_c' = ln m_c taken from m_c itself.
-/// The rounding of m_c' = fl(1/m_c) moves K(m') by at most 0.23 of its relative error
-/// (|m_c' ∂ln K/∂m_c'| ≤ 0.23 on m_c' ≤ 1/2); m_c_lo enters L and the final 1/√m_c.
+/// K for m < −1 (m_c > 2) by the imaginary-modulus transformation DLMF 19.7.5:
+/// K(m) = K(m')/√m_c with m_c' = 1/m_c < 1/2, m' = 1 − m_c' ∈ (1/2, 1): the pieces of m_c'
+/// (t from m_c', exact by Sterbenz) for m_c' > 6/64, else the logarithmic form with
+/// L = −ln m_c' = ln m_c taken from m_c itself. The rounding of m_c' = fl(1/m_c) moves K(m')
+/// by at most 0.23 of its relative error (|m_c' ∂ln K/∂m_c'| ≤ 0.23 on m_c' ≤ 1/2). Carrying
+/// the rounding of m_c = fl(1 − m) as a double word changed no measured figure (tried).
 #[inline(never)]
-fn k_negative<T: Real>(mc: T, mc_lo: T) -> T {
+fn k_negative<T: Real>(mc: T) -> T {
     let x = T::ONE / mc;
-    let rel = mc_lo / mc;
     let k = if x <= T::c(MC_LOG) {
-        let l = mc.ln() + rel;
+        let l = mc.ln();
         let (p, q) = k_log(x);
         (p + l * q) + l * T::HALF
     } else {
         let mp = T::ONE - x;
         k_piece((mp * T::c(GRID)).to_i32_sat(), mp, x).unwrap_or_else(|| k_log_form(x))
     };
-    let r = div_sqrt(k, mc);
-    r - r * (T::HALF * rel)
+    div_sqrt(k, mc)
 }
 
 /// (r, r_lo) with r = fl(√x) and r + r_lo = √x to O(ε²) (x − r² exact by Dekker's product).
