@@ -46,49 +46,36 @@ const BUDGET: f64 = 64.0;
 /// its measured figure instead of [`BUDGET`] and prints a `SHORTFALL` line. Delete an entry once
 /// the kernel meets the budget there.
 ///
-/// Measured against the kernel at commit 0f9e4e5 (elastica world.rs, 2026-12-12), with the
-/// figures re-measured and tightened on 2026-12-13 after the state-root placement near straight
-/// rods (f32 'aligned, stable' positions and moments now within budget, entries removed), with the
-/// conditioning floor (`world position floor`:
-/// the spread of the reference itself under relative-eps perturbations of the inputs):
+/// Measured on 2026-12-21 (after the θ ≈ 0 frame constants from the state, the
+/// cancellation-free ρφ̇ and δ⁻', and the state's roots far from the axis at large |m|), with
+/// the conditioning floor (`world position floor`: the spread of the reference itself under
+/// relative-eps perturbations of the inputs):
 /// - "t, F, M aligned" (straight twisted rod, a → 2, λ = tP: the straight rod and the homoclinic
-///   meet, ERRATA C5): the kernel's (λ, tP, a) match eqs. 2.15–2.17 to 2.7 eps (test
-///   `params_match_definitions`), but near a = 2 an absolute eps in a is a relative error of
-///   eps/|a − 2| in the distance to the separatrix, which moves the state to another orbit (at
-///   ε = 0 the kernel puts it on the homoclinic at s* = −21.4, |Δr| = 0.15 m at σ = 20 μ̃, where
-///   the ODE stays within 3e-10 of the line). The floor there is itself up to 2.7e6 (f64) /
-///   9.2e5 (f32): the straight rod under tension is unstable for |M|² < 4 K0 |F|, so no
-///   working-precision method meets 64 over 20 μ̃; the kernel is 1e3–1e8 above the floor.
-/// - "t, F, M aligned, stable" (the same with |M| = 3√(K0|F|) > 2√(K0|F|), the sleeping top):
-///   the problem is well conditioned (floor ≤ 1.5) but the kernel loses half the digits:
-///   |Δr| ≈ √eps |σ| (f64: 1.6e-7 m at σ = −8.5, μ̃ = 3.0, ε = 1e-12), the signature of a double root of p3 (u1 = u2 = 0 → the
-///   rod radius is √(a − a_Min)-sensitive) built from a rounded (λ, tP, a).
-///   Fix direction for both: build the canonical rod from the state's roots of p3 (u0 = |m⊥|² is
-///   a point of the orbit, the other roots from p3/(u − u0); the roots constructors keep the
-///   differences exact, DESIGN "Roots of p3") and a − 2 = |m⊥|² − |t − e_k|² (no cancellation),
-///   not from a rounded a.
-/// - "nearly force-free" (|F| = ε|M|²/K0): positions now within budget (f64 9.26 / f32 25.0, were
-///   6979 / 119 at commit 0f9e4e5): the displacement from s* by the addition theorems
-///   (`Rod::displacement_between`, no difference of points √u0 ≈ |m| from the axis), φ̇(0) from
-///   eq. 2.25b instead of λ/2 + σ√(−u1 n_c)/2 (which cancels for |m| ≫ 1), s* from the state's
-///   gaps u3 − u0, u0 − u2, and the force-free switch only up to σ_d = μ̃(6ε)^(1/3).
-///   The frames remain over budget (f64 1.59e8, f32 2806; unchanged by that fix): the canonical
-///   tangent and frame at s* (eval.rs `tangent_at`: ρφ̇ = q/(2ρ) + λρ/2 with λρ/2 ≈ 2e6 against
-///   |t| = 1 at |m| ≈ 1e4; the frame kernel likewise) cancel about λρ digits-worth.
+///   meet, ERRATA C5): the straight rod under tension is unstable for |M|² < 4 K0 |F|, so an
+///   absolute eps in the state moves it to another orbit; the floor is itself up to 2.7e6 (f64) /
+///   9.2e5 (f32) over 20 μ̃ and no working-precision method meets 64. The kernel is now at that
+///   floor: each state within 1.33× of its own floor (was 1e3–1e8 above it, 6.3e10 f64 at
+///   commit 0f9e4e5): positions and frames come from one placement on the state's roots of p3,
+///   with the frame's θ ≈ 0 constants (δ⁻, δ⁻', λ − tP, ψ(0)) made from the state.
+/// - "t, F, M aligned, stable" (|M| = 3√(K0|F|), the sleeping top, floor ≤ 1.5): within budget
+///   since the same change (f64 position 1.26e7 → 3.7, frame 1.21e8 → 6.6; entries removed).
+/// - "nearly force-free" (|F| = ε|M|²/K0): positions within budget (f64 9.26 / f32 25.0). The
+///   frames (were f64 1.59e8, f32 2806: ρφ̇ = q/(2ρ) + λρ/2 and δ⁻' = 2 − a + u2 cancelled
+///   O(|m|²) terms) are now f64 74.8 / f32 144: the f64 worst points are at ε = 1e-14 (|m| = 1e7),
+///   where the frame turns 20–30 rad within σ ≤ 2e-6 μ̃ and the rounding of angles that size
+///   (ε·|ψ| ≈ 28 ε per angle, an estimate) is not covered by the scale max(1, |σ|/μ̃) = 1; f32 at
+///   ε ≤ 1e-6 is past `param_limit` (|m|² > 16384) and takes the force-free form, whose neglect
+///   of F is the error (elastic f32 points ≤ 35).
 type Shortfall = (&'static str, &'static str, &'static str, f64);
 const SHORTFALLS: &[Shortfall] = &[
-    ("t, F, M aligned", "f64", "position", 6.4e10), // measured 6.312e10
-    ("t, F, M aligned", "f64", "frame", 8.4e11),    // measured 8.363e11
-    ("t, F, M aligned", "f64", "moment", 2.6e10),   // measured 2.500e10
-    ("t, F, M aligned", "f32", "position", 1.2e6),  // measured 1.182e6
-    ("t, F, M aligned", "f32", "frame", 1.1e6),     // measured 1.081e6
-    ("t, F, M aligned", "f32", "moment", 4.0e5),    // measured 3.977e5
-    ("t, F, M aligned, stable", "f64", "position", 1.26e7), // measured 1.255e7
-    ("t, F, M aligned, stable", "f64", "frame", 1.21e8), // measured 1.209e8
-    ("t, F, M aligned, stable", "f64", "moment", 3.2e6), // measured 3.139e6
-    ("t, F, M aligned, stable", "f32", "frame", 4.9e3), // measured 4846
-    ("nearly force-free", "f64", "frame", 1.6e8),   // measured 1.593e8
-    ("nearly force-free", "f32", "frame", 2.9e3),   // measured 2806
+    ("t, F, M aligned", "f64", "position", 1.5e6), // measured 1.497e6 (floor 2.739e6)
+    ("t, F, M aligned", "f64", "frame", 1.5e6),    // measured 1.497e6
+    ("t, F, M aligned", "f64", "moment", 8.1e5),   // measured 8.059e5
+    ("t, F, M aligned", "f32", "position", 1.07e6), // measured 1.065e6 (floor 9.232e5)
+    ("t, F, M aligned", "f32", "frame", 8.3e5),    // measured 8.204e5
+    ("t, F, M aligned", "f32", "moment", 3.8e5),   // measured 3.718e5
+    ("nearly force-free", "f64", "frame", 76.0),   // measured 74.757
+    ("nearly force-free", "f32", "frame", 144.0),  // measured 143.625
 ];
 
 /// One world state (f64; rounded to T per precision).

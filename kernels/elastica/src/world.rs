@@ -83,7 +83,7 @@
 //!
 //! Near σ = 0 an elastic world rod also uses the force-free form where that is the more
 //! accurate one: for positions when |σ| ≤ σ_p = μ̃ (6 ε max(1, √u3))^(1/3), for frames when
-//! |σ| ≤ σ_f = μ̃ (2 ε max(1, u3))^(1/2) (the closed form's rounding, ≈ ε μ̃ √u3 and ε u3,
+//! |σ| ≤ σ_f = μ̃ (2 ε)^(1/2) (the closed form's rounding, ≈ ε μ̃ √u3 and ε,
 //! against the neglect of F, |σ|³/(6μ̃²) and σ²/(2μ̃²)). For ordinary rods (u3 ≈ 1) that is
 //! |σ| ≲ 1e-5 μ̃ (f64) / 7e-3 μ̃ (f32), within rounding of the closed form; as F → 0 with M
 //! fixed (u3 ≈ |M|²/(K0F)) it keeps the error bounded where the closed form loses digits.
@@ -138,9 +138,10 @@
 //! straight twisted rod, well conditioned: floor 1.5 / 1.2) positions 3.7 / 3.5, frames
 //! 6.6 / 7.8, moments 0.34 / 0.25 (were 1.3e7 / 57, 1.2e8 / 4846, 3.1e6 / 14 with the θ ≈ 0
 //! frame constants from the rounded (λ, tP, a), see the roots decision above). Over the budget
-//! of 64: nearly force-free frames 1.6e8 / 2806 (the canonical tangent and frame at
-//! u3 ≈ 1/ε: ρφ̇ = q/(2ρ) + λρ/2 of eq. 2.25b cancels λρ ≫ 1, error ≈ ε u3, beyond the reach
-//! of the near-σ force-free blend); t ∥ F ∥ M unstable (|M|² < 4K0|F|, the straight rod meets
+//! of 64: nearly force-free frames 74.8 / 144 (were 1.6e8 / 2806 when ρφ̇ = q/(2ρ) + λρ/2 of
+//! eq. 2.25b and δ⁻' = 2 − a + u2 cancelled O(u3) terms and the force-free frame window was
+//! sized for that error; f64's worst points turn the frame 20–30 rad within 2e-6 μ̃ at
+//! |m| = 1e7, f32's are past `param_limit` on the force-free form); t ∥ F ∥ M unstable (|M|² < 4K0|F|, the straight rod meets
 //! the homoclinic) positions 1.5e6 / 1.1e6, frames 1.5e6 / 8.2e5 against a conditioning floor
 //! of 2.7e6 / 9.2e5 (each state within 1.33× of its own floor; were 6.3e10 / 1.2e6).
 //!

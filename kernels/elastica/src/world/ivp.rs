@@ -35,7 +35,7 @@ pub(crate) struct Elastic<T> {
     ff: Option<super::force_free::ForceFree<T>>,
     /// σ_p = μ̃ (6 ε max(1, √u3))^(1/3): force-free positions for |σ| ≤ σ_p.
     sigma_p: T,
-    /// σ_f = μ̃ (2 ε max(1, u3))^(1/2): force-free frames for |σ| ≤ σ_f.
+    /// σ_f = μ̃ (2 ε)^(1/2): force-free frames for |σ| ≤ σ_f.
     sigma_f: T,
     /// σ_d = μ̃ (6 ε)^(1/3): where the direct displacement ([`Elastic::disp_direct`]) applies,
     /// the force-free positions are used only for |σ| ≤ σ_d (its error is ε μ̃ there).
@@ -188,16 +188,20 @@ struct StateGaps<T> {
 /// pair (so u0 + v has no cancellation): near a helix (u3 − u2 ≤ ε^(1/4) u3, u0 between them),
 /// near a homoclinic with the point at its bottom, next to the axis (u2 − u1 ≤ ε^(1/4)(u3 − u1)
 /// and u0 ≤ 4(u2 − u1)). Near straight rods (u2, u3, u0 all near 0) see [`near_straight`]
-/// (the state's roots with the θ ≈ 0 frame constants from the state). Only for moderate parameters (λ² + |tP| + u0 ≤ 64). Elsewhere the roots from (λ, tP, a) are kept: their small u2 comes from
+/// (the state's roots with the θ ≈ 0 frame constants from the state). For large parameters
+/// (λ² + |tP| + u0 > 64: nearly force-free states) only far from the axis, u0 ≥ 64 max(1, u3 − u2).
+/// Elsewhere the roots from (λ, tP, a) are kept: their small u2 comes from
 /// u1 u2 u3 = −(2tP − λa)² with full relative accuracy, which u0 + v2 (absolute error ε u0)
 /// cannot match.
 fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
     let q4 = T::EPS.sqrt().sqrt();
     let u0 = dl.u0;
-    // large |m| (nearly force-free): the close pairs sit at u ≈ |m|², where u0 + v cancels as
-    // badly as the parameters do (measured worse: host-tests world_ivp "nearly force-free")
+    // large |m| (nearly force-free): far from the axis (u0 ≥ 64 max(1, u3 − u2)) the state's
+    // roots u0 + v keep u3 − u2 and a − u3 to ε·O(1), while the roots of the rounded (λ, tP, a)
+    // lose them at very large |m| (|m| = 1e7: a − u3 off by 1.3e-6, u3 − u2 by 2.5e-6 against
+    // mpmath); host-tests world_ivp "nearly force-free" frames f64 5.1e7 → 75 with this choice
     if !(dl.lambda * dl.lambda + dl.tp.abs() + u0 <= T::c(64.0)) {
-        return false;
+        return u0 >= T::c(64.0) * r.d23.max(T::ONE);
     }
     let near_helix = r.u3 > T::ZERO && r.d23 <= q4 * r.u3;
     let near_homoclinic = r.d21 <= q4 * r.d31 && u0 <= T::c(4.0) * r.d21;
@@ -532,7 +536,7 @@ impl<T: Real> Elastic<T> {
         };
         let u3 = fr.rod().r.u3;
         let sigma_p = mu * (T::c(6.0) * T::EPS * u3.sqrt().max(T::ONE)).cbrt();
-        let sigma_f = mu * (T::TWO * T::EPS * u3.max(T::ONE)).sqrt();
+        let sigma_f = mu * (T::TWO * T::EPS).sqrt();
         let sigma_d = mu * (T::c(6.0) * T::EPS).cbrt();
         let ff = super::force_free::ForceFree::new(k0, k3, frame0, moment).ok();
         let rr = &fr.rod().r;
@@ -660,9 +664,11 @@ impl<T: Real> Elastic<T> {
         }
     }
 
-    /// The force-free frame where it is the more accurate one: elastic frame error about
-    /// ε max(1, u3) (measured 0.36 ε u3 for the tangent at s* at u3 = 3.8e10), neglect of F
-    /// about F σ²/(2K0) = σ²/(2μ̃²): they cross at σ_f.
+    /// The force-free frame where it is the more accurate one: elastic frame error about ε
+    /// (the tangent's ρφ̇ and the frame's δ⁻' have cancellation-free forms, and far from the
+    /// axis the rod is on the state's roots), neglect of F about F σ²/(2K0) = σ²/(2μ̃²): they
+    /// cross at σ_f = μ̃ √(2ε). (A window sized for the older elastic error ε u3 cost up to
+    /// 4.9e7 ε at ε = 1e-8 in host-tests world_ivp "nearly force-free".)
     fn near_frame(&self, sigma: T) -> Option<[[T; 3]; 3]> {
         match &self.ff {
             Some(f) if sigma.abs() <= self.sigma_f => Some(f.frame(sigma)),
