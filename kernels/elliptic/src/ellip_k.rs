@@ -22,15 +22,16 @@ use elastica_real::Real;
 /// for m_c ≤ 6/64 the logarithmic form K = P(m_c) + L (1/2 + Q(m_c)), L = −ln m_c
 /// (A&S 17.3.34, P and Q fitted the same way); for m < −1 the imaginary-modulus transformation
 /// K(m) = K(m')/√m_c, m_c' = 1/m_c (DLMF 19.7.5) through the pieces of m_c' or its logarithmic
-/// form (L = ln m_c), with a compensated 1/√m_c.
+/// form (L = ln m_c, both K(m') and L as double words), with a compensated 1/√m_c.
 /// No loops: a fixed count of operations per branch.
 ///
 /// Measured accuracy (max ulps vs MPFR AGM, `cargo test -p host-tests --test elliptic_complete
 /// -- --nocapture`): `f64` uniform 0.99, m → 1 1.17, tiny m 0.80, −1 ≤ m < 0 0.99,
-/// −16 ≤ m < −1 1.60, −m ∈ (1, 2^20) 1.45, m < 0 to −1e300 1.01, from m_c ≤ 1.66; `f32` uniform
-/// 0.96, m → 1 1.43, −1 ≤ m < 0 0.83, −16 ≤ m < −1 1.42, m < 0 to −1e30 1.88, from m_c ≤ 1.78
-/// (budget 2). For m < −1 the error of K(m') (≤ 1 ulp) is scaled by the ratio of the ulps of
-/// K(m') and K(m) (up to 2), hence the larger figures there.
+/// −16 ≤ m < −1 1.60, −m ∈ (1, 2^20) 1.45, m < 0 to −1e300 0.59, from m_c ≤ 1.66; `f32` uniform
+/// 0.96, m → 1 1.43, −1 ≤ m < 0 0.83, −16 ≤ m < −1 1.34, −m ∈ (1, 2^20) 1.44, m < 0 to −1e30
+/// 0.81, from m_c ≤ 1.0 (budget 2). Through the pieces of m_c' (m_c ≤ 64/6) the error of K(m')
+/// (≤ 1 ulp) is scaled by the ratio of the ulps of K(m') and K(m) (up to 2), hence the larger
+/// figures there; beyond, K(m') is carried as a double word.
 ///
 /// Speed on the committed vector mix (host-tests/vectors/ellipk_*.csv, 240 points: uniform
 /// (−1, 1), tiny m, m → 1, m to −1e286; `cargo run --release -- ellip ellipk --time`, loaded
@@ -153,15 +154,40 @@ fn k_log_form<T: Real>(mc: T) -> T {
 #[inline(never)]
 fn k_negative<T: Real>(mc: T) -> T {
     let x = T::ONE / mc;
-    let k = if x <= T::c(MC_LOG) {
-        let l = mc.ln();
+    if x <= T::c(MC_LOG) {
+        // K(m') = L/2 + P + L Q as a double word: L = ln m_c = e ln2_hi + (e ln2_lo + ln f)
+        // (m_c = f 2^e, f ∈ [1/√2, √2); e ln2_hi exact), so that neither the rounding of ln
+        // nor that of K(m') reaches the quotient (the plain form measured 2.07 ulp in `f32`
+        // at m = −1e14, in the long sweep)
+        let (lh, ll) = ln_dw(mc);
         let (p, q) = k_log(x);
-        (p + l * q) + l * T::HALF
+        let (kh, kl) = (lh * T::HALF).two_sum((ll * T::HALF + p) + (lh + ll) * q);
+        return div_sqrt_dw(kh, kl, mc);
+    }
+    let mp = T::ONE - x;
+    div_sqrt(
+        k_piece((mp * T::c(GRID)).to_i32_sat(), mp, x).unwrap_or_else(|| k_log_form(x)),
+        mc,
+    )
+}
+
+/// ln x for finite x > 0 as (hi, lo): hi = e·ln2_hi exact (ln2_hi with trailing zeros, fdlibm's
+/// split), lo = e·ln2_lo + ln f with x = f·2^e, f ∈ [1/√2, √2) (|ln f| ≤ 0.35, so the rounding
+/// of ln is ~2^-p of lo, not of ln x).
+#[inline]
+fn ln_dw<T: Real>(x: T) -> (T, T) {
+    let (mut f, mut e) = x.frexp();
+    if f < T::c(core::f64::consts::FRAC_1_SQRT_2) {
+        f = f + f;
+        e -= 1;
+    }
+    let (ln2_hi, ln2_lo) = if T::MANTISSA_DIGITS > 24 {
+        (6.93147180369123816490e-01, 1.90821492927058770002e-10)
     } else {
-        let mp = T::ONE - x;
-        k_piece((mp * T::c(GRID)).to_i32_sat(), mp, x).unwrap_or_else(|| k_log_form(x))
+        (0.69313812255859375, 9.0580006145e-06) // 0x3f317180: 17 significant bits
     };
-    div_sqrt(k, mc)
+    let ef = T::from_i32(e);
+    (ef * T::c(ln2_hi), ef * T::c(ln2_lo) + f.ln())
 }
 
 /// (r, r_lo) with r = fl(√x) and r + r_lo = √x to O(ε²) (x − r² exact by Dekker's product).
@@ -185,6 +211,15 @@ pub(crate) fn mul_sqrt<T: Real>(b: T, x: T) -> T {
 pub(crate) fn sqrt_plus_div<T: Real>(b: T, x: T) -> T {
     let (r, rl) = sqrt_dw(x);
     r + (rl + b / r)
+}
+
+/// (b + b_lo) / √x with the roundings of √x and of the quotient compensated (b_lo ≪ b).
+#[inline]
+fn div_sqrt_dw<T: Real>(b: T, b_lo: T, x: T) -> T {
+    let (r, rl) = sqrt_dw(x);
+    let q = b / r;
+    let (p, e) = q.two_prod(r);
+    q + ((((b - p) - e) + b_lo) - q * rl) / r
 }
 
 /// b / √x with the roundings of √x and of the quotient compensated.
