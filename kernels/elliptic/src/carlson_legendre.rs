@@ -22,7 +22,8 @@
 //! u² + λ₀ = (u + v)(u + w) and cyclically ([`rf_roots`], [`rf_rd3_roots`]). F(φ|m) and
 //! E(φ|m) use it for m < 0 (roots c, 1, Δ with Δ > 1: by homogeneity the imaginary-modulus
 //! transformation DLMF 19.7.5 without rounding c/Δ) and for the complementary amplitude of
-//! the period reduction (roots √m_c |sin r|, √m_c, Δ), within [`roots_ok`].
+//! the period reduction (roots √m_c |sin r|, √m_c, Δ), within [`roots_ok`]
+//! ([`rf_rd3_roots_unit`] for the distinguished root 1, with R_D's first term as a double word).
 //!
 //! Arguments stay in (0, 4] on the Legendre triple, so no power-of-4 scaling is needed (the
 //! root form keeps them in [2^-108, 2^50] by [`roots_ok`]). Worst case of the loop (after
@@ -114,14 +115,24 @@ pub(crate) fn rd_tail_q<T: Real>() -> T {
 #[inline(always)]
 pub(crate) fn rf_rd3_roots<T: Real>(u: T, v: T, w: T, qf: T) -> (T, T) {
     let (x, y, z) = first_step_roots(u, v, w);
-    // the head 1/(w (u + w)(v + w)) as a double word (it carries 3/4 or more of R_D/3 when
-    // the arguments are close, and R_D may dominate the caller's sum): exact sums, the
-    // reciprocal of their product by `recip_prod_dw`, one FMA remainder for the division by w
-    let (a, ae) = u.two_sum(w);
-    let (b, be) = v.two_sum(w);
-    let (q, ql) = recip_prod_dw((a, ae), (b, be));
-    let hh = q / w;
-    let hl = ((-hh).mul_add(w, q) + ql) / w;
+    let head = T::ONE / (w * z);
+    let (x, y, z, sum, fac, _) = duplicate::<T, true>(x, y, z, qf);
+    let (f, d3) = rf_rd3_series(x, y, z);
+    let dtail = sum + fac * d3;
+    (T::TWO * f, head + T::TWO * dtail)
+}
+
+/// [`rf_rd3_roots`] with the distinguished root w = 1 (E(φ|m) for m < 0, where R_D carries
+/// most of E): the head 1/((u + 1)(v + 1)), 3/4 or more of R_D/3 when the arguments are
+/// close, as a double word (exact sums, the reciprocal of their product by
+/// `recip_prod_dw`): measured E(φ|m) f64 neg_m max 3.3 → 2.6 ulp with the E form of the
+/// caller.
+#[inline(always)]
+pub(crate) fn rf_rd3_roots_unit<T: Real>(u: T, v: T, qf: T) -> (T, T) {
+    let (x, y, z) = first_step_roots(u, v, T::ONE);
+    let (a, ae) = u.two_sum(T::ONE);
+    let (b, be) = v.two_sum(T::ONE);
+    let (hh, hl) = recip_prod_dw((a, ae), (b, be));
     let (x, y, z, sum, fac, _) = duplicate::<T, true>(x, y, z, qf);
     let (f, d3) = rf_rd3_series(x, y, z);
     let dtail = sum + fac * d3;

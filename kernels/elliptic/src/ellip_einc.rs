@@ -1,10 +1,12 @@
 //! Incomplete elliptic integral of the second kind E(φ|m) (DLMF 19.2.5), in Carlson form
 //! without cancellation.
-use crate::carlson_legendre::{rd_tail_q, rf_rd3_legendre, rf_rd3_roots, roots_ok, w_min};
+use crate::carlson_legendre::{
+    rd_tail_q, rf_rd3_legendre, rf_rd3_roots, rf_rd3_roots_unit, roots_ok, w_min,
+};
 use crate::carlson_rd::rd;
 use crate::carlson_rf::rf;
 use crate::ellip_e::e_m_mc;
-use crate::ellip_f::{check, check_mc};
+use crate::ellip_f::{check, check_mc, tiny_m};
 use crate::legendre_reduce::{delta2, reduce};
 use crate::Result;
 use elastica_real::Real;
@@ -14,7 +16,10 @@ use elastica_real::Real;
 /// Domain: every finite φ, m ≤ 1. E(0|m) = 0, E(φ|0) = φ, E(φ|1) = sin r + 2k for
 /// φ = kπ + r, E(−φ|m) = −E(φ|m), E(kπ|m) = 2kE(m) (up to the rounding of φ itself).
 ///
-/// Method: for |φ| ≤ π/2 no reduction; otherwise φ = kπ + r, |r| ≤ π/2 (two-term π). With
+/// Method: for |m| ≤ 2^-28 (`f64`) / 2^-14 (`f32`) the first-order form
+/// E = φ − (m/4)(φ − sin φ cos φ) (the integrand's binomial series in m integrated
+/// termwise; the rest, at most (m²/8)|φ|, is below ε/16 of E for every φ), one `sin_cos`.
+/// Otherwise, for |φ| ≤ π/2 no reduction; else φ = kπ + r, |r| ≤ π/2 (two-term π). With
 /// s = sin r, c = cos r, Δ² = 1 − m s² formed without cancellation:
 /// - m ≤ 0: E = s R_F(c², Δ², 1) + (|m|/3) s³ R_D(c², Δ², 1) (DLMF 19.25.9), both terms ≥ 0,
 ///   for m < 0 from one loop started in closed form from the roots c, Δ, 1 (Δ > 1: by
@@ -36,8 +41,15 @@ use elastica_real::Real;
 /// Near m = 1 use [`ellip_einc_mc`].
 ///
 /// Accuracy (ulps against MPFR, `cargo test -p host-tests --test elliptic_legendre --
-/// --nocapture`, the 8 sets of [`crate::ellip_f()`]): `f64` max 2.72 (m < 0), P99 ≤ 2.00,
-/// mean 0.49; `f32` max 2.79 (m < 0), P99 ≤ 2.37, mean 0.49 (budget 4).
+/// --nocapture`, the 8 sets of [`crate::ellip_f()`]): `f64` max 2.59 (m < 0), P99 ≤ 2.06,
+/// mean ≤ 0.64 per set; `f32` max 2.60 (m < 0), P99 ≤ 2.37, mean ≤ 0.60 (budget 4).
+///
+/// Speed on the report's mix (`host-tests/vectors/ellipeinc_*.csv`, all 8 sets, instructions
+/// per call under callgrind, `cargo run --release -p elastica-cli --example incomplete_sets
+/// -- count ellipeinc f64 MIX 20`, minus the same run with 0 passes): `f64` 498 (1395 before
+/// the root form, the tiny-m form and today's tables of E(m) for m < 0; the `ellip` crate
+/// 780). Per set in `f64`: uniform 533, m → 1 427, φ → (2k+1)π/2 555, φ = kπ 531, tiny m 186,
+/// large φ 555, m < 0 621, peers' jumps 533.
 ///
 /// Speed (the `ellip_einc` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); interleaved
 /// minimum, `ELASTICA_INTERLEAVED=1 cargo bench -p benches --bench elliptic -- ellip_f/f64/`,
@@ -78,6 +90,17 @@ pub fn ellip_einc_mc<T: Real>(phi: T, mc: T) -> Result<T> {
 /// E(φ|m) with m_c = 1 − m, no validation.
 #[inline]
 pub(crate) fn einc_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
+    if m.abs() <= tiny_m::<T>() {
+        // E = φ − (m/4)(φ − sin φ cos φ) + O(m²φ) (binomial series, termwise; see `tiny_m`)
+        let (s, c) = phi.sin_cos();
+        return phi - m * T::c(0.25) * (phi - s * c);
+    }
+    einc_general(phi, m, mc)
+}
+
+/// The Carlson path of [`einc_m_mc`] (every m, used for |m| > [`tiny_m`]).
+#[inline]
+pub(crate) fn einc_general<T: Real>(phi: T, m: T, mc: T) -> T {
     if phi.abs() <= T::FRAC_PI_2 {
         let (s, c) = phi.sin_cos();
         if c >= T::ZERO {
@@ -141,7 +164,7 @@ pub(crate) fn einc_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
         // (homogeneity: the imaginary-modulus transformation DLMF 19.7.5 without rounding
         // c/Δ, 1/Δ); E = s (R_F + t R_D(c², Δ², 1)/3) with t = |m| s² = Δ² − 1 (the same
         // rounded t as in Δ², one rounding fewer than via s³), both terms ≥ 0
-        let (f, rd3) = rf_rd3_roots(c, d, T::ONE, rd_tail_q::<T>());
+        let (f, rd3) = rf_rd3_roots_unit(c, d, rd_tail_q::<T>());
         let t = -m * (s * s);
         return s * (f + t * rd3);
     }
@@ -181,5 +204,34 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The first-order form for |m| ≤ tiny_m against the Carlson path at the same m (both
+    /// precisions, φ up to 1e4, m = ±tiny_m and smaller): within 2 ulps of the value.
+    #[test]
+    fn tiny_m_form_matches_carlson_path() {
+        fn check<T: Real>() {
+            let t = tiny_m::<T>();
+            for &m in &[t, -t, t * T::c(0.01), -t * T::c(1e-9), T::ZERO] {
+                for i in -200i32..=200 {
+                    let phi = T::c(f64::from(i) * 0.0731 + f64::from(i.signum()) * 1e-6);
+                    for phi in [phi, phi * T::c(50.0), T::c(1e-5) * phi] {
+                        let a = einc_m_mc(phi, m, T::ONE - m);
+                        let b = einc_general(phi, m, T::ONE - m);
+                        let tol = T::c(2.0) * T::EPS * b.abs();
+                        assert!(
+                            (a - b).abs() <= tol,
+                            "E({}|{}): {} vs {}",
+                            phi.to_f64(),
+                            m.to_f64(),
+                            a.to_f64(),
+                            b.to_f64()
+                        );
+                    }
+                }
+            }
+        }
+        check::<f64>();
+        check::<f32>();
     }
 }

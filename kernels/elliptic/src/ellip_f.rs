@@ -13,7 +13,10 @@ use elastica_real::Real;
 /// F(φ|1) = atanh(sin φ) for |φ| < π/2 (±∞ beyond), F(−φ|m) = −F(φ|m),
 /// F(φ + kπ|m) = F(φ|m) + 2kK(m).
 ///
-/// Method: for |φ| ≤ π/2 no reduction; otherwise φ = kπ + r (|r| ≤ π/2, two-term π).
+/// Method: for |m| ≤ 2^-28 (`f64`) / 2^-14 (`f32`) the first-order form
+/// F = φ + (m/4)(φ − sin φ cos φ) (the integrand's binomial series in m integrated
+/// termwise; the rest, at most (3m²/8)|φ|, is below ε/16 of F for every φ), one `sin_cos`.
+/// Otherwise, for |φ| ≤ π/2 no reduction; else φ = kπ + r (|r| ≤ π/2, two-term π).
 /// F(r|m) = sin r · R_F(cos²r, Δ², 1) (DLMF 19.25.5) with Δ² = m_c + m cos²r (m ≥ 0) or
 /// 1 + |m| sin²r (m < 0) — no cancellation, one R_F. The R_F is the Legendre fast path
 /// (`carlson_legendre`): the first duplication step in closed form from the known roots
@@ -32,8 +35,15 @@ use elastica_real::Real;
 ///
 /// Accuracy (ulps against MPFR, `cargo test -p host-tests --test elliptic_legendre --
 /// --nocapture`, 8 sets: uniform, m → 1, φ → (2k+1)π/2, φ = kπ, tiny m, large φ, m < 0,
-/// peers' jumps): `f64` max 2.96 (m → 1), P99 ≤ 1.70, mean 0.47; `f32` max 2.46, P99 ≤ 2.13,
-/// mean 0.48 (budget 4).
+/// peers' jumps): `f64` max 2.97 (m → 1), P99 ≤ 1.89, mean ≤ 0.57 per set; `f32` max 2.46,
+/// P99 ≤ 2.13, mean ≤ 0.64 (budget 4; tiny m now ≤ 0.54 / 0.78).
+///
+/// Speed on the report's mix (`host-tests/vectors/ellipf_*.csv`, all 8 sets, instructions
+/// per call under callgrind, `cargo run --release -p elastica-cli --example incomplete_sets
+/// -- count ellipf f64 MIX 20`, minus the same run with 0 passes): `f64` 383 (616 before the
+/// root form and the tiny-m form, with today's complete K; the `ellip` crate 596), `f32` 314
+/// (509; `ellip` 442). Per set in `f64`: uniform 396, m → 1 312, φ → (2k+1)π/2 443, φ = kπ
+/// 393, tiny m 183, large φ 403, m < 0 468, peers' jumps 418.
 ///
 /// Speed (the `ellip_f` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); interleaved
 /// minimum, `ELASTICA_INTERLEAVED=1 cargo bench -p benches --bench elliptic -- ellip_f/f64/`,
@@ -99,6 +109,19 @@ pub(crate) fn check_mc<T: Real>(phi: T, mc: T) -> Result<()> {
 /// F(φ|m) with m_c = 1 − m, no validation.
 #[inline]
 pub(crate) fn f_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
+    if m.abs() <= tiny_m::<T>() {
+        // F = φ + (m/4)(φ − sin φ cos φ) + O(m²φ) (binomial series, termwise): the rest
+        // (3m²/8) ∫ sin⁴ ≤ (3m²/8)|φ| is below ε/16 of |F| for |m| ≤ [`tiny_m`]; for small
+        // φ the cancelling φ − sc enters only with the weight m/4
+        let (s, c) = phi.sin_cos();
+        return phi + m * T::c(0.25) * (phi - s * c);
+    }
+    f_general(phi, m, mc)
+}
+
+/// The Carlson path of [`f_m_mc`] (every m, used for |m| > [`tiny_m`]).
+#[inline]
+pub(crate) fn f_general<T: Real>(phi: T, m: T, mc: T) -> T {
     if phi.abs() <= T::FRAC_PI_2 {
         let (s, c) = phi.sin_cos();
         if c >= T::ZERO {
@@ -129,6 +152,18 @@ pub(crate) fn f_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
         fr
     } else {
         T::TWO * red.k * k_mc(mc) + fr
+    }
+}
+
+/// The largest |m| of the first-order forms of F(φ|m) and E(φ|m) in m: 2^-28 in `f64`, 2^-14
+/// in `f32`, where the neglected second-order terms ((3m²/8) ∫ sin⁴ for F, (m²/8) ∫ sin⁴ for
+/// E, both ≤ their factor times |φ|) stay below ε/16 of the value for every φ.
+#[inline(always)]
+pub(crate) fn tiny_m<T: Real>() -> T {
+    if T::MANTISSA_DIGITS > 24 {
+        T::c(3.725290298461914e-9)
+    } else {
+        T::c(6.103515625e-5)
     }
 }
 
@@ -181,5 +216,34 @@ mod tests {
 
     fn ellip_k_val(m: f64) -> f64 {
         crate::ellip_k(m).unwrap()
+    }
+
+    /// The first-order form for |m| ≤ tiny_m against the Carlson path at the same m (both
+    /// precisions, φ up to 1e4, m = ±tiny_m and smaller): within 2 ulps of the value.
+    #[test]
+    fn tiny_m_form_matches_carlson_path() {
+        fn check<T: Real>() {
+            let t = tiny_m::<T>();
+            for &m in &[t, -t, t * T::c(0.01), -t * T::c(1e-9), T::ZERO] {
+                for i in -200i32..=200 {
+                    let phi = T::c(f64::from(i) * 0.0731 + f64::from(i.signum()) * 1e-6);
+                    for phi in [phi, phi * T::c(50.0), T::c(1e-5) * phi] {
+                        let a = f_m_mc(phi, m, T::ONE - m);
+                        let b = f_general(phi, m, T::ONE - m);
+                        let tol = T::c(2.0) * T::EPS * b.abs();
+                        assert!(
+                            (a - b).abs() <= tol,
+                            "F({}|{}): {} vs {}",
+                            phi.to_f64(),
+                            m.to_f64(),
+                            a.to_f64(),
+                            b.to_f64()
+                        );
+                    }
+                }
+            }
+        }
+        check::<f64>();
+        check::<f32>();
     }
 }

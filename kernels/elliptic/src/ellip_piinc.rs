@@ -31,9 +31,10 @@ use elastica_real::Real;
 ///
 /// The R_F term (and F of the N-transformation) is F's fast path (`ellip_f`: the first
 /// duplication step in closed form from the roots c, Δ, 1, also for m < 0); R_J is the
-/// general kernel (the fused Legendre R_J of `carlson_rod` measured no faster on this mix
-/// under callgrind, 2061 against 2043 instructions per call in `f64`, and 3.7 ulp against 2.7
-/// on the n, m → 1, φ → π/2 set, where p → 0 slows its duplication).
+/// general kernel (the fused Legendre R_J of `carlson_rod`, tried for Δ ≤ 1, measured no
+/// faster on the report's vectors, `host-tests/vectors/ellippiinc_f64.csv`, under callgrind:
+/// 2061 against 2043 instructions per call, and 3.7 ulp against 2.7 on its n, m → 1,
+/// φ → π/2 set, where p → 0 slows that duplication).
 ///
 /// Extreme magnitudes (|n|, |m| up to the largest finite values): every product is formed
 /// from quotients (n/(1−n), m_c/(1−n), ν = m/n), the coefficient·R_J products through exact
