@@ -6,7 +6,7 @@ use crate::carlson_legendre::{
 use crate::carlson_rd::rd;
 use crate::carlson_rf::rf;
 use crate::ellip_e::e_m_mc;
-use crate::ellip_f::{check, check_mc, tiny_m};
+use crate::ellip_f::{check, check_mc, tiny_m, tiny_r};
 use crate::legendre_reduce::{delta2, reduce};
 use crate::Result;
 use elastica_real::Real;
@@ -19,7 +19,9 @@ use elastica_real::Real;
 /// Method: for |m| ≤ 2^-28 (`f64`) / 2^-14 (`f32`) the first-order form
 /// E = φ − (m/4)(φ − sin φ cos φ) (the integrand's binomial series in m integrated
 /// termwise; the rest, at most (m²/8)|φ|, is below ε/16 of E for every φ), one `sin_cos`.
-/// Otherwise, for |φ| ≤ π/2 no reduction; else φ = kπ + r, |r| ≤ π/2 (two-term π). With
+/// Otherwise, for |φ| ≤ π/2 no reduction; else φ = kπ + r, |r| ≤ π/2 (two-term π). A
+/// small reduced amplitude, s² (1 + |m|) ≤ 2^-30 / 2^-14 (φ = kπ, tiny φ), takes
+/// E(r) = s (1 + m_c s²/6), the rest below ε/64 (`ellip_f::tiny_r`). With
 /// s = sin r, c = cos r, Δ² = 1 − m s² formed without cancellation:
 /// - m ≤ 0: E = s R_F(c², Δ², 1) + (|m|/3) s³ R_D(c², Δ², 1) (DLMF 19.25.9), both terms ≥ 0,
 ///   for m < 0 from one loop started in closed form from the roots c, Δ, 1 (Δ > 1: by
@@ -46,10 +48,12 @@ use elastica_real::Real;
 ///
 /// Speed on the report's mix (`host-tests/vectors/ellipeinc_*.csv`, all 8 sets, instructions
 /// per call under callgrind, `cargo run --release -p elastica-cli --example incomplete_sets
-/// -- count ellipeinc f64 MIX 20`, minus the same run with 0 passes): `f64` 498 (1395 before
-/// the root form, the tiny-m form and today's tables of E(m) for m < 0; the `ellip` crate
-/// 780). Per set in `f64`: uniform 533, m → 1 427, φ → (2k+1)π/2 555, φ = kπ 531, tiny m 186,
-/// large φ 555, m < 0 621, peers' jumps 533.
+/// -- count ellipeinc f64 MIX 20`, minus the same run with 0 passes): `f64` 441 (1395 before
+/// the root form, the tiny-m and tiny-r forms and today's tables of E(m) for m < 0; the
+/// `ellip` crate 780), `f32` 352 (1123; `ellip` 580). Per set in `f64`: uniform 539,
+/// m → 1 440, φ → (2k+1)π/2 560, φ = kπ 290, tiny m 186, large φ 561, m < 0 629, peers'
+/// jumps 392. Wall clock (as for [`crate::ellip_f()`]): `ellip` time / ours on the mix
+/// 0.67 → 1.53–1.71 (`f64`), 0.63 → 1.58–1.69 (`f32`).
 ///
 /// Speed (the `ellip_einc` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); interleaved
 /// minimum, `ELASTICA_INTERLEAVED=1 cargo bench -p benches --bench elliptic -- ellip_f/f64/`,
@@ -108,7 +112,8 @@ pub(crate) fn einc_general<T: Real>(phi: T, m: T, mc: T) -> T {
         }
     }
     let red = reduce(phi);
-    if red.k * red.s < T::ZERO && mc > T::ZERO {
+    // (with |E(r)| ≈ |sin r| ≪ E(m) the sum 2kE(m) + E(r) does not cancel)
+    if red.k * red.s < T::ZERO && mc > T::ZERO && !tiny_r(red.s * red.s, m) {
         // r of the sign opposite to k: 2kE(m) + E(r) would cancel. With
         // |E(r)| = E(m) − H, H = ∫_|r|^(π/2) Δ dθ = √m_c E(π/2 − |r| | −m/m_c) in Carlson form
         // (by homogeneity, all terms ≥ 0): for m ≥ 0
@@ -149,6 +154,10 @@ pub(crate) fn einc_general<T: Real>(phi: T, m: T, mc: T) -> T {
 /// E(r|m) for the reduced amplitude (sin r, cos r ≥ 0).
 #[inline(always)]
 pub(crate) fn einc_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
+    if tiny_r(s * s, m) {
+        // E(r) = s R_F − (m/3) s³ R_D = s (1 + m_c s²/6 + O(s⁴ (1 + |m|)²)) (see `tiny_r`)
+        return s + s * (s * s * mc * T::c(1.0 / 6.0));
+    }
     let c2 = c * c;
     let d2 = delta2(s, c, m, mc);
     let s3 = s * s * s;
@@ -228,6 +237,37 @@ mod tests {
                             b.to_f64()
                         );
                     }
+                }
+            }
+        }
+        check::<f64>();
+        check::<f32>();
+    }
+
+    /// The two-term tiny-r form against the Carlson forms at and below its threshold.
+    #[test]
+    fn tiny_r_form_matches_carlson() {
+        fn check<T: Real>() {
+            let lim = if T::MANTISSA_DIGITS > 24 {
+                9.3e-10
+            } else {
+                6.1e-5
+            };
+            for &m in &[-1e9, -3.0, -0.5, 0.0, 0.3, 0.99, 1.0] {
+                for &f in &[1.0, 0.5, 1e-3, 1e-9] {
+                    let s = T::c(libm::sqrt(lim * f / (1.0 + libm::fabs(m))));
+                    let (m, mc) = (T::c(m), T::ONE - T::c(m));
+                    let c = (T::ONE - s * s).sqrt();
+                    let a = einc_red(s, c, m, mc);
+                    let d2 = delta2(s, c, m, mc);
+                    let b = s * rf(c * c, d2, T::ONE)
+                        - m / T::THREE * s * s * s * rd(c * c, d2, T::ONE);
+                    assert!(
+                        (a - b).abs() <= T::c(1.5) * T::EPS * b.abs(),
+                        "{} {}",
+                        s.to_f64(),
+                        m.to_f64()
+                    );
                 }
             }
         }

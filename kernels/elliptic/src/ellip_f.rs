@@ -16,7 +16,9 @@ use elastica_real::Real;
 /// Method: for |m| ≤ 2^-28 (`f64`) / 2^-14 (`f32`) the first-order form
 /// F = φ + (m/4)(φ − sin φ cos φ) (the integrand's binomial series in m integrated
 /// termwise; the rest, at most (3m²/8)|φ|, is below ε/16 of F for every φ), one `sin_cos`.
-/// Otherwise, for |φ| ≤ π/2 no reduction; else φ = kπ + r (|r| ≤ π/2, two-term π).
+/// Otherwise, for |φ| ≤ π/2 no reduction; else φ = kπ + r (|r| ≤ π/2, two-term π). A
+/// small reduced amplitude, s² (1 + |m|) ≤ 2^-30 / 2^-14 with s = sin r (φ = kπ, tiny φ),
+/// takes F(r) = s (1 + (1 + m) s²/6), the rest below ε/64 (`tiny_r`).
 /// F(r|m) = sin r · R_F(cos²r, Δ², 1) (DLMF 19.25.5) with Δ² = m_c + m cos²r (m ≥ 0) or
 /// 1 + |m| sin²r (m < 0) — no cancellation, one R_F. The R_F is the Legendre fast path
 /// (`carlson_legendre`): the first duplication step in closed form from the known roots
@@ -40,10 +42,13 @@ use elastica_real::Real;
 ///
 /// Speed on the report's mix (`host-tests/vectors/ellipf_*.csv`, all 8 sets, instructions
 /// per call under callgrind, `cargo run --release -p elastica-cli --example incomplete_sets
-/// -- count ellipf f64 MIX 20`, minus the same run with 0 passes): `f64` 383 (616 before the
-/// root form and the tiny-m form, with today's complete K; the `ellip` crate 596), `f32` 314
-/// (509; `ellip` 442). Per set in `f64`: uniform 396, m → 1 312, φ → (2k+1)π/2 443, φ = kπ
-/// 393, tiny m 183, large φ 403, m < 0 468, peers' jumps 418.
+/// -- count ellipf f64 MIX 20`, minus the same run with 0 passes): `f64` 343 (616 before the
+/// root form and the tiny-m and tiny-r forms, with today's complete K; the `ellip` crate 596),
+/// `f32` 286 (509; `ellip` 442). Per set in `f64`: uniform 391, m → 1 308, φ → (2k+1)π/2
+/// 439, φ = kπ 256, tiny m 170, large φ 398, m < 0 485, peers' jumps 327. Wall clock (same
+/// example without arguments, peer and ours alternated, fastest of 11 repetitions, loaded
+/// 2-core host, two runs): `ellip` time / ours on the mix 1.20 → 1.76–2.18 (`f64`),
+/// 1.09 → 1.58–1.61 (`f32`).
 ///
 /// Speed (the `ellip_f` bench set: 256 points φ ∈ [0, π/2), m ∈ [0, 0.999); interleaved
 /// minimum, `ELASTICA_INTERLEAVED=1 cargo bench -p benches --bench elliptic -- ellip_f/f64/`,
@@ -129,7 +134,8 @@ pub(crate) fn f_general<T: Real>(phi: T, m: T, mc: T) -> T {
         }
     }
     let red = reduce(phi);
-    if red.k * red.s < T::ZERO && mc > T::ZERO {
+    // (with |F(r)| ≈ |sin r| ≪ K the sum 2kK + F(r) does not cancel: no complementary form)
+    if red.k * red.s < T::ZERO && mc > T::ZERO && !tiny_r(red.s * red.s, m) {
         // r of the sign opposite to k: 2kK + F(r) would cancel (up to a factor 2, e.g.
         // φ just beyond π/2). With |F(r)| = K − G, G = ∫_|r|^(π/2) dθ/Δ = c R_F(m_c s², m_c, Δ²)
         // (the complementary amplitude, sn(K − u) = cn u/dn u, by homogeneity), both terms
@@ -167,9 +173,29 @@ pub(crate) fn tiny_m<T: Real>() -> T {
     }
 }
 
+/// Whether the reduced amplitude is small enough for the two-term forms F(r) = s (1 +
+/// (1 + m) s²/6), E(r) = s (1 + m_c s²/6) (s = sin r): s² (1 + |m|) ≤ 2^-30 (`f64`) / 2^-14
+/// (`f32`), where the next terms, below s⁵ (1 + |m|)² (the degree-2 terms of the R_F and
+/// R_D series about 1, coefficients < 1), stay under ε/64 of the value. φ = kπ (the
+/// reduction leaves r = O(kε)) and tiny φ take it.
+#[inline(always)]
+pub(crate) fn tiny_r<T: Real>(s2: T, m: T) -> bool {
+    let lim = if T::MANTISSA_DIGITS > 24 {
+        T::c(9.313225746154785e-10)
+    } else {
+        T::c(6.103515625e-5)
+    };
+    s2 * (T::ONE + m.abs()) <= lim
+}
+
 /// F(r|m) for the reduced amplitude given by (sin r, cos r ≥ 0).
 #[inline(always)]
 pub(crate) fn f_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
+    let s2 = s * s;
+    if tiny_r(s2, m) {
+        // F(r) = s R_F(1 − s², 1 − m s², 1) = s (1 + (1 + m) s²/6 + O(s⁴ (1 + |m|)²))
+        return s + s * (s2 * (T::ONE + m) * T::c(1.0 / 6.0));
+    }
     let d2 = delta2(s, c, m, mc);
     let d = d2.sqrt();
     if m >= T::ZERO {
@@ -240,6 +266,36 @@ mod tests {
                             b.to_f64()
                         );
                     }
+                }
+            }
+        }
+        check::<f64>();
+        check::<f32>();
+    }
+
+    /// The two-term tiny-r form against the Carlson R_F at and below its threshold (m from
+    /// −1e9 to 1, both precisions): within 1.5 ulps.
+    #[test]
+    fn tiny_r_form_matches_carlson() {
+        fn check<T: Real>() {
+            let lim = if T::MANTISSA_DIGITS > 24 {
+                9.3e-10
+            } else {
+                6.1e-5
+            };
+            for &m in &[-1e9, -3.0, -0.5, 0.0, 0.3, 0.99, 1.0] {
+                for &f in &[1.0, 0.5, 1e-3, 1e-9] {
+                    let s = T::c(libm::sqrt(lim * f / (1.0 + libm::fabs(m))));
+                    let (m, mc) = (T::c(m), T::ONE - T::c(m));
+                    let c = (T::ONE - s * s).sqrt();
+                    let a = f_red(s, c, m, mc);
+                    let b = s * rf(c * c, delta2(s, c, m, mc), T::ONE);
+                    assert!(
+                        (a - b).abs() <= T::c(1.5) * T::EPS * b.abs(),
+                        "{} {}",
+                        s.to_f64(),
+                        m.to_f64()
+                    );
                 }
             }
         }
