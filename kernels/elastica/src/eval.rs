@@ -168,16 +168,23 @@ impl<T: Real> Rod<T> {
         let u = r.u2 + r.d23 * cn2;
         let rho = u.sqrt();
         let sn3 = ph.sn * ph.sn * ph.sn;
-        let dn2 = ph.dn * ph.dn;
+        // R_D(cn², dn², 1) for the z term and R_J(cn², dn², 1, n_c + n cn²) for the φ term from
+        // one fused duplication loop (elliptic raw::carlson_rd_rj_rod: c = |cn|, Δ = dn, no
+        // rounded cn²); the homoclinic z is in closed form (and k_φ = 0 there)
+        let want_z = !self.sing.homoclinic && self.kz != zero;
+        let want_phi = self.kphi != zero;
+        let c = ph.cn.abs();
+        let (rd, rj) = match (want_z, want_phi) {
+            (true, true) => raw::carlson_rd_rj_rod(c, ph.dn, self.nc + self.n * cn2),
+            (true, false) => (raw::carlson_rd_rod(c, ph.dn), zero),
+            (false, true) => (zero, raw::carlson_rj_rod(c, ph.dn, self.nc + self.n * cn2)),
+            (false, false) => (zero, zero),
+        };
         let z = if self.sing.homoclinic {
             // E(Ψ, 1) = tanh w: z = ½(a − u1)s − 2c_Ψ tanh(c_Ψ s) (ERRATA B18)
             (self.a - r.u1) * T::HALF * ph.s_red - T::TWO * self.c_psi * ph.sn
         } else {
-            let zt = if self.kz != zero {
-                self.kz * sn3 * raw::carlson_rd(cn2, dn2, T::ONE)
-            } else {
-                zero
-            };
+            let zt = if want_z { self.kz * sn3 * rd } else { zero };
             let zr = self.zdot0 * ph.s_red + zt;
             if ph.k != zero {
                 ph.k * self.z_per + zr
@@ -185,12 +192,7 @@ impl<T: Real> Rod<T> {
                 zr
             }
         };
-        let pt = if self.kphi != zero {
-            let p = self.nc + self.n * cn2;
-            self.kphi * sn3 * raw::carlson_rj(cn2, dn2, T::ONE, p)
-        } else {
-            zero
-        };
+        let pt = if want_phi { self.kphi * sn3 * rj } else { zero };
         let pr = self.phidot0 * ph.s_red + pt;
         let phi = if ph.k != zero {
             ph.k * self.phi_per + pr
@@ -262,8 +264,8 @@ impl<T: Real> Rod<T> {
 
     /// Everything asked for at s.
     ///
-    /// Cost: one reduction, one Jacobi sn cn dn, one R_D (z), one R_J (φ, skipped where its
-    /// coefficient is exactly zero), one sin_cos; tangents add a division and a sin_cos reuse.
+    /// Cost: one reduction, one Jacobi sn cn dn, R_D (z) and R_J (φ, skipped where its
+    /// coefficient is exactly zero) from one fused duplication loop, one sin_cos; tangents add a division and a sin_cos reuse.
     ///
     /// ```
     /// use elastica::{Rod, Want};

@@ -152,21 +152,41 @@ impl<T: Real> Term<T> {
     /// cn = dn = sech w underflows at large w and R_J(cn², dn², 1, p) would diverge; there
     /// the closed form [`sn3_rj_m1`] is used instead.
     fn at(&self, ph: &Phase<T>, homoclinic: bool) -> T {
+        let rj = self
+            .rj_arg(ph, homoclinic)
+            .map(|p| raw::carlson_rj_rod(ph.cn.abs(), ph.dn, p));
+        self.at_with(ph, rj)
+    }
+
+    /// The p of the R_J(cn², dn², 1, p) that [`Term::at_with`] needs at `ph`, or `None` where it
+    /// needs none (no Carlson term, zero coefficient, or the m = 1 closed form).
+    fn rj_arg(&self, ph: &Phase<T>, homoclinic: bool) -> Option<T> {
+        let cn2 = ph.cn * ph.cn;
+        if homoclinic && cn2 < T::EPS {
+            return None;
+        }
+        match *self {
+            Term::Carlson { crj, pc, pn, .. } if crj != T::ZERO => Some(pc + pn * cn2),
+            Term::Transformed { q, .. } => Some(T::ONE + q * (ph.sn * ph.sn)),
+            _ => None,
+        }
+    }
+
+    /// [`Term::at`] given the value R_J(cn², dn², 1, p) at the p of [`Term::rj_arg`] (`None`
+    /// exactly where that is `None`), so that two terms can share one fused Carlson loop.
+    fn at_with(&self, ph: &Phase<T>, rj: Option<T>) -> T {
         let z = T::ZERO;
         match *self {
             Term::Zero => z,
-            Term::Carlson { lin, crj, pc, pn } => {
-                let cn2 = ph.cn * ph.cn;
+            Term::Carlson { lin, crj, pn, .. } => {
                 let l = lin * ph.s_red;
                 if crj == z {
                     return l;
                 }
-                if homoclinic && cn2 < T::EPS {
-                    return l + crj * sn3_rj_m1(ph.w, ph.sn, pn);
+                match rj {
+                    Some(r) => l + crj * (ph.sn * ph.sn * ph.sn) * r,
+                    None => l + crj * sn3_rj_m1(ph.w, ph.sn, pn),
                 }
-                let sn3 = ph.sn * ph.sn * ph.sn;
-                let p = pc + pn * cn2;
-                l + crj * sn3 * raw::carlson_rj(cn2, ph.dn * ph.dn, T::ONE, p)
             }
             Term::Transformed { crc, crj, big_n, q } => {
                 let sn2 = ph.sn * ph.sn;
@@ -175,10 +195,9 @@ impl<T: Real> Term<T> {
                 let p1 = T::ONE + q * sn2;
                 let y = (T::ONE + big_n * sn2) * p1;
                 let a = crc * ph.sn * raw::carlson_rc(cn2 * dn2, y);
-                let b = if homoclinic && cn2 < T::EPS {
-                    crj * sn3_rj_m1(ph.w, ph.sn, -q)
-                } else {
-                    crj * sn2 * ph.sn * raw::carlson_rj(cn2, dn2, T::ONE, p1)
+                let b = match rj {
+                    Some(r) => crj * sn2 * ph.sn * r,
+                    None => crj * sn3_rj_m1(ph.w, ph.sn, -q),
                 };
                 a + b
             }
@@ -662,8 +681,21 @@ impl<T: Real> RodFrame<T> {
         let st = Self::sin_theta(self.dplus, self.dminus_p, r.d23, sn2, cn2);
         let ct = (r.v1 + r.d23 * sn2) * T::HALF;
         let hom = rod.sing.homoclinic;
-        let pp = self.plus.at(ph, hom);
-        let pm = self.minus.at(ph, hom);
+        // ψ⁺ and ψ⁻ share one fused Carlson loop where both need an R_J
+        let c = ph.cn.abs();
+        let (jp, jm) = (self.plus.rj_arg(ph, hom), self.minus.rj_arg(ph, hom));
+        let (rp, rm) = match (jp, jm) {
+            (Some(a), Some(b)) => {
+                let (x, y) = raw::carlson_rj2_rod(c, ph.dn, a, b);
+                (Some(x), Some(y))
+            }
+            (a, b) => (
+                a.map(|p| raw::carlson_rj_rod(c, ph.dn, p)),
+                b.map(|p| raw::carlson_rj_rod(c, ph.dn, p)),
+            ),
+        };
+        let pp = self.plus.at_with(ph, rp);
+        let pm = self.minus.at_with(ph, rm);
         let (psi_k, phi_k) = if ph.k != z {
             (self.psi_increment(ph.k), self.phi_increment(ph.k))
         } else {

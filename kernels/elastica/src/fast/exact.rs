@@ -21,19 +21,19 @@ pub(crate) fn parts<T: Real>(rod: &Rod<T>, w: T) -> [T; 3] {
     };
     let r = &rod.r;
     let cn2 = j.cn * j.cn;
-    let dn2 = j.dn * j.dn;
     let sn3 = j.sn * j.sn * j.sn;
     let u = r.u2 + r.d23 * cn2;
     let rho = if u > z { u.sqrt() } else { z };
-    let zt = if rod.kz != z {
-        rod.kz * sn3 * raw::carlson_rd(cn2, dn2, T::ONE)
-    } else {
-        z
+    // R_D and R_J of (cn², dn², 1) from one duplication loop (raw::carlson_rd_rj_rod)
+    let (want_z, want_phi) = (rod.kz != z, rod.kphi != z);
+    let c = j.cn.abs();
+    let (rd, rj) = match (want_z, want_phi) {
+        (true, true) => raw::carlson_rd_rj_rod(c, j.dn, rod.nc + rod.n * cn2),
+        (true, false) => (raw::carlson_rd_rod(c, j.dn), z),
+        (false, true) => (z, raw::carlson_rj_rod(c, j.dn, rod.nc + rod.n * cn2)),
+        (false, false) => (z, z),
     };
-    let pt = if rod.kphi != z {
-        rod.kphi * sn3 * raw::carlson_rj(cn2, dn2, T::ONE, rod.nc + rod.n * cn2)
-    } else {
-        z
-    };
+    let zt = if want_z { rod.kz * sn3 * rd } else { z };
+    let pt = if want_phi { rod.kphi * sn3 * rj } else { z };
     [rho, zt, pt]
 }
