@@ -65,6 +65,14 @@ fn exercise<T: Real>() -> T {
     acc = acc + j.sn;
     acc = acc + el::raw::carlson_rf(x, y, z) + el::raw::carlson_rd(x, y, z);
     acc = acc + el::raw::carlson_rj(x, y, z, p) + el::raw::carlson_rc(x, y);
+    // the fused rod kernels (c = |cn|, Δ = dn, any p: outside their fast domain they fall back
+    // to the general kernels)
+    let (d1, j1) = el::raw::carlson_rd_rj_rod(x, y, p);
+    let (j2, j3) = el::raw::carlson_rj2_rod(x, y, p, z);
+    acc = acc + d1 + j1 + j2 + j3;
+    acc = acc + el::raw::carlson_rd_rod(x, y) + el::raw::carlson_rj_rod(x, y, z);
+    let (d4, [ja, jb, jc]) = el::raw::carlson_rd_rjn_rod::<T, true, 3>(x, y, [p, z, x]);
+    acc = acc + d4 + ja + jb + jc;
 
     use elastica_polyroots as pr;
     if let Ok(r) = pr::cubic_roots(x, y, z, p) {

@@ -177,7 +177,12 @@ impl<T: Real> Rod<T> {
         let (rd, rj) = match (want_z, want_phi) {
             (true, true) => raw::carlson_rd_rj_rod(c, ph.dn, self.nc + self.n * cn2),
             (true, false) => (raw::carlson_rd_rod(c, ph.dn), zero),
-            (false, true) => (zero, raw::carlson_rj_rod(c, ph.dn, self.nc + self.n * cn2)),
+            // (k_z = 0 with k_φ ≠ 0 is rare: the R_D beside costs less than a third copy of the
+            // fused loop in a firmware image)
+            (false, true) => (
+                zero,
+                raw::carlson_rd_rj_rod(c, ph.dn, self.nc + self.n * cn2).1,
+            ),
             (false, false) => (zero, zero),
         };
         let z = if self.sing.homoclinic {

@@ -93,7 +93,7 @@ fn fast_ok<T: Real>(c: T, d: T, p: T) -> bool {
 /// ```
 #[inline]
 pub fn rd_rj_rod<T: Real>(c: T, d: T, p: T) -> (T, T) {
-    if !fast_ok(c, d, p) {
+    if SMALL || !fast_ok(c, d, p) {
         return general_rd_rj(c, d, p);
     }
     let (rd, [rj]) = fused::<T, true, 1>(c, d, [p]);
@@ -106,7 +106,7 @@ pub fn rd_rj_rod<T: Real>(c: T, d: T, p: T) -> (T, T) {
 /// `f64`, 2.58 `f32` for p ≤ 2; 3.78 / 3.99 up to 2^20; budget 4).
 #[inline]
 pub fn rj2_rod<T: Real>(c: T, d: T, p1: T, p2: T) -> (T, T) {
-    if !(fast_ok(c, d, p1) && fast_ok(c, d, p2)) {
+    if SMALL || !(fast_ok(c, d, p1) && fast_ok(c, d, p2)) {
         return general_rj2(c, d, p1, p2);
     }
     let (_, [r1, r2]) = fused::<T, false, 2>(c, d, [p1, p2]);
@@ -117,8 +117,8 @@ pub fn rj2_rod<T: Real>(c: T, d: T, p1: T, p2: T) -> (T, T) {
 /// fast path as [`rd_rj_rod`] without p. Accuracy: as the R_D of [`rd_rj_rod`].
 #[inline]
 pub fn rd_rod<T: Real>(c: T, d: T) -> T {
-    if !fast_ok(c, d, T::ONE) {
-        return general_rd_rj(c, d, T::ONE).0;
+    if SMALL || !fast_ok(c, d, T::ONE) {
+        return general_rd(c, d);
     }
     fused::<T, true, 0>(c, d, []).0
 }
@@ -127,7 +127,7 @@ pub fn rd_rod<T: Real>(c: T, d: T) -> T {
 /// fast path as [`rd_rj_rod`]. Accuracy: as the R_J of [`rd_rj_rod`].
 #[inline]
 pub fn rj_rod<T: Real>(c: T, d: T, p: T) -> T {
-    if !fast_ok(c, d, p) {
+    if SMALL || !fast_ok(c, d, p) {
         return general_rj(c, d, p);
     }
     let (_, [r]) = fused::<T, false, 1>(c, d, [p]);
@@ -141,18 +141,27 @@ pub fn rj_rod<T: Real>(c: T, d: T, p: T) -> T {
 /// N = 0, 1, 2).
 #[inline]
 pub fn rd_rjn_rod<T: Real, const RD: bool, const N: usize>(c: T, d: T, ps: [T; N]) -> (T, [T; N]) {
-    if !(fast_ok(c, d, T::ONE) && ps.iter().all(|&p| fast_ok(c, d, p))) {
-        let rd = if RD {
-            general_rd_rj(c, d, T::ONE).0
-        } else {
-            T::ZERO
-        };
+    if SMALL || !(fast_ok(c, d, T::ONE) && ps.iter().all(|&p| fast_ok(c, d, p))) {
+        let rd = if RD { general_rd(c, d) } else { T::ZERO };
         return (rd, ps.map(|p| general_rj(c, d, p)));
     }
     fused::<T, RD, N>(c, d, ps)
 }
 
-#[cold]
+/// The `small` feature (code size, docs/firmware.md): the rod entry points are the general
+/// kernels on (c², Δ², 1), as before the fused loop; each (RD, N) instantiation of the fused
+/// loop is 3.8–6.9 KiB of `.text` on thumbv7em at opt "s" (15.4 KiB for the three of a
+/// positions-only f32 rod, `bash scripts/firmware.sh symbols rod-pos-f32 small`), while the
+/// general kernels are linked anyway as its fallback.
+const SMALL: bool = cfg!(feature = "small");
+
+#[cfg_attr(not(feature = "small"), cold)]
+#[inline(never)]
+fn general_rd<T: Real>(c: T, d: T) -> T {
+    crate::carlson_rd::rd(c * c, d * d, T::ONE)
+}
+
+#[cfg_attr(not(feature = "small"), cold)]
 #[inline(never)]
 fn general_rd_rj<T: Real>(c: T, d: T, p: T) -> (T, T) {
     let (x, y) = (c * c, d * d);
@@ -162,13 +171,13 @@ fn general_rd_rj<T: Real>(c: T, d: T, p: T) -> (T, T) {
     )
 }
 
-#[cold]
+#[cfg_attr(not(feature = "small"), cold)]
 #[inline(never)]
 fn general_rj<T: Real>(c: T, d: T, p: T) -> T {
     crate::carlson_rj::rj(c * c, d * d, T::ONE, p)
 }
 
-#[cold]
+#[cfg_attr(not(feature = "small"), cold)]
 #[inline(never)]
 fn general_rj2<T: Real>(c: T, d: T, p1: T, p2: T) -> (T, T) {
     let (x, y) = (c * c, d * d);
@@ -205,7 +214,12 @@ fn spread<T: Real>(a: T, vs: [T; 4]) -> T {
 
 /// The fused duplication: R_D(c², Δ², 1) if `RD` (else 0) and R_J(c², Δ², 1, p_k) for each
 /// of the `NJ` values p_k. Preconditions: the fast-path domain ([`fast_ok`]).
-#[inline(always)]
+///
+/// Not inlined: one copy per (RD, NJ) in an image, shared by every caller (the rod's z/φ
+/// terms, FastRod's samples, the frame's ψ± terms). Inlined into each call site it made the
+/// positions-only f32 rod image 15.9 KiB larger (`cyl_at` alone 0x3e1c bytes at opt "s",
+/// `bash scripts/firmware.sh symbols rod-pos-f32 small`), for a call's worth of speed.
+#[inline(never)]
 fn fused<T: Real, const RD: bool, const NJ: usize>(c: T, d: T, ps: [T; NJ]) -> (T, [T; NJ]) {
     let quarter = T::c(0.25);
     let fifth = T::c(0.2);

@@ -30,7 +30,7 @@ pub(crate) fn parts<T: Real>(rod: &Rod<T>, w: T) -> [T; 3] {
     let (rd, rj) = match (want_z, want_phi) {
         (true, true) => raw::carlson_rd_rj_rod(c, j.dn, rod.nc + rod.n * cn2),
         (true, false) => (raw::carlson_rd_rod(c, j.dn), z),
-        (false, true) => (z, raw::carlson_rj_rod(c, j.dn, rod.nc + rod.n * cn2)),
+        (false, true) => (z, raw::carlson_rd_rj_rod(c, j.dn, rod.nc + rod.n * cn2).1),
         (false, false) => (z, z),
     };
     let zt = if want_z { rod.kz * sn3 * rd } else { z };
