@@ -57,8 +57,8 @@ pub mod raw {
     pub use crate::carlson_rf::rf as carlson_rf;
     pub use crate::carlson_rj::rj as carlson_rj;
     pub use crate::carlson_rod::rd_rj_rod as carlson_rd_rj_rod;
-    pub use crate::carlson_rod::rd_rod as carlson_rd_rod;
     pub use crate::carlson_rod::rd_rjn_rod as carlson_rd_rjn_rod;
+    pub use crate::carlson_rod::rd_rod as carlson_rd_rod;
     pub use crate::carlson_rod::rj2_rod as carlson_rj2_rod;
     pub use crate::carlson_rod::rj_rod as carlson_rj_rod;
     pub use crate::jacobi::sncndn_mc as jacobi_sncndn_mc;
