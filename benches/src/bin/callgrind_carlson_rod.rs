@@ -14,33 +14,6 @@ use elastica_elliptic::raw;
 use elastica_real::Real;
 use std::hint::black_box;
 
-fn points<T: Real>(rod: &Rod<T>) -> Vec<[T; 5]> {
-    let k = rod.constants();
-    let span = k.s_per.map_or(50.0, |p| 10.0 * p.to_f64());
-    let fc = rod.with_frame(T::ONE, T::ZERO).ok().map(|f| f.constants());
-    let (np, nm) = fc.map_or((T::c(-0.5), T::c(0.5)), |f| {
-        (
-            f.n_plus.unwrap_or(T::c(-0.5)).max(-T::ONE),
-            f.n_minus.unwrap_or(T::c(0.5)).min(T::c(0.999)),
-        )
-    });
-    (0..256)
-        .filter_map(|i| {
-            let s = T::c(-span + 2.0 * span * ((i as f64 * 0.618_033_988_75) % 1.0));
-            let ph = rod.phase(s).ok()?;
-            let c = ph.cn.abs();
-            let sn2 = ph.sn * ph.sn;
-            Some([
-                c,
-                ph.dn,
-                k.nc + k.n * c * c,
-                T::ONE - np * sn2,
-                T::ONE - nm * sn2,
-            ])
-        })
-        .collect()
-}
-
 #[inline(never)]
 fn measured<T: Real>(case: &str, pts: &[[T; 5]]) {
     for &[c, d, p, p1, p2] in pts {
@@ -82,7 +55,7 @@ fn main() {
         if let Ok(rod) = Rod::<f64>::new(l, t, a) {
             let k = rod.constants();
             println!("m={} n={} nc={}", k.m, k.n, k.nc);
-            for p in points(&rod).iter().take(40) {
+            for p in benches::carlson_rod::points(&rod).iter().take(40) {
                 println!("{:?}", p);
             }
         }
@@ -90,9 +63,9 @@ fn main() {
     }
     if prec == "f32" {
         if let Ok(rod) = Rod::<f32>::new(l as f32, t as f32, a as f32) {
-            measured(&case, &points(&rod));
+            measured(&case, &benches::carlson_rod::points(&rod));
         }
     } else if let Ok(rod) = Rod::<f64>::new(l, t, a) {
-        measured(&case, &points(&rod));
+        measured(&case, &benches::carlson_rod::points(&rod));
     }
 }
