@@ -19,7 +19,7 @@ pub(crate) struct Reduced<T> {
 /// Reduce a finite φ. For |φ| ≤ π/2 this is one `sin_cos`; otherwise
 /// k = rint(φ/π), r = (φ − k·fl(π)) − k·(π − fl(π)) with the first difference by one fused
 /// multiply-add (exact for |k| < 2^(p−2)), so r carries a relative error of a few ulps even at
-/// φ = kπ.
+/// φ = kπ. Beyond that, r comes from libm's exactly reduced sin φ and cos φ.
 #[inline]
 pub(crate) fn reduce<T: Real>(phi: T) -> Reduced<T> {
     let (k, s, c) = if phi.abs() <= T::FRAC_PI_2 {
@@ -27,6 +27,18 @@ pub(crate) fn reduce<T: Real>(phi: T) -> Reduced<T> {
         (T::ZERO, s, c)
     } else {
         let k = (phi / T::PI).rint();
+        if k.abs() >= T::HALF / T::EPS {
+            // |k| ≥ 2^(p−2): k·fl(π) is no longer exact, and one ulp of φ may span many
+            // periods. libm's sin_cos reduces φ exactly (Payne–Hanek), so r comes from
+            // (sin φ, cos φ) themselves; k then carries its own rounding, a relative error
+            // of ε in the 2kK-type term, as φ/π does.
+            let (s, c) = phi.sin_cos();
+            return if c < T::ZERO {
+                Reduced { k, s: -s, c: -c }
+            } else {
+                Reduced { k, s, c }
+            };
+        }
         // r = r_hi + r_lo exactly enough: r_hi = φ − k·fl(π) (one rounding, exact for
         // |k| < 2^(p−2) near the half-periods), r_lo = −k·(π − fl(π)).
         let r_hi = (-k).mul_add(T::PI, phi);
