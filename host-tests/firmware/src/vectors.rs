@@ -246,6 +246,85 @@ fn counts<T: Real>(t: &Timer, vs: &[Vector], prec: &str) {
     }
 }
 
+/// Instructions per boundary-value solve (issue's control-loop case): the README's quarter-turn
+/// rod (K0 = 0.02, K3 = 0.015, L = 0.3, tip (0.1, 0, 0.25) along x), solved once from no guess,
+/// then warm-started from that solution for a tip moved by 1 % of L along x, stability off.
+/// One line per precision with the solve's iterations and rod constructions.
+fn bvp_counts<T: Real>(t: &Timer, prec: &str) {
+    use elastica::{BvpOptions, Guess, Pose, Stiffness, WorldRod};
+    let c3 = |v: [f64; 3]| v.map(T::c);
+    let k = Stiffness {
+        k0: T::c(0.02),
+        k3: T::c(0.015),
+    };
+    let len = T::c(0.3);
+    let base = Pose {
+        position: [T::ZERO; 3],
+        tangent: c3([0.0, 0.0, 1.0]),
+        d1: c3([1.0, 0.0, 0.0]),
+    };
+    let tip = Pose {
+        position: c3([0.1, 0.0, 0.25]),
+        tangent: c3([1.0, 0.0, 0.0]),
+        d1: c3([0.0, 0.0, -1.0]),
+    };
+    let o = BvpOptions {
+        stability: false,
+        ..BvpOptions::default()
+    };
+    let Ok(first) = WorldRod::clamped_with(k, len, base, tip, Guess::None, &o) else {
+        hprintln!("BVP|{}|cold solve failed", prec);
+        return;
+    };
+    let mut tip2 = tip;
+    tip2.position[0] = tip2.position[0] + T::c(0.003);
+    let mut c = Count::default();
+    c.add(t.count(|| {
+        let _ = black_box(WorldRod::clamped_with(
+            k,
+            len,
+            base,
+            black_box(tip2),
+            Guess::Warm(&first),
+            &o,
+        ));
+    }));
+    let line = |what: &str, c: &Count| {
+        hprintln!(
+            "INSN|{}|{}|n={}|worst={}|mean={}",
+            prec,
+            what,
+            c.n,
+            c.worst,
+            c.mean()
+        );
+    };
+    match WorldRod::clamped_with(k, len, base, tip2, Guess::Warm(&first), &o) {
+        Ok(s) => {
+            line("bvp clamped warm (1 % of L)", &c);
+            hprintln!(
+                "BVP|{}|warm|iterations={}|rods={}",
+                prec,
+                s.iterations,
+                s.evaluations
+            );
+        }
+        Err(_) => hprintln!("BVP|{}|warm solve failed", prec),
+    }
+    let mut cc = Count::default();
+    cc.add(t.count(|| {
+        let _ = black_box(WorldRod::clamped_with(
+            k,
+            len,
+            base,
+            black_box(tip),
+            Guess::None,
+            &o,
+        ));
+    }));
+    line("bvp clamped cold (README rod)", &cc);
+}
+
 #[entry]
 fn main() -> ! {
     // SAFETY: the only user of the core peripherals in this program.
@@ -285,6 +364,8 @@ fn main() -> ! {
     );
     counts::<f32>(&t, data::F32, "f32");
     counts::<f64>(&t, data::F64, "f64");
+    bvp_counts::<f32>(&t, "f32");
+    bvp_counts::<f64>(&t, "f64");
     let fails = f32_fail + f64_fail + d32 + d64;
     hprintln!(
         "RESULT: {} vectors, {} over budget, {} with bits different from the host -> {}",

@@ -233,6 +233,9 @@ pub struct BvpSolution<T> {
     jac: M6<T>,
     /// K0 and L the scaling of `jac` belongs to.
     scale: (T, T),
+    /// Stiffness, base position and base frame of the problem solved (a warm start of the
+    /// same rod and base reuses `rod`).
+    origin: (Stiffness<T>, [T; 3], [[T; 3]; 3]),
 }
 
 /// A solved clamped–clamped problem.

@@ -191,6 +191,11 @@ impl<T: Real> Problem<T> {
     fn eval(&self, x: &V6<T>, tg: &Target<T>, c: &mut Counters) -> Result<Point<T>, WorldError> {
         c.evaluations = c.evaluations.saturating_add(1);
         let rod = self.rod(x, tg)?;
+        self.point(x, rod, tg)
+    }
+
+    /// The residual of `rod` (built from the unknowns `x`) against the target `tg`.
+    fn point(&self, x: &V6<T>, rod: WorldRod<T>, tg: &Target<T>) -> Result<Point<T>, WorldError> {
         let inv = T::ONE / self.len;
         let mut r = [T::ZERO; 6];
         let mut tip = None;
@@ -894,7 +899,18 @@ impl<T: Real> Problem<T> {
             Guess::Warm(s) => {
                 let same = s.kind == self.kind() && s.scale == (self.k.k0, self.len);
                 let jac = if same { Some(s.jac) } else { None };
-                let start = self.eval(&self.unknowns(&s.base), &self.target, &mut c)?;
+                // A clamped solution of the same rod and base already holds the rod of its
+                // loads: its residual against the new target needs no rod construction (a
+                // pinned rod's base moment depends on the target, so it is rebuilt).
+                let x0 = self.unknowns(&s.base);
+                let reuse = same
+                    && matches!(self.target, Target::Clamped { .. })
+                    && s.origin == (self.k, self.r0, self.frame0);
+                let start = if reuse {
+                    self.point(&x0, s.rod, &self.target)?
+                } else {
+                    self.eval(&x0, &self.target, &mut c)?
+                };
                 match self.attempt(
                     start,
                     jac,
@@ -992,6 +1008,7 @@ impl<T: Real> Problem<T> {
             length: self.len,
             jac: run.jac,
             scale: (self.k.k0, self.len),
+            origin: (self.k, self.r0, self.frame0),
         })
     }
 }
