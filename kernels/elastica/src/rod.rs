@@ -361,9 +361,32 @@ impl<T: Real> PhiTerm<T> {
             // rate from eq. 2.25b at u = u3, (tP − λ(a − u3)/2)/u3 (error ≈ ε(|tP| + |λ v1|)/u3),
             // whichever is the more accurate: the second where the first's terms nearly cancel
             // far from the axis (nearly force-free rods, u3 ≫ 1, a − u3 = v1 small and exact)
+            //
+            // A third form has no λ-sized terms where those two cancel (|λ|, |tP| ≫ 1 near a
+            // helix: both lose ε|λ| against a rate of order 1). With q = 2tP − λa,
+            // tP − λv1/2 = (q + λu3)/2. Where q and λu3 have the same sign that sum is exact to
+            // rounding; where they have opposite signs, q² = −u1u2u3 (eq. 2.28c) and
+            // u1 = 2a − λ² − u2 − u3 (eq. 2.28a) give
+            // q + λu3 = (λ²u3² − q²)/(λu3 − q) = u3(λ²d23 + u2(2v1 + d23))/(λu3 − q),
+            // from the root differences alone (error ≈ ε(λ²d23 + u2|2v1 + d23|)/|2(λu3 − q)|).
+            // It is taken where its error estimate is a quarter of the other two's or less.
             let err_a = lambda.abs() + root;
             let err_b = (tp.abs() + (lambda * r.v1).abs()) / r.u3;
-            let rate0 = if r.u3 > z && err_b < err_a {
+            let lu3 = lambda * r.u3;
+            let w = r.v1 + r.v1 + r.d23;
+            let (rate_c, err_c) = if (q > z && lu3 < z) || (q < z && lu3 > z) {
+                let dq = lu3 - q;
+                let num = lambda * lambda * r.d23 + r.u2 * w;
+                (
+                    num / (dq + dq),
+                    (lambda * lambda * r.d23 + r.u2 * w.abs()) / dq.abs(),
+                )
+            } else {
+                ((q + lu3) / (r.u3 + r.u3), (q.abs() + lu3.abs()) / r.u3)
+            };
+            let rate0 = if r.u3 > z && rate_c.is_finite() && T::c(4.0) * err_c < err_a.min(err_b) {
+                rate_c
+            } else if r.u3 > z && err_b < err_a {
                 (tp - lambda * r.v1 * T::HALF) / r.u3
             } else {
                 phidot0
