@@ -197,7 +197,7 @@ fn duplicate<T: Real, const RD: bool>(mut x: T, mut y: T, mut z: T, qf: T) -> (T
 /// arguments within the series' radius: R_F = √r (1 + E₁/6 + T(E₂, E₃)), Z_j = 1 − x_j r.
 /// Degree 13 (`f64`) / 11 (`f32`), truncation < 4e-18 / 3e-9 at the R_F tolerance.
 #[inline(always)]
-fn rf_series<T: Real>(x: T, y: T, z: T) -> T {
+pub(crate) fn rf_series<T: Real>(x: T, y: T, z: T) -> T {
     let a = (x + y + z) * T::c(1.0 / 3.0);
     let r2 = T::ONE / a;
     let rho = r2.sqrt();

@@ -5,7 +5,8 @@ use crate::carlson_rc::rc;
 use crate::carlson_rj::rj_mul_s3;
 use crate::ellip_f::f_red_d2;
 use crate::ellip_pi::pi_c;
-use crate::legendre_reduce::{big_m_args, delta2, reduce, reduce_dw};
+use crate::legendre_reduce::{big_m_args, delta2, reduce, reduce_dw, tiny_r};
+use crate::legendre_rfrj::{fused_ok, rf_rj_legendre};
 use crate::{Error, Result};
 use elastica_real::{Dd, Real};
 
@@ -32,9 +33,15 @@ use elastica_real::{Dd, Real};
 /// - n sin²r > 1 (principal value): Π = s R_C(c²Δ², (1 − n s²)(1 − ν s²)) −
 ///   (ν/3) s³ R_J(c², Δ², 1, 1 − ν s²) with ν = m/n (DLMF 19.7.9 in Carlson form).
 ///
-/// The R_F term (and F of the N-transformation) is F's fast path (`ellip_f`); R_J the general
-/// kernel. Every product is formed from quotients and the coefficient·R_J products through
-/// exact power-of-4 scaling, so |n|, |m| up to the largest finite values stay finite.
+/// In the default and N-transformed forms, R_F and R_J of the same Legendre triple come from
+/// one duplication loop (`legendre_rfrj`): its first step in closed form from the roots
+/// c, Δ, 1 (DLMF 19.26.18, as F's fast path), R_J's term of that step with √p and Δ as double
+/// words, then the general R_J kernel's steps with R_F riding along, until both series
+/// tolerances hold. Where its range does not hold (a tiny s with s³ near underflow, roots
+/// beyond [2^-24, 2^24], p below ε² or above 16 max(1, Δ²)), and for the principal value,
+/// the R_F term is F's fast path (`ellip_f`) and R_J the general kernel, whose
+/// coefficient·s³·R_J products go through exact power-of-4 scaling, so |n|, |m| up to the
+/// largest finite values stay finite.
 ///
 /// Accuracy: the `ellip_piinc` and `ellip_piinc_c` rows of `docs/accuracy.md` (host-tests
 /// `elliptic_legendre`, `elliptic_extremes`; budget 8 ulp for n < 1, 32 for principal values,
@@ -164,8 +171,28 @@ pub(crate) fn piinc_red<T: Real>(s: T, sl: T, c: T, cl: T, d2: T, n: T, nc: T, m
     } else {
         T::ONE - n * s2
     };
+    if let Some((f, s3, j)) = f_and_rj(s, c, d2, m, p) {
+        return f + (n / T::THREE) * s3 * j;
+    }
     // the R_F part by F's fast path (closed-form first duplication step from the roots)
     f_red_d2(s, c, d2, m) + rj_mul_s3(n / T::THREE, s, c2, d2, T::ONE, p)
+}
+
+/// (F(r|m) = s R_F(c², Δ², 1), s³, R_J(c², Δ², 1, p)) from one duplication loop
+/// (`legendre_rfrj`), where its range holds, s is not in F's two-term range (`tiny_r`) and
+/// s³ is normal with the margin of `rj_mul_s3` (R_J is within [ε, ε^(−1)] there, so the
+/// coefficient·s³·R_J products of the callers are plain); `None` elsewhere (the general
+/// kernels with their scaled products).
+#[inline(always)]
+fn f_and_rj<T: Real>(s: T, c: T, d2: T, m: T, p: T) -> Option<(T, T, T)> {
+    let s2 = s * s;
+    let s3 = s * s2;
+    if tiny_r(s2, m) || s3.abs() < T::MIN_POSITIVE * T::RJ_MUL_MARGIN || !fused_ok(c, d2.sqrt(), p)
+    {
+        return None;
+    }
+    let (f, j) = rf_rj_legendre(c, d2, p);
+    Some((s * f, s3, j))
 }
 
 /// 1 − n sin²φ for n > 1 from the smaller of sin φ and cos φ, with the square as an exact
@@ -199,9 +226,14 @@ fn piinc_ntrans<T: Real>(s: T, c: T, c2: T, d2: T, n: T, nc: T, m: T, mc: T) -> 
     let omn = nc; // 1 − n > 3/2
     let rn = -n / omn; // ∈ (1/3, 1)
     let big_nc = mc / omn;
-    let f = f_red_d2(s, c, d2, m);
     let pp = d2 / omn + rn * c2;
-    let t2 = rj_mul_s3(rn * big_nc / T::THREE, s, c2, d2, T::ONE, pp);
+    let (f, t2) = match f_and_rj(s, c, d2, m, pp) {
+        Some((f, s3, j)) => (f, (rn * big_nc / T::THREE) * s3 * j),
+        None => (
+            f_red_d2(s, c, d2, m),
+            rj_mul_s3(rn * big_nc / T::THREE, s, c2, d2, T::ONE, pp),
+        ),
+    };
     let x = s * c / d2.sqrt();
     let mmn = m - n;
     let w = (rn * mmn.abs()).sqrt() * x.abs();

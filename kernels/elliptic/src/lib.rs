@@ -26,6 +26,7 @@ mod carlson_series;
 mod compensated;
 mod complete_tables;
 mod legendre_reduce;
+mod legendre_rfrj;
 pub use agm::agm;
 
 mod carlson_rc;
