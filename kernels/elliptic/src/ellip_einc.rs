@@ -32,7 +32,11 @@ use elastica_real::{Dd, Real};
 ///
 /// For k ≠ 0 (m ≤ 1), E = 2kE(m) + E(r) when r and k have the same sign; otherwise
 /// E = sign k ((2|k| − 1) E(m) + H) with H = E(m) − |E(r)| = ∫_|r|^(π/2) Δ dθ in Carlson form
-/// with terms ≥ 0. Near m = 1 use [`ellip_einc_mc`].
+/// with terms ≥ 0. Near m = 1 and r = ±π/2 (0 < m < 1) the same H converges at least two
+/// duplication steps sooner than the direct form where √m_c (1 + |s|) ≥ 4 (c + Δ) Δ (the
+/// direct roots c, Δ, 1 spread like 1/(c + Δ)); there E(r) = sign r (E(m) − H) (for r of
+/// k's sign, E = sign k ((2|k| + 1) E(m) − H)), taken only for H ≤ E(m)/8 (weights ≤ 8/7 and
+/// 1/7 on the errors of E(m) and H). Near m = 1 use [`ellip_einc_mc`].
 ///
 /// Accuracy: the `ellip_einc` and `ellip_einc_mc` rows of `docs/accuracy.md` (host-tests
 /// `elliptic_legendre`, the sets of [`crate::ellip_f()`]; budget 4 ulp).
@@ -134,10 +138,21 @@ pub(crate) fn einc_general<T: Real>(phi: T, m: T, mc: T) -> T {
     if phi.abs() <= T::FRAC_PI_2 {
         let (s, c) = phi.sin_cos();
         if c >= T::ZERO {
+            if let Some((e, h)) = corner(s, c, m, mc) {
+                // E(r) = sign(r) (E(m) − H)
+                return (e - h).copysign(s);
+            }
             return einc_red(s, c, m, mc);
         }
     }
     let red = reduce(phi);
+    if red.k * red.s >= T::ZERO {
+        if let Some((e, h)) = corner(red.s, red.c, m, mc) {
+            // r of k's sign (or r = 0): E = sign(k) ((2|k| + 1) E(m) − H)
+            let v = (T::TWO * red.k.abs() + T::ONE) * e - h;
+            return if red.k > T::ZERO { v } else { -v };
+        }
+    }
     // (with |E(r)| ≈ |sin r| ≪ E(m) the sum 2kE(m) + E(r) does not cancel)
     if red.k * red.s < T::ZERO && mc > T::ZERO && !tiny_r(red.s * red.s, m) {
         // r of the sign opposite to k: 2kE(m) + E(r) would cancel. With
@@ -174,6 +189,38 @@ pub(crate) fn einc_general<T: Real>(phi: T, m: T, mc: T) -> T {
         er
     } else {
         T::TWO * red.k * e_m_mc(m, mc) + er
+    }
+}
+
+/// (E(m), H) with H = E(m) − |E(r|m)| = ∫_|r|^(π/2) Δ dθ =
+/// m_c c R_F(m_c s², Δ², m_c) + (m m_c/3) c³ R_D(m_c s², Δ², m_c) (the complementary
+/// amplitude, as in the opposite-sign branch of [`einc_general`]), for 0 < m < 1 where that
+/// form converges at least two duplication steps sooner than the direct one: near m = 1 and
+/// r = ±π/2 the direct roots c, Δ, 1 spread like 1/(c + Δ), the complementary roots
+/// √m_c |s|, √m_c, Δ like Δ/(√m_c (1 + |s|)), and the test is √m_c (1 + |s|) ≥ 4 (c + Δ) Δ
+/// in squares. The difference E(m) − H is taken only for H ≤ E(m)/8 (errors amplified by at
+/// most 8/7 and 1/7); otherwise `None` (the direct form).
+#[inline(always)]
+fn corner<T: Real>(s: T, c: T, m: T, mc: T) -> Option<(T, T)> {
+    let d2 = mc + m * (c * c);
+    let d = d2.sqrt();
+    let s1 = T::ONE + s.abs();
+    let w = c + d;
+    if !(m > T::ZERO && mc > T::ZERO) || mc * (s1 * s1) < T::c(16.0) * (w * w) * d2 {
+        return None;
+    }
+    let sm = mc.sqrt();
+    let u = sm * s.abs();
+    if tiny_r(s * s, m) || !roots_ok(u, d, sm) {
+        return None;
+    }
+    let (f, rd3) = rf_rd3_roots(u, d, sm, T::RD_TAIL_Q);
+    let h = mc * c * f + m * mc * (c * c * c) * rd3;
+    let e = e_m_mc(m, mc);
+    if h * T::c(8.0) <= e {
+        Some((e, h))
+    } else {
+        None
     }
 }
 
@@ -258,5 +305,31 @@ mod tests {
         }
         tiny_checks::tiny_r::<f64>(einc_red, carlson);
         tiny_checks::tiny_r::<f32>(einc_red, carlson);
+    }
+
+    /// The complementary-amplitude form near m = 1, φ = π/2 (`corner`) against the direct
+    /// form on both sides of its seams (the spread test and G ≤ K/8), within 3 ulps, and its
+    /// use confirmed at some of the points.
+    #[test]
+    fn corner_form_matches_direct() {
+        let mut taken = 0;
+        for &mc in &[1e-3, 1e-6, 1e-9, 1e-12, 1e-15] {
+            let m = 1.0 - mc;
+            for j in 0..60 {
+                let delta = 10f64.powf(-0.25 * f64::from(j));
+                let phi = core::f64::consts::FRAC_PI_2 - delta;
+                let (s, c) = phi.sin_cos();
+                let want = einc_red(s, c, m, 1.0 - m);
+                let got = einc_general(phi, m, 1.0 - m);
+                assert!(
+                    (got - want).abs() <= 3.0 * f64::EPSILON * want.abs(),
+                    "E({phi}|{m}): {got} vs {want}"
+                );
+                if corner(s, c, m, 1.0 - m).is_some() {
+                    taken += 1;
+                }
+            }
+        }
+        assert!(taken > 20, "{taken}");
     }
 }

@@ -24,7 +24,11 @@ use elastica_real::{Dd, Real};
 /// by homogeneity the imaginary-modulus transformation (DLMF 19.7.5) without rounding c/Δ.
 /// For k ≠ 0, F = 2kK + F(r) when r and k have the same sign; otherwise
 /// F = sign k ((2|k| − 1) K + G) with G = K − |F(r)| = cos r · R_F(m_c sin²r, m_c, Δ²) (the
-/// complementary amplitude), both terms ≥ 0. For m > 1 the reciprocal-modulus transformation
+/// complementary amplitude), both terms ≥ 0. Near m = 1 and r = ±π/2 (0 < m < 1), where the
+/// direct roots c, Δ, 1 spread like 1/(c + Δ) and the duplication needs a step per factor 2,
+/// the same G converges at least two steps sooner where √m_c (1 + |s|) ≥ 4 (c + Δ) Δ; there
+/// F(r) = sign r (K − G) (for r of k's sign, F = sign k ((2|k| + 1) K − G)), taken only for
+/// G ≤ K/8, so that K's and G's errors enter with weights ≤ 8/7 and 1/7. For m > 1 the reciprocal-modulus transformation
 /// (DLMF 19.7.4) F(φ|m) = F(β|1/m)/√m, sin β = √m sin φ, is in Carlson form a permutation of
 /// R_F's arguments, s R_F(Δ², c², 1): neither k = √m nor 1/m is formed, and Δ² = 1 − m sin²φ,
 /// on which F depends like 1/Δ at the edge (dF/dφ = 1/Δ), comes from a double-double sin²φ.
@@ -118,10 +122,24 @@ pub(crate) fn f_general<T: Real>(phi: T, m: T, mc: T) -> T {
     if phi.abs() <= T::FRAC_PI_2 {
         let (s, c) = phi.sin_cos();
         if c >= T::ZERO {
-            return f_red(s, c, m, mc);
+            let d2 = delta2(s, c, m, mc);
+            let d = d2.sqrt();
+            if let Some((k, g)) = corner(s, c, d2, d, m, mc) {
+                // F(r) = sign(r) (K − G)
+                return (k - g).copysign(s);
+            }
+            return f_red_sd(s, c, d2, d, m);
         }
     }
     let red = reduce(phi);
+    if red.k * red.s >= T::ZERO {
+        let d2 = delta2(red.s, red.c, m, mc);
+        if let Some((k, g)) = corner(red.s, red.c, d2, d2.sqrt(), m, mc) {
+            // r of k's sign (or r = 0): F = sign(k) ((2|k| + 1) K − G)
+            let v = (T::TWO * red.k.abs() + T::ONE) * k - g;
+            return if red.k > T::ZERO { v } else { -v };
+        }
+    }
     // (with |F(r)| ≈ |sin r| ≪ K the sum 2kK + F(r) does not cancel: no complementary form)
     if red.k * red.s < T::ZERO && mc > T::ZERO && !tiny_r(red.s * red.s, m) {
         // r of the sign opposite to k: 2kK + F(r) would cancel (up to a factor 2, e.g.
@@ -149,6 +167,36 @@ pub(crate) fn f_general<T: Real>(phi: T, m: T, mc: T) -> T {
     }
 }
 
+/// (K(m), G) with G = K − |F(r|m)| = cos r · R_F(m_c sin²r, m_c, Δ²) (the complementary
+/// amplitude, as in the opposite-sign branch of [`f_general`]), for 0 < m < 1 where that form
+/// converges at least two duplication steps sooner than the direct one and does not cancel;
+/// `None` elsewhere. Near m = 1 and r = ±π/2 the direct roots c, Δ, 1 spread like
+/// 1/(c + Δ) (a step per factor 2) while the complementary roots √m_c |s|, √m_c, Δ spread
+/// like Δ/(√m_c (1 + |s|)): the test is √m_c (1 + |s|) ≥ 4 (c + Δ) Δ, in squares (no square
+/// root spent where it fails). The difference K − G is taken only for G ≤ K/8, where it
+/// amplifies the errors of K and G by at most 8/7 and 1/7 (under one ulp added to the
+/// direct form's budget); otherwise `None` (the direct form).
+#[inline(always)]
+fn corner<T: Real>(s: T, c: T, d2: T, d: T, m: T, mc: T) -> Option<(T, T)> {
+    let s1 = T::ONE + s.abs();
+    let w = c + d;
+    if !(m > T::ZERO && mc > T::ZERO) || mc * (s1 * s1) < T::c(16.0) * (w * w) * d2 {
+        return None;
+    }
+    let sm = mc.sqrt();
+    let u = sm * s.abs();
+    if tiny_r(s * s, m) || !roots_ok(u, sm, d) {
+        return None;
+    }
+    let g = c * rf_roots(u, sm, d);
+    let k = k_mc(mc);
+    if g * T::c(8.0) <= k {
+        Some((k, g))
+    } else {
+        None
+    }
+}
+
 /// F(r|m) for the reduced amplitude given by (sin r, cos r ≥ 0).
 #[inline(always)]
 pub(crate) fn f_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
@@ -158,12 +206,17 @@ pub(crate) fn f_red<T: Real>(s: T, c: T, m: T, mc: T) -> T {
 /// F(r|m) from (sin r, cos r ≥ 0) and Δ² = 1 − m sin²r (every m; m > 1 with Δ² ≤ c²).
 #[inline(always)]
 pub(crate) fn f_red_d2<T: Real>(s: T, c: T, d2: T, m: T) -> T {
+    f_red_sd(s, c, d2, d2.sqrt(), m)
+}
+
+/// [`f_red_d2`] with Δ = √Δ² given.
+#[inline(always)]
+fn f_red_sd<T: Real>(s: T, c: T, d2: T, d: T, m: T) -> T {
     let s2 = s * s;
     if tiny_r(s2, m) {
         // F(r) = s R_F(1 − s², 1 − m s², 1) = s (1 + (1 + m) s²/6 + O(s⁴ (1 + |m|)²))
         return s + s * (s2 * (T::ONE + m) * T::c(1.0 / 6.0));
     }
-    let d = d2.sqrt();
     if m >= T::ZERO {
         // fast path: Δ² = m_c + m c² ∈ [c², 1], first duplication step in closed form
         if c + d >= w_min::<T>() {
@@ -226,5 +279,40 @@ mod tests {
         }
         tiny_checks::tiny_r::<f64>(f_red, carlson);
         tiny_checks::tiny_r::<f32>(f_red, carlson);
+    }
+
+    /// The complementary-amplitude form near m = 1, φ = π/2 (`corner`) against the direct
+    /// form on both sides of its seams (the spread test and G ≤ K/8), within 3 ulps, and its
+    /// use confirmed at some of the points.
+    #[test]
+    fn corner_form_matches_direct() {
+        let mut taken = 0;
+        for &mc in &[1e-3, 1e-6, 1e-9, 1e-12, 1e-15] {
+            let m = 1.0 - mc;
+            for j in 0..60 {
+                let delta = 10f64.powf(-0.25 * f64::from(j));
+                let phi = core::f64::consts::FRAC_PI_2 - delta;
+                let (s, c) = phi.sin_cos();
+                let want = f_red(s, c, m, 1.0 - m);
+                let got = f_general(phi, m, 1.0 - m);
+                assert!(
+                    (got - want).abs() <= 3.0 * f64::EPSILON * want.abs(),
+                    "F({phi}|{m}): {got} vs {want}"
+                );
+                if corner(
+                    s,
+                    c,
+                    crate::legendre_reduce::delta2(s, c, m, 1.0 - m),
+                    crate::legendre_reduce::delta2(s, c, m, 1.0 - m).sqrt(),
+                    m,
+                    1.0 - m,
+                )
+                .is_some()
+                {
+                    taken += 1;
+                }
+            }
+        }
+        assert!(taken > 20, "{taken}");
     }
 }
