@@ -221,11 +221,11 @@ pub static F32: &[Vector] = &[
     // phi->(2k+1)pi/2
     Vector { kind: Kind::F, x: &[1.5707828998565674, 0.8333744406700134], hi: &[2.3405774500956604], lo: &[1.502379828931926e-16], unit: &[2.384185791015625e-7], host: &[0x4015cc05], budget: 4.0, shortfall: false, expect_error: false },
     // phi->(2k+1)pi/2
-    Vector { kind: Kind::F, x: &[10.995573997497559, 0.9999895095825195], hi: &[49.83175248615972], lo: &[-2.225504409124559e-15], unit: &[3.814697265625e-6], host: &[0x424753b7], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::F, x: &[10.995573997497559, 0.9999895095825195], hi: &[49.83175248615972], lo: &[-2.225504409124559e-15], unit: &[3.814697265625e-6], host: &[0x424753b8], budget: 4.0, shortfall: false, expect_error: false },
     // phi->(2k+1)pi/2
     Vector { kind: Kind::F, x: &[7.85400915145874, 0.52341628074646], hi: &[9.372232321605628], lo: &[-5.66567502208639e-16], unit: &[9.5367431640625e-7], host: &[0x4115f4aa], budget: 4.0, shortfall: false, expect_error: false },
     // phi->(2k+1)pi/2
-    Vector { kind: Kind::F, x: &[4.711915493011475, 0.9999922513961792], hi: &[21.641629070490403], lo: &[1.1859268556180998e-16], unit: &[1.9073486328125e-6], host: &[0x41ad220e], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::F, x: &[4.711915493011475, 0.9999922513961792], hi: &[21.641629070490403], lo: &[1.1859268556180998e-16], unit: &[1.9073486328125e-6], host: &[0x41ad220f], budget: 4.0, shortfall: false, expect_error: false },
     // phi=kpi
     Vector { kind: Kind::F, x: &[-3.1415927410125732, 0.9160645604133606], hi: &[-5.321561365551549], lo: &[-3.1198037732459927e-16], unit: &[4.76837158203125e-7], host: &[0xc0aa4a3b], budget: 4.0, shortfall: false, expect_error: false },
     // phi=kpi
@@ -283,9 +283,9 @@ pub static F32: &[Vector] = &[
     // m->1
     Vector { kind: Kind::Einc, x: &[1.099402904510498, 0.9999969601631165], hi: &[0.8909371749442593], lo: &[1.7949421511215454e-18], unit: &[5.960464477539063e-8], host: &[0x3f641476], budget: 4.0, shortfall: false, expect_error: false },
     // phi->(2k+1)pi/2
-    Vector { kind: Kind::Einc, x: &[1.5707828998565674, 0.8333744406700134], hi: &[1.1553888847310183], lo: &[7.736919088859484e-17], unit: &[1.1920928955078125e-7], host: &[0x3f93e3c8], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Einc, x: &[1.5707828998565674, 0.8333744406700134], hi: &[1.1553888847310183], lo: &[7.736919088859484e-17], unit: &[1.1920928955078125e-7], host: &[0x3f93e3c9], budget: 4.0, shortfall: false, expect_error: false },
     // phi->(2k+1)pi/2
-    Vector { kind: Kind::Einc, x: &[10.995573997497559, 0.9999895095825195], hi: &[7.000243019525908], lo: &[-1.7085323405923238e-16], unit: &[4.76837158203125e-7], host: &[0x40e001fc], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Einc, x: &[10.995573997497559, 0.9999895095825195], hi: &[7.000243019525908], lo: &[-1.7085323405923238e-16], unit: &[4.76837158203125e-7], host: &[0x40e001fd], budget: 4.0, shortfall: false, expect_error: false },
     // phi->(2k+1)pi/2
     Vector { kind: Kind::Einc, x: &[7.85400915145874, 0.52341628074646], hi: &[6.693815729490441], lo: &[4.3816914723164637e-16], unit: &[4.76837158203125e-7], host: &[0x40d633bd], budget: 4.0, shortfall: false, expect_error: false },
     // phi->(2k+1)pi/2
@@ -395,7 +395,7 @@ pub static F32: &[Vector] = &[
     // n>1:before_pole
     Vector { kind: Kind::Piinc, x: &[3975.232666015625, -0.008225682191550732, -0.6255335211753845], hi: &[-0.009111122563489425], lo: &[2.5330635240840336e-21], unit: &[9.313225746154785e-10], host: &[0xbc1546d2], budget: 32.0, shortfall: false, expect_error: false },
     // n>1:before_pole
-    Vector { kind: Kind::Piinc, x: &[21.759248733520508, -0.09496531635522842, -0.6474575996398926], hi: &[-0.1019098435356063], lo: &[5.431128191036248e-18], unit: &[7.450580596923828e-9], host: &[0xbdd0b61c], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Piinc, x: &[21.759248733520508, -0.09496531635522842, -0.6474575996398926], hi: &[-0.1019098435356063], lo: &[5.431128191036248e-18], unit: &[7.450580596923828e-9], host: &[0xbdd0b61b], budget: 32.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rf, x: &[2.5784099102020264, 7.852471351623535, 9.926068305969238], hi: &[0.39956101592192284], lo: &[8.800250529100159e-18], unit: &[2.9802322387695313e-8], host: &[0x3ecc9343], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
@@ -1351,9 +1351,9 @@ pub static F64: &[Vector] = &[
     // m->1
     Vector { kind: Kind::Piinc, x: &[0.9721172140318053, 0.49560604628147703, 0.9999999904328997], hi: &[0.5643119989738947], lo: &[-4.78015856245874e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe20ed8098aaa18], budget: 8.0, shortfall: false, expect_error: false },
     // m->1
-    Vector { kind: Kind::Piinc, x: &[0.5518892287362114, 1.0087750206765576, 0.9999999997200951], hi: &[1.5474937885562876], lo: &[-6.20384735144065e-19], unit: &[2.220446049250313e-16], host: &[0x3ff8c288d8c9cc5f], budget: 8.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Piinc, x: &[0.5518892287362114, 1.0087750206765576, 0.9999999997200951], hi: &[1.5474937885562876], lo: &[-6.20384735144065e-19], unit: &[2.220446049250313e-16], host: &[0x3ff8c288d8c9cc5e], budget: 8.0, shortfall: false, expect_error: false },
     // n&m->1&phi->pi/2
-    Vector { kind: Kind::Piinc, x: &[0.9986283492517565, 1.5707963267936171, 0.9999999999981574], hi: &[7954.114645262461], lo: &[7.414139587987977e-14], unit: &[9.094947017729282e-13], host: &[0x40bf121d596454ea], budget: 8.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Piinc, x: &[0.9986283492517565, 1.5707963267936171, 0.9999999999981574], hi: &[7954.114645262461], lo: &[7.414139587987977e-14], unit: &[9.094947017729282e-13], host: &[0x40bf121d596454eb], budget: 8.0, shortfall: false, expect_error: false },
     // n&m->1&phi->pi/2
     Vector { kind: Kind::Piinc, x: &[0.9939528979757737, 1.5707695966676964, 0.9999998935447928], hi: &[1008.1505892153912], lo: &[-2.7041121322512428e-14], unit: &[1.1368683772161603e-13], host: &[0x408f8134681e59e0], budget: 8.0, shortfall: false, expect_error: false },
     // n&m->1&phi->pi/2
@@ -1381,7 +1381,7 @@ pub static F64: &[Vector] = &[
     // tiny_m
     Vector { kind: Kind::Piinc, x: &[0.3919068468602471, -1.2482288923301754, -2.0171377171777986e-25], hi: &[-1.4950711709471187], lo: &[-2.422199930976947e-17], unit: &[2.220446049250313e-16], host: &[0xbff7ebcfbf869098], budget: 8.0, shortfall: false, expect_error: false },
     // tiny_m
-    Vector { kind: Kind::Piinc, x: &[-0.3530709186180563, 0.5889952665043037, 2.89318565588633e-122], hi: &[0.5679509496146857], lo: &[-2.4358844786425302e-18], unit: &[1.1102230246251565e-16], host: &[0x3fe22ca7784a7894], budget: 8.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Piinc, x: &[-0.3530709186180563, 0.5889952665043037, 2.89318565588633e-122], hi: &[0.5679509496146857], lo: &[-2.4358844786425302e-18], unit: &[1.1102230246251565e-16], host: &[0x3fe22ca7784a7895], budget: 8.0, shortfall: false, expect_error: false },
     // pv:n*sin2>1
     Vector { kind: Kind::Piinc, x: &[6107.206674048773, 1.50786563331304, 0.014076439603479152], hi: &[8.573059288968343e-6], lo: &[-5.149012685512927e-22], unit: &[1.6940658945086007e-21], host: &[0x3ee1faa04bf6722d], budget: 32.0, shortfall: false, expect_error: false },
     // pv:n*sin2>1
