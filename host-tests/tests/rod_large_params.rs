@@ -42,9 +42,9 @@ fn large_cases<T: Real>(seed: u64, n: usize, el: f64, et: f64) -> Vec<Case> {
 fn run<T: Real>(q: Quantity) {
     let mut rng = Rng::new(77);
     let (el, et, name) = if T::MANTISSA_DIGITS == 24 {
-        (2.0, 4.0, "|λ| in [10, 1e2], |tP| in [10, 1e4]")
+        (2.0, 4.0, "large λ (10 to 1e2), tP (10 to 1e4)")
     } else {
-        (4.0, 4.0, "|λ|, |tP| in [10, 1e4]")
+        (4.0, 4.0, "large λ, tP (10 to 1e4)")
     };
     let cases = large_cases::<T>(41, 48, el, et);
     let r = run_quantity::<T>(q, name, &cases, |rod| default_s(rod, &mut rng, 2));
