@@ -198,63 +198,70 @@ fn finish(cmd: &str, out: Result<String, String>) -> ExitCode {
     }
 }
 
-fn classify_t<T: Real + Serialize>(a: &ClassifyArgs) -> Result<String, String> {
-    Rod::new(T::c(a.lambda), T::c(a.tp), T::c(a.a))
-        .map(|r| classify_json(&r))
-        .map_err(|e| e.to_string())
+/// The arguments of one subcommand of this file, evaluated in precision `T`.
+trait Subcommand {
+    fn output<T: Real + Serialize>(&self) -> Result<String, String>;
 }
 
-fn helix_t<T: Real + Serialize>(a: &HelixArgs) -> Result<String, String> {
-    elastica::helix_params(T::c(a.rho0), T::c(a.pz), T::c(a.sg))
-        .map(params_json)
-        .map_err(|e| e.to_string())
+/// Run subcommand `cmd` in f32 or f64 (its `--f32` flag) and print the result.
+fn run(cmd: &str, f32: bool, a: &impl Subcommand) -> ExitCode {
+    let out = if f32 {
+        a.output::<f32>()
+    } else {
+        a.output::<f64>()
+    };
+    finish(cmd, out)
 }
 
-fn from_z_t<T: Real + Serialize>(a: &FromZArgs) -> Result<String, String> {
-    let c = T::c;
-    elastica::z_params(c(a.z1), c(a.z2), c(a.z3), c(a.sg1), c(a.sg2))
-        .map(params_json)
-        .map_err(|e| e.to_string())
+impl Subcommand for ClassifyArgs {
+    fn output<T: Real + Serialize>(&self) -> Result<String, String> {
+        Rod::new(T::c(self.lambda), T::c(self.tp), T::c(self.a))
+            .map(|r| classify_json(&r))
+            .map_err(|e| e.to_string())
+    }
+}
+
+impl Subcommand for EnvelopeArgs {
+    fn output<T: Real + Serialize>(&self) -> Result<String, String> {
+        envelope_json(T::c(self.rho_h), T::c(self.rho_g), T::c(self.a))
+    }
+}
+
+impl Subcommand for HelixArgs {
+    fn output<T: Real + Serialize>(&self) -> Result<String, String> {
+        elastica::helix_params(T::c(self.rho0), T::c(self.pz), T::c(self.sg))
+            .map(params_json)
+            .map_err(|e| e.to_string())
+    }
+}
+
+impl Subcommand for FromZArgs {
+    fn output<T: Real + Serialize>(&self) -> Result<String, String> {
+        let c = T::c;
+        elastica::z_params(c(self.z1), c(self.z2), c(self.z3), c(self.sg1), c(self.sg2))
+            .map(params_json)
+            .map_err(|e| e.to_string())
+    }
 }
 
 /// Entry point of `classify`.
 pub fn run_classify(a: &ClassifyArgs) -> ExitCode {
-    let out = if a.f32 {
-        classify_t::<f32>(a)
-    } else {
-        classify_t::<f64>(a)
-    };
-    finish("classify", out)
+    run("classify", a.f32, a)
 }
 
 /// Entry point of `envelope`.
 pub fn run_envelope(a: &EnvelopeArgs) -> ExitCode {
-    let out = if a.f32 {
-        envelope_json(f32::c(a.rho_h), f32::c(a.rho_g), f32::c(a.a))
-    } else {
-        envelope_json(a.rho_h, a.rho_g, a.a)
-    };
-    finish("envelope", out)
+    run("envelope", a.f32, a)
 }
 
 /// Entry point of `helix`.
 pub fn run_helix(a: &HelixArgs) -> ExitCode {
-    let out = if a.f32 {
-        helix_t::<f32>(a)
-    } else {
-        helix_t::<f64>(a)
-    };
-    finish("helix", out)
+    run("helix", a.f32, a)
 }
 
 /// Entry point of `from-z`.
 pub fn run_from_z(a: &FromZArgs) -> ExitCode {
-    let out = if a.f32 {
-        from_z_t::<f32>(a)
-    } else {
-        from_z_t::<f64>(a)
-    };
-    finish("from-z", out)
+    run("from-z", a.f32, a)
 }
 
 #[cfg(test)]
@@ -272,12 +279,13 @@ mod tests {
         let n_obj = e.matches("\"lambda\"").count();
         let n_null = e.matches("[null").count() + e.matches(", null").count();
         assert!(n_obj >= 1 && n_obj + n_null == 4, "{e}");
-        let h = helix_t::<f64>(&HelixArgs {
+        let h = HelixArgs {
             rho0: 1.0,
             pz: 0.0,
             sg: 1.0,
             f32: false,
-        })
+        }
+        .output::<f64>()
         .unwrap();
         assert_eq!(h, "{\"lambda\":1.0, \"tp\":1.0, \"a\":1.0}");
     }
