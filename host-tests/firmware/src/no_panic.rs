@@ -295,319 +295,131 @@ macro_rules! sections {
 // Every `#[no_mangle]` function of elastica-ffi, f64 and f32, through its C signature (raw
 // pointers, status codes), with opaque inputs.
 
-/// Every FFI entry point (`kernels/ffi`), `double`, with opaque inputs and out-pointers.
-fn exercise_ffi_f64() -> f64 {
-    use core::mem::MaybeUninit;
-    use elastica_ffi::*;
-    let x = black_box(0.3f64);
-    let y = black_box(0.7f64);
-    let z = black_box(1.9f64);
-    let p = black_box(-0.4f64);
-    let mut acc = 0.0f64;
-    let mut st = 0i32;
-    let mut v = 0.0f64;
-    let o = black_box(&mut v as *mut f64);
-    let mut sc = |s: elastica_status| st += s as i32;
-    sc(elastica_agm_f64(x, y, o));
-    sc(elastica_ellipk_f64(x, o));
-    sc(elastica_ellipk_mc_f64(y, o));
-    sc(elastica_ellipe_f64(x, o));
-    sc(elastica_ellipe_mc_f64(y, o));
-    sc(elastica_ellippi_f64(p, x, o));
-    sc(elastica_ellippi_c_f64(p, y, y, o));
-    sc(elastica_ellipf_f64(z, x, o));
-    sc(elastica_ellipf_mc_f64(z, y, o));
-    sc(elastica_ellipeinc_f64(z, x, o));
-    sc(elastica_ellipeinc_mc_f64(z, y, o));
-    sc(elastica_ellippiinc_f64(p, z, x, o));
-    sc(elastica_ellippiinc_c_f64(p, y, z, y, o));
-    sc(elastica_carlson_rf_f64(x, y, z, o));
-    sc(elastica_carlson_rd_f64(x, y, z, o));
-    sc(elastica_carlson_rj_f64(x, y, z, p, o));
-    sc(elastica_carlson_rc_f64(x, p, o));
-    sc(elastica_jacobi_am_f64(z, x, o));
-    sc(elastica_jacobi_epsilon_f64(z, x, o));
-    let (mut a, mut b, mut c) = (0.0f64, 0.0f64, 0.0f64);
-    sc(elastica_jacobi_sncndn_f64(z, x, &mut a, &mut b, &mut c));
-    sc(elastica_jacobi_sncndn_mc_f64(z, y, &mut a, &mut b, &mut c));
-    acc = acc + a + b + c;
-    let mut roots = [0.0f64; 4];
-    let mut n = 0usize;
-    sc(elastica_cubic_roots_f64(
-        x,
-        y,
-        z,
-        p,
-        roots.as_mut_ptr(),
-        &mut n,
-    ));
-    sc(elastica_quartic_roots_f64(
-        x,
-        y,
-        z,
-        p,
-        y,
-        roots.as_mut_ptr(),
-        &mut n,
-    ));
-    acc = acc + roots[0] + roots[3];
-    sc(elastica_param_limit_f64(o));
-    sc(elastica_a_min_f64(x, y, o));
-    // rods: every constructor into one object, then every evaluation
-    let mut rod = MaybeUninit::<elastica_rod_f64>::zeroed();
-    let r = black_box(rod.as_mut_ptr());
-    let mut params = [[0.0f64; 3]; 8];
-    sc(elastica_rod_roots_params_f64(
-        p,
-        x,
-        z,
-        params.as_mut_ptr(),
-        &mut n,
-    ));
-    sc(elastica_rod_from_roots_f64(p, x, z, black_box(0), r));
-    sc(elastica_rod_from_z_f64(p, x, z, 1.0, -1.0, r));
-    sc(elastica_rod_from_helix_f64(x, y, 1.0, r));
-    sc(elastica_rod_from_envelope_f64(z, x, z, black_box(1), r));
-    sc(elastica_rod_new_f64(x, black_box(0.2), black_box(1.5), r));
-    let mut k = MaybeUninit::<elastica_constants<f64>>::zeroed();
-    sc(elastica_rod_constants_f64(r, k.as_mut_ptr()));
-    let mut pos = [0.0f64; 3];
-    sc(elastica_rod_position_f64(r, z, pos.as_mut_ptr()));
-    let mut smp = MaybeUninit::<[elastica_sample<f64>; 2]>::zeroed();
-    let smp = smp.as_mut_ptr().cast::<elastica_sample<f64>>();
-    sc(elastica_rod_sample_f64(r, z, smp));
-    let ss = [x, black_box(7.25f64)];
-    let mut ps = [[0.0f64; 3]; 2];
-    sc(elastica_rod_positions_f64(
-        r,
-        ss.as_ptr(),
-        black_box(2),
-        ps.as_mut_ptr(),
-    ));
-    sc(elastica_rod_samples_f64(r, ss.as_ptr(), black_box(2), smp));
-    sc(elastica_rod_positions_grid_f64(
-        r,
-        x,
-        y,
-        black_box(2),
-        ps.as_mut_ptr(),
-    ));
-    acc = acc + pos[1] + ps[1][2] + params[1][0];
-    // frames
-    let mut fr = MaybeUninit::<elastica_frame_f64>::zeroed();
-    let f = black_box(fr.as_mut_ptr());
-    sc(elastica_rod_with_frame_f64(r, black_box(1.3), x, f));
-    let mut or = MaybeUninit::<[elastica_orientation<f64>; 2]>::zeroed();
-    let or = or.as_mut_ptr().cast::<elastica_orientation<f64>>();
-    sc(elastica_frame_orientation_f64(f, z, or));
-    sc(elastica_frame_orientations_f64(
-        f,
-        ss.as_ptr(),
-        black_box(2),
-        or,
-    ));
-    let mut ld = MaybeUninit::<elastica_loading<f64>>::zeroed();
-    sc(elastica_frame_loading_f64(f, z, ld.as_mut_ptr()));
-    let mut fs = MaybeUninit::<elastica_frame_point<f64>>::zeroed();
-    sc(elastica_frame_sample_f64(f, z, fs.as_mut_ptr()));
-    // world rods
-    let mut wr = MaybeUninit::<elastica_world_rod_f64>::zeroed();
-    let w = black_box(wr.as_mut_ptr());
-    let r0 = [black_box(0.1f64), 0.0, -0.2];
-    let t0 = [black_box(0.6f64), 0.0, 0.8];
-    let d1 = [black_box(0.8f64), 0.0, -0.6];
-    let f0 = [black_box(0.3f64), -0.4, 1.1];
-    let m0 = [black_box(0.2f64), 0.5, -0.1];
-    let d1p = black_box(d1.as_ptr());
-    sc(elastica_world_rod_from_state_f64(
-        1.3,
-        0.9,
-        r0.as_ptr(),
-        t0.as_ptr(),
-        d1p,
-        f0.as_ptr(),
-        m0.as_ptr(),
-        w,
-    ));
-    let mut wp = MaybeUninit::<elastica_world_params<f64>>::zeroed();
-    sc(elastica_world_rod_params_f64(w, wp.as_mut_ptr()));
-    sc(elastica_world_rod_position_f64(w, y, pos.as_mut_ptr()));
-    let mut ws = MaybeUninit::<[elastica_world_state<f64>; 2]>::zeroed();
-    let ws = ws.as_mut_ptr().cast::<elastica_world_state<f64>>();
-    sc(elastica_world_rod_state_f64(w, y, ws));
-    sc(elastica_world_rod_positions_f64(
-        w,
-        ss.as_ptr(),
-        black_box(2),
-        ps.as_mut_ptr(),
-    ));
-    sc(elastica_world_rod_states_f64(
-        w,
-        ss.as_ptr(),
-        black_box(2),
-        ws,
-    ));
-    let name = elastica_status_name(black_box(st));
-    black_box((k, smp, or, ld, fs, wp, ws, name));
-    acc + pos[0] + ps[0][1] + v + f64::from(st)
+/// `fn $name() -> $t`: every FFI entry point (`kernels/ffi`) of precision `$t` (`_f64`: `double`,
+/// `_f32`: `float`), with opaque inputs and out-pointers. `paste!` writes `[<elastica_agm_ $t>]`
+/// as `elastica_agm_f64` (or `_f32`), so both halves are one list and cannot drift apart.
+macro_rules! exercise_ffi {
+    ($name:ident, $t:ident) => {
+        paste::paste! {
+            fn $name() -> $t {
+                use core::mem::MaybeUninit;
+                use elastica_ffi::*;
+                let x = black_box::<$t>(0.3);
+                let y = black_box::<$t>(0.7);
+                let z = black_box::<$t>(1.9);
+                let p = black_box::<$t>(-0.4);
+                let mut acc: $t = 0.0;
+                let mut st = 0i32;
+                let mut v: $t = 0.0;
+                let o = black_box(&mut v as *mut $t);
+                let mut sc = |s: elastica_status| st += s as i32;
+                sc([<elastica_agm_ $t>](x, y, o));
+                sc([<elastica_ellipk_ $t>](x, o));
+                sc([<elastica_ellipk_mc_ $t>](y, o));
+                sc([<elastica_ellipe_ $t>](x, o));
+                sc([<elastica_ellipe_mc_ $t>](y, o));
+                sc([<elastica_ellippi_ $t>](p, x, o));
+                sc([<elastica_ellippi_c_ $t>](p, y, y, o));
+                sc([<elastica_ellipf_ $t>](z, x, o));
+                sc([<elastica_ellipf_mc_ $t>](z, y, o));
+                sc([<elastica_ellipeinc_ $t>](z, x, o));
+                sc([<elastica_ellipeinc_mc_ $t>](z, y, o));
+                sc([<elastica_ellippiinc_ $t>](p, z, x, o));
+                sc([<elastica_ellippiinc_c_ $t>](p, y, z, y, o));
+                sc([<elastica_carlson_rf_ $t>](x, y, z, o));
+                sc([<elastica_carlson_rd_ $t>](x, y, z, o));
+                sc([<elastica_carlson_rj_ $t>](x, y, z, p, o));
+                sc([<elastica_carlson_rc_ $t>](x, p, o));
+                sc([<elastica_jacobi_am_ $t>](z, x, o));
+                sc([<elastica_jacobi_epsilon_ $t>](z, x, o));
+                let (mut a, mut b, mut c): ($t, $t, $t) = (0.0, 0.0, 0.0);
+                sc([<elastica_jacobi_sncndn_ $t>](z, x, &mut a, &mut b, &mut c));
+                sc([<elastica_jacobi_sncndn_mc_ $t>](z, y, &mut a, &mut b, &mut c));
+                acc = acc + a + b + c;
+                let mut roots: [$t; 4] = [0.0; 4];
+                let mut n = 0usize;
+                sc([<elastica_cubic_roots_ $t>](x, y, z, p, roots.as_mut_ptr(), &mut n));
+                sc([<elastica_quartic_roots_ $t>](x, y, z, p, y, roots.as_mut_ptr(), &mut n));
+                acc = acc + roots[0] + roots[3];
+                sc([<elastica_param_limit_ $t>](o));
+                sc([<elastica_a_min_ $t>](x, y, o));
+                // rods: every constructor into one object, then every evaluation
+                let mut rod = MaybeUninit::<[<elastica_rod_ $t>]>::zeroed();
+                let r = black_box(rod.as_mut_ptr());
+                let mut params: [[$t; 3]; 8] = [[0.0; 3]; 8];
+                sc([<elastica_rod_roots_params_ $t>](p, x, z, params.as_mut_ptr(), &mut n));
+                sc([<elastica_rod_from_roots_ $t>](p, x, z, black_box(0), r));
+                sc([<elastica_rod_from_z_ $t>](p, x, z, 1.0, -1.0, r));
+                sc([<elastica_rod_from_helix_ $t>](x, y, 1.0, r));
+                sc([<elastica_rod_from_envelope_ $t>](z, x, z, black_box(1), r));
+                sc([<elastica_rod_new_ $t>](x, black_box(0.2), black_box(1.5), r));
+                let mut k = MaybeUninit::<elastica_constants<$t>>::zeroed();
+                sc([<elastica_rod_constants_ $t>](r, k.as_mut_ptr()));
+                let mut pos: [$t; 3] = [0.0; 3];
+                sc([<elastica_rod_position_ $t>](r, z, pos.as_mut_ptr()));
+                let mut smp = MaybeUninit::<[elastica_sample<$t>; 2]>::zeroed();
+                let smp = smp.as_mut_ptr().cast::<elastica_sample<$t>>();
+                sc([<elastica_rod_sample_ $t>](r, z, smp));
+                let ss = [x, black_box::<$t>(7.25)];
+                let mut ps: [[$t; 3]; 2] = [[0.0; 3]; 2];
+                sc([<elastica_rod_positions_ $t>](r, ss.as_ptr(), black_box(2), ps.as_mut_ptr()));
+                sc([<elastica_rod_samples_ $t>](r, ss.as_ptr(), black_box(2), smp));
+                sc([<elastica_rod_positions_grid_ $t>](r, x, y, black_box(2), ps.as_mut_ptr()));
+                acc = acc + pos[1] + ps[1][2] + params[1][0];
+                // frames
+                let mut fr = MaybeUninit::<[<elastica_frame_ $t>]>::zeroed();
+                let f = black_box(fr.as_mut_ptr());
+                sc([<elastica_rod_with_frame_ $t>](r, black_box(1.3), x, f));
+                let mut or = MaybeUninit::<[elastica_orientation<$t>; 2]>::zeroed();
+                let or = or.as_mut_ptr().cast::<elastica_orientation<$t>>();
+                sc([<elastica_frame_orientation_ $t>](f, z, or));
+                sc([<elastica_frame_orientations_ $t>](f, ss.as_ptr(), black_box(2), or));
+                let mut ld = MaybeUninit::<elastica_loading<$t>>::zeroed();
+                sc([<elastica_frame_loading_ $t>](f, z, ld.as_mut_ptr()));
+                let mut fs = MaybeUninit::<elastica_frame_point<$t>>::zeroed();
+                sc([<elastica_frame_sample_ $t>](f, z, fs.as_mut_ptr()));
+                // world rods
+                let mut wr = MaybeUninit::<[<elastica_world_rod_ $t>]>::zeroed();
+                let w = black_box(wr.as_mut_ptr());
+                let r0 = [black_box::<$t>(0.1), 0.0, -0.2];
+                let t0 = [black_box::<$t>(0.6), 0.0, 0.8];
+                let d1 = [black_box::<$t>(0.8), 0.0, -0.6];
+                let f0 = [black_box::<$t>(0.3), -0.4, 1.1];
+                let m0 = [black_box::<$t>(0.2), 0.5, -0.1];
+                let d1p = black_box(d1.as_ptr());
+                sc([<elastica_world_rod_from_state_ $t>](
+                    1.3,
+                    0.9,
+                    r0.as_ptr(),
+                    t0.as_ptr(),
+                    d1p,
+                    f0.as_ptr(),
+                    m0.as_ptr(),
+                    w,
+                ));
+                let mut wp = MaybeUninit::<elastica_world_params<$t>>::zeroed();
+                sc([<elastica_world_rod_params_ $t>](w, wp.as_mut_ptr()));
+                sc([<elastica_world_rod_position_ $t>](w, y, pos.as_mut_ptr()));
+                let mut ws = MaybeUninit::<[elastica_world_state<$t>; 2]>::zeroed();
+                let ws = ws.as_mut_ptr().cast::<elastica_world_state<$t>>();
+                sc([<elastica_world_rod_state_ $t>](w, y, ws));
+                sc([<elastica_world_rod_positions_ $t>](
+                    w,
+                    ss.as_ptr(),
+                    black_box(2),
+                    ps.as_mut_ptr(),
+                ));
+                sc([<elastica_world_rod_states_ $t>](w, ss.as_ptr(), black_box(2), ws));
+                let name = elastica_status_name(black_box(st));
+                black_box((k, smp, or, ld, fs, wp, ws, name));
+                acc + pos[0] + ps[0][1] + v + st as $t
+            }
+        }
+    };
 }
 
-/// Every FFI entry point (`kernels/ffi`), `double`, with opaque inputs and out-pointers.
-fn exercise_ffi_f32() -> f32 {
-    use core::mem::MaybeUninit;
-    use elastica_ffi::*;
-    let x = black_box(0.3f32);
-    let y = black_box(0.7f32);
-    let z = black_box(1.9f32);
-    let p = black_box(-0.4f32);
-    let mut acc = 0.0f32;
-    let mut st = 0i32;
-    let mut v = 0.0f32;
-    let o = black_box(&mut v as *mut f32);
-    let mut sc = |s: elastica_status| st += s as i32;
-    sc(elastica_agm_f32(x, y, o));
-    sc(elastica_ellipk_f32(x, o));
-    sc(elastica_ellipk_mc_f32(y, o));
-    sc(elastica_ellipe_f32(x, o));
-    sc(elastica_ellipe_mc_f32(y, o));
-    sc(elastica_ellippi_f32(p, x, o));
-    sc(elastica_ellippi_c_f32(p, y, y, o));
-    sc(elastica_ellipf_f32(z, x, o));
-    sc(elastica_ellipf_mc_f32(z, y, o));
-    sc(elastica_ellipeinc_f32(z, x, o));
-    sc(elastica_ellipeinc_mc_f32(z, y, o));
-    sc(elastica_ellippiinc_f32(p, z, x, o));
-    sc(elastica_ellippiinc_c_f32(p, y, z, y, o));
-    sc(elastica_carlson_rf_f32(x, y, z, o));
-    sc(elastica_carlson_rd_f32(x, y, z, o));
-    sc(elastica_carlson_rj_f32(x, y, z, p, o));
-    sc(elastica_carlson_rc_f32(x, p, o));
-    sc(elastica_jacobi_am_f32(z, x, o));
-    sc(elastica_jacobi_epsilon_f32(z, x, o));
-    let (mut a, mut b, mut c) = (0.0f32, 0.0f32, 0.0f32);
-    sc(elastica_jacobi_sncndn_f32(z, x, &mut a, &mut b, &mut c));
-    sc(elastica_jacobi_sncndn_mc_f32(z, y, &mut a, &mut b, &mut c));
-    acc = acc + a + b + c;
-    let mut roots = [0.0f32; 4];
-    let mut n = 0usize;
-    sc(elastica_cubic_roots_f32(
-        x,
-        y,
-        z,
-        p,
-        roots.as_mut_ptr(),
-        &mut n,
-    ));
-    sc(elastica_quartic_roots_f32(
-        x,
-        y,
-        z,
-        p,
-        y,
-        roots.as_mut_ptr(),
-        &mut n,
-    ));
-    acc = acc + roots[0] + roots[3];
-    sc(elastica_param_limit_f32(o));
-    sc(elastica_a_min_f32(x, y, o));
-    // rods: every constructor into one object, then every evaluation
-    let mut rod = MaybeUninit::<elastica_rod_f32>::zeroed();
-    let r = black_box(rod.as_mut_ptr());
-    let mut params = [[0.0f32; 3]; 8];
-    sc(elastica_rod_roots_params_f32(
-        p,
-        x,
-        z,
-        params.as_mut_ptr(),
-        &mut n,
-    ));
-    sc(elastica_rod_from_roots_f32(p, x, z, black_box(0), r));
-    sc(elastica_rod_from_z_f32(p, x, z, 1.0, -1.0, r));
-    sc(elastica_rod_from_helix_f32(x, y, 1.0, r));
-    sc(elastica_rod_from_envelope_f32(z, x, z, black_box(1), r));
-    sc(elastica_rod_new_f32(x, black_box(0.2), black_box(1.5), r));
-    let mut k = MaybeUninit::<elastica_constants<f32>>::zeroed();
-    sc(elastica_rod_constants_f32(r, k.as_mut_ptr()));
-    let mut pos = [0.0f32; 3];
-    sc(elastica_rod_position_f32(r, z, pos.as_mut_ptr()));
-    let mut smp = MaybeUninit::<[elastica_sample<f32>; 2]>::zeroed();
-    let smp = smp.as_mut_ptr().cast::<elastica_sample<f32>>();
-    sc(elastica_rod_sample_f32(r, z, smp));
-    let ss = [x, black_box(7.25f32)];
-    let mut ps = [[0.0f32; 3]; 2];
-    sc(elastica_rod_positions_f32(
-        r,
-        ss.as_ptr(),
-        black_box(2),
-        ps.as_mut_ptr(),
-    ));
-    sc(elastica_rod_samples_f32(r, ss.as_ptr(), black_box(2), smp));
-    sc(elastica_rod_positions_grid_f32(
-        r,
-        x,
-        y,
-        black_box(2),
-        ps.as_mut_ptr(),
-    ));
-    acc = acc + pos[1] + ps[1][2] + params[1][0];
-    // frames
-    let mut fr = MaybeUninit::<elastica_frame_f32>::zeroed();
-    let f = black_box(fr.as_mut_ptr());
-    sc(elastica_rod_with_frame_f32(r, black_box(1.3), x, f));
-    let mut or = MaybeUninit::<[elastica_orientation<f32>; 2]>::zeroed();
-    let or = or.as_mut_ptr().cast::<elastica_orientation<f32>>();
-    sc(elastica_frame_orientation_f32(f, z, or));
-    sc(elastica_frame_orientations_f32(
-        f,
-        ss.as_ptr(),
-        black_box(2),
-        or,
-    ));
-    let mut ld = MaybeUninit::<elastica_loading<f32>>::zeroed();
-    sc(elastica_frame_loading_f32(f, z, ld.as_mut_ptr()));
-    let mut fs = MaybeUninit::<elastica_frame_point<f32>>::zeroed();
-    sc(elastica_frame_sample_f32(f, z, fs.as_mut_ptr()));
-    // world rods
-    let mut wr = MaybeUninit::<elastica_world_rod_f32>::zeroed();
-    let w = black_box(wr.as_mut_ptr());
-    let r0 = [black_box(0.1f32), 0.0, -0.2];
-    let t0 = [black_box(0.6f32), 0.0, 0.8];
-    let d1 = [black_box(0.8f32), 0.0, -0.6];
-    let f0 = [black_box(0.3f32), -0.4, 1.1];
-    let m0 = [black_box(0.2f32), 0.5, -0.1];
-    let d1p = black_box(d1.as_ptr());
-    sc(elastica_world_rod_from_state_f32(
-        1.3,
-        0.9,
-        r0.as_ptr(),
-        t0.as_ptr(),
-        d1p,
-        f0.as_ptr(),
-        m0.as_ptr(),
-        w,
-    ));
-    let mut wp = MaybeUninit::<elastica_world_params<f32>>::zeroed();
-    sc(elastica_world_rod_params_f32(w, wp.as_mut_ptr()));
-    sc(elastica_world_rod_position_f32(w, y, pos.as_mut_ptr()));
-    let mut ws = MaybeUninit::<[elastica_world_state<f32>; 2]>::zeroed();
-    let ws = ws.as_mut_ptr().cast::<elastica_world_state<f32>>();
-    sc(elastica_world_rod_state_f32(w, y, ws));
-    sc(elastica_world_rod_positions_f32(
-        w,
-        ss.as_ptr(),
-        black_box(2),
-        ps.as_mut_ptr(),
-    ));
-    sc(elastica_world_rod_states_f32(
-        w,
-        ss.as_ptr(),
-        black_box(2),
-        ws,
-    ));
-    let name = elastica_status_name(black_box(st));
-    black_box((k, smp, or, ld, fs, wp, ws, name));
-    acc + pos[0] + ps[0][1] + v + st as f32
-}
+exercise_ffi!(exercise_ffi_f64, f64);
+exercise_ffi!(exercise_ffi_f32, f32);
 // ---- end FFI entry points ---------------------------------------------------------------------
 
 #[entry]
