@@ -45,19 +45,7 @@ fn pv_set<P>(name: &'static str, pts: Vec<P>) -> Set<P> {
     }
 }
 
-/// "f32" or "f64".
-pub fn prec_name<T: Real>() -> &'static str {
-    if T::MANTISSA_DIGITS == 24 {
-        "f32"
-    } else {
-        "f64"
-    }
-}
-
-/// `x` rounded to `T`, as `f64` (exact).
-pub fn rt<T: Real>(x: f64) -> f64 {
-    T::c(x).to_f64()
-}
+pub use crate::{prec_name, rt};
 
 fn is_f32<T: Real>() -> bool {
     T::MANTISSA_DIGITS == 24

@@ -10,7 +10,6 @@
 //! ```text
 //! cargo test -p host-tests --test classify_constructors -- --nocapture
 //! ```
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
 
 use elastica::{Class, Rod};
 use elastica_real::Real;
@@ -308,35 +307,4 @@ fn envelope<T: Real>() {
     tl.assert(&format!("envelope_params {}", T::MANTISSA_DIGITS));
 }
 
-#[test]
-fn helix_params_f64() {
-    helix::<f64>();
-}
-#[test]
-fn helix_params_f32() {
-    helix::<f32>();
-}
-#[test]
-fn z_params_f64() {
-    z::<f64>();
-}
-#[test]
-fn z_params_f32() {
-    z::<f32>();
-}
-#[test]
-fn roots_params_f64() {
-    roots::<f64>();
-}
-#[test]
-fn roots_params_f32() {
-    roots::<f32>();
-}
-#[test]
-fn envelope_params_f64() {
-    envelope::<f64>();
-}
-#[test]
-fn envelope_params_f32() {
-    envelope::<f32>();
-}
+host_tests::both_precisions!(helix, z, roots, envelope);

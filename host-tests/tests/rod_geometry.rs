@@ -5,12 +5,6 @@
 //!
 //! Run: `cargo test -p host-tests --test rod_geometry -- --nocapture --test-threads 2`
 //! (prints `ACCURACY|…` lines).
-#![allow(
-    clippy::unwrap_used,
-    clippy::indexing_slicing,
-    clippy::needless_range_loop,
-    missing_docs
-)]
 
 use elastica::{Class, Rod};
 use elastica_real::Real;
@@ -266,15 +260,6 @@ fn table2<T: Real>() {
     assert_eq!(cls(0.3, 0.2, 1.5), Class::General);
     assert_eq!(cls(0.0, 0.0, 2.0), Class::Homoclinic);
     assert_eq!(cls(0.0, 0.0, -2.0), Class::Straight);
-}
-
-#[test]
-fn table2_exact_f64() {
-    table2::<f64>();
-}
-#[test]
-fn table2_exact_f32() {
-    table2::<f32>();
 }
 
 // ---------------------------------------------------------------- helix radius/pitch and inverse
@@ -1163,3 +1148,5 @@ fn p_g_special_rods() {
     assert_eq!(g.s_h_perp(f64::NAN), Err(SolveError::Undefined));
     assert_eq!(g.phi_f(f64::INFINITY), Err(SolveError::Undefined));
 }
+
+host_tests::both_precisions!(table2);

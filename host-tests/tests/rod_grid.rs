@@ -9,12 +9,6 @@
 //!
 //! Run: `cargo test -p host-tests --test rod_grid -- --nocapture --test-threads 2`
 //! (prints `ACCURACY|rod grid|…` lines, and the worst error by the index since the last anchor).
-#![allow(
-    clippy::unwrap_used,
-    clippy::indexing_slicing,
-    clippy::needless_range_loop,
-    missing_docs
-)]
 
 mod rod_common;
 
@@ -237,14 +231,6 @@ fn generic<T: Real>() {
     );
     check("generic (vs exact)", &r, false);
 }
-#[test]
-fn generic_f64() {
-    generic::<f64>();
-}
-#[test]
-fn generic_f32() {
-    generic::<f32>();
-}
 
 /// Near-singular rods: n → 1 (u2 → 0), m → 1 (u1 → u2), u2 → u3, and the 2D elastica; against
 /// the reference on a subset, against the per-point path on all of them (whose own accuracy
@@ -311,23 +297,6 @@ fn n_near_1<T: Real>() {
         "n near 1: the addition-theorem path never ran"
     );
 }
-#[test]
-fn n_near_1_f64() {
-    n_near_1::<f64>();
-}
-#[test]
-fn n_near_1_f32() {
-    n_near_1::<f32>();
-}
-
-#[test]
-fn near_singular_f64() {
-    near_singular::<f64>();
-}
-#[test]
-fn near_singular_f32() {
-    near_singular::<f32>();
-}
 
 /// Far out (s0 ≈ 10³ periods) and coarse steps (h ≥ s_per/8: the exact fallback).
 fn far_and_coarse<T: Real>() {
@@ -361,11 +330,5 @@ fn far_and_coarse<T: Real>() {
     });
     check("coarse step", &r, true);
 }
-#[test]
-fn far_and_coarse_f64() {
-    far_and_coarse::<f64>();
-}
-#[test]
-fn far_and_coarse_f32() {
-    far_and_coarse::<f32>();
-}
+
+host_tests::both_precisions!(generic, n_near_1, near_singular, far_and_coarse);

@@ -4,12 +4,6 @@
 //!
 //! Run: `cargo test -p host-tests --test rod_position -- --nocapture --test-threads 2`
 //! (prints `SET PREC: n= max= p99= mean=` and `ACCURACY|…` lines).
-#![allow(
-    clippy::unwrap_used,
-    clippy::indexing_slicing,
-    clippy::needless_range_loop,
-    missing_docs
-)]
 
 mod rod_common;
 
@@ -18,36 +12,11 @@ use host_tests::rng::Rng;
 use rod_common::*;
 
 fn generic<T: Real>() {
-    let mut rng = Rng::new(2024);
-    let r = run_positions::<T>("generic", &generic_cases(17, 120), |rod| {
-        default_s(rod, &mut rng, 4)
-    });
-    assert_set("generic", &r);
-}
-
-#[test]
-fn generic_f64() {
-    generic::<f64>();
-}
-#[test]
-fn generic_f32() {
-    generic::<f32>();
+    position_set::<T>(2024, "generic", "generic", &generic_cases(17, 120), 4);
 }
 
 fn planar<T: Real>() {
-    let mut rng = Rng::new(7);
-    let r = run_positions::<T>("2D elastica", &planar_cases(), |rod| {
-        default_s(rod, &mut rng, 6)
-    });
-    assert_set("2D elastica", &r);
-}
-#[test]
-fn planar_f64() {
-    planar::<f64>();
-}
-#[test]
-fn planar_f32() {
-    planar::<f32>();
+    position_set::<T>(7, "2D elastica", "2D elastica", &planar_cases(), 6);
 }
 
 fn circles_helices<T: Real>() {
@@ -61,14 +30,6 @@ fn circles_helices<T: Real>() {
     let r = run_positions::<T>("helix exact", &hel, |rod| default_s(rod, &mut rng, 6));
     assert_set("helix exact", &r);
 }
-#[test]
-fn circles_helices_f64() {
-    circles_helices::<f64>();
-}
-#[test]
-fn circles_helices_f32() {
-    circles_helices::<f32>();
-}
 
 fn large<T: Real>() {
     let mut rng = Rng::new(9);
@@ -76,14 +37,6 @@ fn large<T: Real>() {
         large_s(rod, &mut rng)
     });
     assert_set("s to 1e4 periods", &r);
-}
-#[test]
-fn large_s_f64() {
-    large::<f64>();
-}
-#[test]
-fn large_s_f32() {
-    large::<f32>();
 }
 
 /// Long sweep (about 5 minutes on 2 cores; measured max 7.8 eps f64 / 5.8 f32 generic, 8.3 / 7.4 n = 1):
@@ -110,13 +63,12 @@ fn sweep<T: Real>() {
     let r = run_positions::<T>("n=1 sweep", &cases, |rod| default_s(rod, &mut rng, 2));
     assert_set("n=1 sweep", &r);
 }
-#[test]
-#[ignore = "long sweep; see the doc comment for the command"]
-fn sweep_f64() {
-    sweep::<f64>();
-}
-#[test]
-#[ignore = "long sweep; see the doc comment for the command"]
-fn sweep_f32() {
-    sweep::<f32>();
-}
+
+host_tests::both_precisions!(
+    generic,
+    planar,
+    circles_helices,
+    large,
+    #[ignore = "long sweep; see the doc comment for the command"]
+    sweep
+);

@@ -11,13 +11,7 @@
 //!   elastica with m, homoclinic ρ_max.
 //!
 //! Run: `cargo test -p host-tests --test rod_reference -- --nocapture` (prints REF lines).
-#![allow(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::indexing_slicing,
-    clippy::needless_range_loop,
-    missing_docs
-)]
+#![allow(clippy::needless_range_loop)]
 
 use host_tests::mp_rod::jacobi::{ellip_k_mc, sncndn};
 use host_tests::mp_rod::roots::{delta_quartic, p3_coeffs};

@@ -5,12 +5,7 @@
 //! above; below a_Min the kernel must reject the input).
 //!
 //! Run: `cargo test -p host-tests --test rod_singular -- --nocapture --test-threads 2`
-#![allow(
-    clippy::unwrap_used,
-    clippy::indexing_slicing,
-    clippy::needless_range_loop,
-    missing_docs
-)]
+#![allow(clippy::needless_range_loop)]
 
 mod rod_common;
 
@@ -22,67 +17,19 @@ use rod_common::*;
 use rug::Float;
 
 fn n1<T: Real>() {
-    let mut rng = Rng::new(101);
-    let r = run_positions::<T>("n=1 (axis crossing)", &n1_cases(), |rod| {
-        default_s(rod, &mut rng, 3)
-    });
-    assert_set("n=1", &r);
-}
-#[test]
-fn n1_f64() {
-    n1::<f64>();
-}
-#[test]
-fn n1_f32() {
-    n1::<f32>();
+    position_set::<T>(101, "n=1 (axis crossing)", "n=1", &n1_cases(), 3);
 }
 
 fn m1<T: Real>() {
-    let mut rng = Rng::new(102);
-    let r = run_positions::<T>("m=1 (homoclinic)", &m1_cases(), |rod| {
-        default_s(rod, &mut rng, 3)
-    });
-    assert_set("m=1", &r);
-}
-#[test]
-fn m1_f64() {
-    m1::<f64>();
-}
-#[test]
-fn m1_f32() {
-    m1::<f32>();
+    position_set::<T>(102, "m=1 (homoclinic)", "m=1", &m1_cases(), 3);
 }
 
 fn u3zero<T: Real>() {
-    let mut rng = Rng::new(103);
-    let r = run_positions::<T>("u3=0 (straight rod)", &u3zero_cases(), |rod| {
-        default_s(rod, &mut rng, 3)
-    });
-    assert_set("u3=0", &r);
-}
-#[test]
-fn u3zero_f64() {
-    u3zero::<f64>();
-}
-#[test]
-fn u3zero_f32() {
-    u3zero::<f32>();
+    position_set::<T>(103, "u3=0 (straight rod)", "u3=0", &u3zero_cases(), 3);
 }
 
 fn helix<T: Real>() {
-    let mut rng = Rng::new(104);
-    let r = run_positions::<T>("u2=u3 (helix)", &helix_cases(), |rod| {
-        default_s(rod, &mut rng, 3)
-    });
-    assert_set("u2=u3", &r);
-}
-#[test]
-fn helix_f64() {
-    helix::<f64>();
-}
-#[test]
-fn helix_f32() {
-    helix::<f32>();
+    position_set::<T>(104, "u2=u3 (helix)", "u2=u3", &helix_cases(), 3);
 }
 
 /// Below a_Min (by more than the rounding band) the kernel rejects the parameters.
@@ -132,14 +79,6 @@ fn below_a_min<T: Real>() {
     }
     assert!(checked > 100);
     assert!(bad.is_empty());
-}
-#[test]
-fn below_a_min_f64() {
-    below_a_min::<f64>();
-}
-#[test]
-fn below_a_min_f32() {
-    below_a_min::<f32>();
 }
 
 /// Fuzz findings (issue 7, fuzz/regressions/rod) of `Rod::from_roots` near m = 1 and n = 1 at
@@ -216,14 +155,6 @@ fn from_roots_near_m1_n1<T: Real>() -> Stats {
     );
     st
 }
-#[test]
-fn from_roots_near_m1_n1_f64() {
-    from_roots_near_m1_n1::<f64>();
-}
-#[test]
-fn from_roots_near_m1_n1_f32() {
-    from_roots_near_m1_n1::<f32>();
-}
 
 /// Fuzz findings (issue 7) that the kernel accepted with garbage roots and must reject, as the
 /// reference does: a near-triple negative root of f (λ = tP = −2.90934, a = 1 < a_Min = 2),
@@ -253,3 +184,5 @@ fn fuzz_out_of_domain_rejected() {
         );
     }
 }
+
+host_tests::both_precisions!(n1, m1, u3zero, helix, below_a_min, from_roots_near_m1_n1);

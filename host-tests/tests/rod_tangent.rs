@@ -6,17 +6,12 @@
 //! - roots, m, s_per and a_Min against the reference.
 //!
 //! Run: `cargo test -p host-tests --test rod_tangent -- --nocapture --test-threads 2`
-#![allow(
-    clippy::unwrap_used,
-    clippy::indexing_slicing,
-    clippy::needless_range_loop,
-    missing_docs
-)]
+#![allow(clippy::needless_range_loop)]
 
 mod rod_common;
 
 use elastica_real::Real;
-use host_tests::mp_rod::{integrate, RefRod, RodKind, RP};
+use host_tests::mp_rod::{integrate, RodKind, RP};
 use host_tests::rng::Rng;
 use host_tests::stats::report;
 use rod_common::*;
@@ -73,14 +68,6 @@ fn tangents<T: Real>() {
     }
     assert!(failed.is_empty(), "{failed:?}");
 }
-#[test]
-fn tangent_f64() {
-    tangents::<f64>();
-}
-#[test]
-fn tangent_f32() {
-    tangents::<f32>();
-}
 
 fn ode_cases() -> Vec<Case> {
     let mut v = generic_cases(32, 4);
@@ -103,11 +90,7 @@ fn ode<T: Real>() {
     let mut errs = Vec::new();
     let mut worst = (0.0, String::new());
     for c in ode_cases() {
-        let (l, t, a) = (rt::<T>(c.l), rt::<T>(c.t), rt::<T>(c.a));
-        let (Ok(rr), Ok(kr)) = (
-            RefRod::new(l, t, a),
-            kernel::KRod::<T>::new(T::c(l), T::c(t), T::c(a)),
-        ) else {
+        let Some(((l, t, a), rr, kr)) = rods_of::<T>(&c) else {
             continue;
         };
         let span = match (&rr.s_per, rr.kind) {
@@ -149,14 +132,6 @@ fn ode<T: Real>() {
     assert!(st.n > 100);
     assert!(st.max <= BUDGET, "{st} at {}", worst.1);
 }
-#[test]
-fn ode_f64() {
-    ode::<f64>();
-}
-#[test]
-fn ode_f32() {
-    ode::<f32>();
-}
 
 /// Roots, gaps, m, s_per, a_Min against the reference (reported; asserted where the issue gives a
 /// budget: a_Min and the roots at 32 eps of their scale are the position stage's prerequisites).
@@ -169,11 +144,7 @@ fn constants<T: Real>() {
     let mut e_amin = Vec::new();
     let mut worst_amin = (0.0, String::new());
     for c in all_sets() {
-        let (l, t, a) = (rt::<T>(c.l), rt::<T>(c.t), rt::<T>(c.a));
-        let (Ok(rr), Ok(kr)) = (
-            RefRod::new(l, t, a),
-            kernel::KRod::<T>::new(T::c(l), T::c(t), T::c(a)),
-        ) else {
+        let Some(((l, t, _), rr, kr)) = rods_of::<T>(&c) else {
             continue;
         };
         let kc = kr.constants();
@@ -223,11 +194,5 @@ fn constants<T: Real>() {
     assert!(s5.n > 50);
     assert!(s5.max <= BUDGET, "a_Min {s5} at {}", worst_amin.1);
 }
-#[test]
-fn constants_f64() {
-    constants::<f64>();
-}
-#[test]
-fn constants_f32() {
-    constants::<f32>();
-}
+
+host_tests::both_precisions!(tangents, ode, constants);

@@ -25,19 +25,14 @@
 //!
 //! Run: `cargo test -p host-tests --test world_ivp -- --nocapture`
 //! (prints `ACCURACY|world position|…` lines and any `SHORTFALL` line).
-#![allow(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::indexing_slicing,
-    clippy::needless_range_loop,
-    missing_docs
-)]
 
 use elastica::{Rod, Stiffness, WorldError, WorldRod};
 use elastica_real::Real;
 use host_tests::mp_kirchhoff::{dist_f64, KState, Kirchhoff};
 use host_tests::rng::Rng;
 use host_tests::stats::{report, Stats};
+use host_tests::vec3::{add, cross, dot, norm, scale, unit};
+use host_tests::{prec_name, rt};
 
 /// Issue 9: position error ≤ 64 eps · max(1, |σ|/μ̃) · μ̃ (f64 and f32).
 const BUDGET: f64 = 64.0;
@@ -95,31 +90,6 @@ struct Case {
     m: [f64; 3],
     /// Label of the point in reports.
     note: String,
-}
-
-// ---------- small f64 vector helpers (test-point construction only) ----------
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn scale(s: f64, a: [f64; 3]) -> [f64; 3] {
-    [s * a[0], s * a[1], s * a[2]]
-}
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-fn unit(a: [f64; 3]) -> [f64; 3] {
-    scale(1.0 / norm(a), a)
 }
 
 /// A random rotation (Shoemake's uniform quaternion), as the rows d1, d2, d3 of its matrix.
@@ -209,71 +179,60 @@ fn random_set(seed: u64, n: usize) -> Vec<Case> {
     v
 }
 
-/// Force nearly along the tangent: F̂ = cos ε t + sin ε d2.
-fn force_along_tangent(seed: u64) -> Vec<Case> {
+/// One random case per ε of `eps` (drawn in turn from `Rng::new(seed)`), each moved off its
+/// generic state by `tilt(rng, case, ε)`.
+fn tilted(seed: u64, eps: &[f64], mut tilt: impl FnMut(&mut Rng, &mut Case, f64)) -> Vec<Case> {
     let mut rng = Rng::new(seed);
-    EPSILONS
-        .iter()
+    eps.iter()
         .map(|&e| {
             let mut c = random_case(&mut rng, (0.1, 10.0));
-            let fmag = norm(c.f);
-            let d2 = cross(c.t0, c.d1.unwrap());
-            c.f = scale(fmag, add(scale(e.cos(), c.t0), scale(e.sin(), d2)));
-            c.note = format!("F∥t ε={e:e}");
+            tilt(&mut rng, &mut c, e);
             c
         })
         .collect()
+}
+
+/// Force nearly along the tangent: F̂ = cos ε t + sin ε d2.
+fn force_along_tangent(seed: u64) -> Vec<Case> {
+    tilted(seed, &EPSILONS, |_, c, e| {
+        let fmag = norm(c.f);
+        let d2 = cross(c.t0, c.d1.unwrap());
+        c.f = scale(fmag, add(scale(e.cos(), c.t0), scale(e.sin(), d2)));
+        c.note = format!("F∥t ε={e:e}");
+    })
 }
 
 /// Moment nearly along the force (the point on the force's axis, m⊥ ≈ 0).
 fn moment_along_force(seed: u64) -> Vec<Case> {
-    let mut rng = Rng::new(seed);
-    EPSILONS
-        .iter()
-        .map(|&e| {
-            let mut c = random_case(&mut rng, (0.1, 10.0));
-            let mmag = norm(c.m);
-            let fh = unit(c.f);
-            let w = random_perp(&mut rng, fh);
-            c.m = scale(mmag, add(scale(e.cos(), fh), scale(e.sin(), w)));
-            c.note = format!("M∥F ε={e:e}");
-            c
-        })
-        .collect()
+    tilted(seed, &EPSILONS, |rng, c, e| {
+        let mmag = norm(c.m);
+        let fh = unit(c.f);
+        let w = random_perp(rng, fh);
+        c.m = scale(mmag, add(scale(e.cos(), fh), scale(e.sin(), w)));
+        c.note = format!("M∥F ε={e:e}");
+    })
 }
 
 /// Nearly zero twist: M·t = ε |M|.
 fn zero_twist(seed: u64) -> Vec<Case> {
-    let mut rng = Rng::new(seed);
-    EPSILONS
-        .iter()
-        .map(|&e| {
-            let mut c = random_case(&mut rng, (0.1, 10.0));
-            let mmag = norm(c.m);
-            let p = random_perp(&mut rng, c.t0);
-            c.m = scale(mmag, add(scale((1.0 - e * e).sqrt(), p), scale(e, c.t0)));
-            c.note = format!("M·t≈0 ε={e:e}");
-            c
-        })
-        .collect()
+    tilted(seed, &EPSILONS, |rng, c, e| {
+        let mmag = norm(c.m);
+        let p = random_perp(rng, c.t0);
+        c.m = scale(mmag, add(scale((1.0 - e * e).sqrt(), p), scale(e, c.t0)));
+        c.note = format!("M·t≈0 ε={e:e}");
+    })
 }
 
 /// Nearly straight twisted rod: F̂ and M̂ both within ε of the tangent.
 fn straight_twisted(seed: u64) -> Vec<Case> {
-    let mut rng = Rng::new(seed);
-    EPSILONS
-        .iter()
-        .map(|&e| {
-            let mut c = random_case(&mut rng, (0.1, 10.0));
-            let (fmag, mmag) = (norm(c.f), norm(c.m));
-            let p = random_perp(&mut rng, c.t0);
-            let q = random_perp(&mut rng, c.t0);
-            c.f = scale(fmag, add(scale(e.cos(), c.t0), scale(e.sin(), p)));
-            c.m = scale(mmag, add(scale(e.cos(), c.t0), scale(e.sin(), q)));
-            c.note = format!("t∥F∥M ε={e:e}");
-            c
-        })
-        .collect()
+    tilted(seed, &EPSILONS, |rng, c, e| {
+        let (fmag, mmag) = (norm(c.f), norm(c.m));
+        let p = random_perp(rng, c.t0);
+        let q = random_perp(rng, c.t0);
+        c.f = scale(fmag, add(scale(e.cos(), c.t0), scale(e.sin(), p)));
+        c.m = scale(mmag, add(scale(e.cos(), c.t0), scale(e.sin(), q)));
+        c.note = format!("t∥F∥M ε={e:e}");
+    })
 }
 
 /// The same with a stable straight rod: |M| = 3 √(K0|F|) > 2 √(K0|F|) (the sleeping top).
@@ -291,18 +250,12 @@ fn straight_stable(seed: u64) -> Vec<Case> {
 
 /// Nearly force-free: |F| = ε |M|²/K0 (μ̃ = K0/(|M|√ε)).
 fn nearly_force_free(seed: u64) -> Vec<Case> {
-    let mut rng = Rng::new(seed);
-    [1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-14]
-        .iter()
-        .map(|&e| {
-            let mut c = random_case(&mut rng, (0.1, 10.0));
-            let mmag = norm(c.m);
-            let fdir = unit(c.f);
-            c.f = scale(e * mmag * mmag / c.k0, fdir);
-            c.note = format!("|F|=ε|M|²/K0 ε={e:e}");
-            c
-        })
-        .collect()
+    tilted(seed, &[1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-14], |_, c, e| {
+        let mmag = norm(c.m);
+        let fdir = unit(c.f);
+        c.f = scale(e * mmag * mmag / c.k0, fdir);
+        c.note = format!("|F|=ε|M|²/K0 ε={e:e}");
+    })
 }
 
 /// Exactly force-free: a generic helix, a circle (M ⟂ t), a twisted straight rod (M ∥ t), a
@@ -328,17 +281,6 @@ fn force_free(seed: u64) -> Vec<Case> {
 
 // ---------- measurement ----------
 
-fn prec_name<T: Real>() -> &'static str {
-    if T::MANTISSA_DIGITS == 24 {
-        "f32"
-    } else {
-        "f64"
-    }
-}
-
-fn rt<T: Real>(x: f64) -> f64 {
-    T::c(x).to_f64()
-}
 fn rt3<T: Real>(x: [f64; 3]) -> [f64; 3] {
     x.map(rt::<T>)
 }
@@ -749,15 +691,6 @@ fn params_match<T: Real>() {
     }
 }
 
-#[test]
-fn params_match_definitions_f64() {
-    params_match::<f64>();
-}
-#[test]
-fn params_match_definitions_f32() {
-    params_match::<f32>();
-}
-
 // ---------- state(0) and typed errors ----------
 
 fn inputs_reproduced<T: Real>() {
@@ -810,15 +743,6 @@ fn inputs_reproduced<T: Real>() {
         prec_name::<T>(),
         cases.len()
     );
-}
-
-#[test]
-fn state_at_zero_reproduces_inputs_f64() {
-    inputs_reproduced::<f64>();
-}
-#[test]
-fn state_at_zero_reproduces_inputs_f32() {
-    inputs_reproduced::<f32>();
 }
 
 fn typed_errors<T: Real>() {
@@ -925,11 +849,4 @@ fn typed_errors<T: Real>() {
     assert!(loaded.params().is_some() && loaded.unit_length().is_some());
 }
 
-#[test]
-fn typed_errors_f64() {
-    typed_errors::<f64>();
-}
-#[test]
-fn typed_errors_f32() {
-    typed_errors::<f32>();
-}
+host_tests::both_precisions!(params_match, inputs_reproduced, typed_errors);

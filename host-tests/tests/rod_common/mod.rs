@@ -60,18 +60,7 @@ pub struct SetResult {
     pub rods: usize,
 }
 
-pub fn prec_name<T: Real>() -> &'static str {
-    if T::MANTISSA_DIGITS == 24 {
-        "f32"
-    } else {
-        "f64"
-    }
-}
-
-/// Round an f64 to T and back (the exact input value of precision T).
-pub fn rt<T: Real>(x: f64) -> f64 {
-    T::c(x).to_f64()
-}
+pub use host_tests::{prec_name, rt};
 
 fn fv(x: f64) -> Float {
     Float::with_val(RP, x)
@@ -119,6 +108,17 @@ pub enum Quantity {
     Position,
     /// rod.tangent(s) against the reference r'(s); scale max(1, |s|).
     Tangent,
+}
+
+/// A case rounded to T, (λ, tP, a), with its reference rod and the kernel's.
+pub type Rods<T> = ((f64, f64, f64), RefRod, kernel::KRod<T>);
+
+/// The case's [`Rods`]; `None` when either rod rejects it.
+pub fn rods_of<T: Real>(c: &Case) -> Option<Rods<T>> {
+    let (l, t, a) = (rt::<T>(c.l), rt::<T>(c.t), rt::<T>(c.a));
+    let rr = RefRod::new(l, t, a).ok()?;
+    let kr = kernel::KRod::<T>::new(T::c(l), T::c(t), T::c(a)).ok()?;
+    Some(((l, t, a), rr, kr))
 }
 
 /// Measure the kernel's positions on `cases` in precision T, with s samples from `s_of`.
@@ -239,6 +239,14 @@ pub fn run_quantity<T: Real>(
         );
     }
     res
+}
+
+/// One position set: `cases` at [`default_s`] with `nrand` random s per rod drawn from
+/// `Rng::new(seed)`, reported as `set` and asserted ([`assert_set`]) as `name`.
+pub fn position_set<T: Real>(seed: u64, set: &str, name: &str, cases: &[Case], nrand: usize) {
+    let mut rng = Rng::new(seed);
+    let r = run_positions::<T>(set, cases, |rod| default_s(rod, &mut rng, nrand));
+    assert_set(name, &r);
 }
 
 /// Assert a set's result against the budget (and no domain mismatch / eval error).
