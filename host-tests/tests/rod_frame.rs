@@ -7,13 +7,7 @@
 //! Frame error: max over the 9 entries of (d1, d2, d3) of |kernel − reference| in units of
 //! eps · max(1, |s|) (budget 64, f64 and f32). Reproduce:
 //! `cargo test -p host-tests --test rod_frame -- --nocapture --test-threads 2`.
-#![allow(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::indexing_slicing,
-    clippy::needless_range_loop,
-    missing_docs
-)]
+#![allow(clippy::needless_range_loop)]
 
 use elastica::{FrameWant, Rod};
 use elastica_real::Real;
@@ -21,6 +15,7 @@ use host_tests::mp_frame::{angle_diff, FrameRef};
 use host_tests::mp_rod::{a_min, RefRod, RodKind, RP};
 use host_tests::rng::{log_space, Rng};
 use host_tests::stats::report;
+use host_tests::{prec_name, rt};
 use rug::Float;
 
 const BUDGET: f64 = 64.0;
@@ -36,18 +31,6 @@ struct FCase {
 
 fn fc(l: f64, t: f64, a: f64, k: f64, phi: f64) -> FCase {
     FCase { l, t, a, k, phi }
-}
-
-fn rt<T: Real>(x: f64) -> f64 {
-    T::c(x).to_f64()
-}
-
-fn prec<T: Real>() -> &'static str {
-    if T::MANTISSA_DIGITS == 24 {
-        "f32"
-    } else {
-        "f64"
-    }
 }
 
 /// Distances from a singular set: 1e-2, 1e-4, …, 1e-14 and 1e-15.
@@ -281,7 +264,7 @@ fn run_s<T: Real + elastica::GlamReal>(
             e.energy.push(he / (epsf * scale * msz * msz));
         }
     }
-    let p = prec::<T>();
+    let p = prec_name::<T>();
     let st = report("frame", p, set, "eps*max(1,|s|)", &e.frame);
     report("d3_vs_tangent", p, set, "eps*max(1,|s|)", &e.d3);
     report(

@@ -29,44 +29,14 @@
 //! end-rotation family (conservative verdicts only, below a conditioning ratio of 1e-5).
 //!
 //! Run: `cargo test -p host-tests --test world_bvp -- --nocapture`.
-#![allow(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    clippy::indexing_slicing,
-    clippy::needless_range_loop,
-    missing_docs
-)]
+#![allow(clippy::needless_range_loop)]
 
 use elastica::{BvpError, BvpOptions, Guess, Loads, Pose, Stiffness, WorldRod};
 use elastica_real::Real;
 use host_tests::mp_kirchhoff::{KState, Kirchhoff};
+use host_tests::prec_name;
 use host_tests::rng::Rng;
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn scale(s: f64, a: [f64; 3]) -> [f64; 3] {
-    [s * a[0], s * a[1], s * a[2]]
-}
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-fn unit(a: [f64; 3]) -> [f64; 3] {
-    scale(1.0 / norm(a), a)
-}
+use host_tests::vec3::{add, cross, dot, norm, scale, sub, unit};
 
 fn random_frame(rng: &mut Rng) -> [[f64; 3]; 3] {
     let t = unit([
@@ -298,44 +268,7 @@ fn inv_norm(c: &Case, f: [f64; 3], m: [f64; 3], pinned: Option<[f64; 3]>) -> f64
             j[row][col] = (rp[row] - rm[row]) / (2.0 * h);
         }
     }
-    // inverse by Gauss–Jordan
-    let mut a: Vec<Vec<f64>> = (0..n)
-        .map(|i| {
-            let mut r = j[i].clone();
-            r.extend((0..n).map(|q| if q == i { 1.0 } else { 0.0 }));
-            r
-        })
-        .collect();
-    for col in 0..n {
-        let p = (col..n)
-            .max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))
-            .unwrap();
-        a.swap(col, p);
-        let d = a[col][col];
-        for q in 0..2 * n {
-            a[col][q] /= d;
-        }
-        for row in 0..n {
-            if row != col {
-                let f = a[row][col];
-                for q in 0..2 * n {
-                    a[row][q] -= f * a[col][q];
-                }
-            }
-        }
-    }
-    (0..n)
-        .map(|i| (n..2 * n).map(|q| a[i][q] * a[i][q]).sum::<f64>())
-        .sum::<f64>()
-        .sqrt()
-}
-
-fn prec<T: Real>() -> &'static str {
-    if T::MANTISSA_DIGITS == 24 {
-        "f32"
-    } else {
-        "f64"
-    }
+    frobenius_inverse(j)
 }
 
 /// Budget for the reproduced tip pose: 1e-10 (f64), 1e-4 (f32), per unit length / radian.
@@ -379,7 +312,7 @@ fn round_trips<T: Real>(cases: &[Case], set: &str) {
             // aligned SHORTFALL, the straight rod meeting the homoclinic: 1.5e6 ε), so the
             // residual floors above tol; the typed error carries it (measured ≤ 4.7e-10)
             Err(BvpError::NoConvergence { residual, .. }) if c.note == "nearly straight" => {
-                println!("SHORTFALL|world bvp clamped warm|nearly straight|{}|residual floor {residual:.2e} > tol {tol:.1e}", prec::<T>());
+                println!("SHORTFALL|world bvp clamped warm|nearly straight|{}|residual floor {residual:.2e} > tol {tol:.1e}", prec_name::<T>());
                 assert!(residual <= 1e-9);
                 continue;
             }
@@ -428,7 +361,7 @@ fn round_trips<T: Real>(cases: &[Case], set: &str) {
     }
     println!(
         "ACCURACY|world bvp clamped|{set}|{}|tip (warm) {worst_warm:.2e} (cold) {worst_cold:.2e} (budget {budget:e})|loads vs generating {worst_load:.2e} (max ‖J⁻¹‖ {worst_kappa:.2e})|evaluations warm {:.1} cold {:.1} per solve|cold failures {} of {}",
-        prec::<T>(),
+        prec_name::<T>(),
         f64::from(evals.0) / cases.len() as f64,
         f64::from(evals.1) / evals.2.max(1) as f64,
         cold_fail.len(),
@@ -439,7 +372,7 @@ fn round_trips<T: Real>(cases: &[Case], set: &str) {
     assert!(
         cold_fail.is_empty(),
         "{set} {}: cold failures {cold_fail:?}",
-        prec::<T>()
+        prec_name::<T>()
     );
 }
 
@@ -558,7 +491,7 @@ fn pinned_round_trips<T: Real>(cases: &[(Case, [f64; 3])]) {
     }
     println!(
         "ACCURACY|world bvp pinned|random|{}|tip (warm) {worst:.2e} (budget {budget:e})|force vs generating {worst_load:.2e}|cold converged {cold_ok} of {}",
-        prec::<T>(),
+        prec_name::<T>(),
         cases.len()
     );
     assert_eq!(
