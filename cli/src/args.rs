@@ -243,6 +243,19 @@ pub fn json<S: Serialize>(value: &S) -> String {
     String::from_utf8(out).unwrap_or_else(|_| "null".into())
 }
 
+/// Parse `x` as the flags of subcommand `cmd` with argument struct `A` (the subcommands' unit
+/// tests).
+#[cfg(test)]
+pub fn parse_flags<A: clap::Args>(cmd: &str, x: &[&str]) -> Result<A, clap::Error> {
+    use clap::Parser;
+    #[derive(Parser)]
+    struct Cmd<A: clap::Args> {
+        #[command(flatten)]
+        a: A,
+    }
+    Cmd::<A>::try_parse_from(std::iter::once(cmd).chain(x.iter().copied())).map(|c| c.a)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -192,16 +192,9 @@ pub fn run(a: &Args) -> ExitCode {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
-    use clap::Parser;
-
-    #[derive(Parser)]
-    struct Cmd {
-        #[command(flatten)]
-        a: Args,
-    }
 
     fn parse(x: &[&str]) -> Result<Args, clap::Error> {
-        Cmd::try_parse_from(std::iter::once("bvp").chain(x.iter().copied())).map(|c| c.a)
+        crate::args::parse_flags("bvp", x)
     }
 
     const BASE: [&str; 12] = [

@@ -333,16 +333,9 @@ pub fn demo() -> ExitCode {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
-    use clap::Parser;
-
-    #[derive(Parser)]
-    struct Cmd {
-        #[command(flatten)]
-        a: Args,
-    }
 
     fn parse(x: &[&str]) -> Result<Args, clap::Error> {
-        Cmd::try_parse_from(std::iter::once("eval").chain(x.iter().copied())).map(|c| c.a)
+        crate::args::parse_flags("eval", x)
     }
 
     #[test]

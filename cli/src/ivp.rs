@@ -149,16 +149,9 @@ pub fn run(a: &Args) -> ExitCode {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::Parser;
-
-    #[derive(Parser)]
-    struct Cmd {
-        #[command(flatten)]
-        a: Args,
-    }
 
     fn parse(x: &[&str]) -> Result<Args, clap::Error> {
-        Cmd::try_parse_from(std::iter::once("ivp").chain(x.iter().copied())).map(|c| c.a)
+        crate::args::parse_flags("ivp", x)
     }
 
     #[test]
