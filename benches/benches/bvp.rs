@@ -5,11 +5,11 @@
 //! f64 and f32. Stability off unless named.
 //!
 //!   cargo bench -p benches --bench bvp
-use criterion::{criterion_group, criterion_main, Criterion};
+mod common;
+use criterion::{criterion_main, Criterion};
 use elastica::{BvpOptions, Guess, Pose, Stiffness, WorldRod};
 use elastica_real::Real;
 use std::hint::black_box;
-use std::time::Duration;
 
 /// Generated targets: (K0, K3, L, F L²/K0, M L/K0) with the base at the origin along z; the tip
 /// pose is the rod's own at σ = L.
@@ -144,17 +144,7 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
     g.finish();
 }
 
-fn benches(c: &mut Criterion) {
-    bench_prec::<f64>(c, "f64");
-    bench_prec::<f32>(c, "f32");
-}
+common::in_precisions!(benches, bench_prec, f64, f32);
 
-criterion_group! {
-    name = group;
-    config = Criterion::default()
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(2))
-        .sample_size(20);
-    targets = benches
-}
+common::short_group!(group, 2, 20, benches);
 criterion_main!(group);

@@ -17,12 +17,13 @@
 //! batches (20 passes over the same set, 150 rounds, minimum per function), which is stable
 //! to ±1 % from run to run under load:
 //! `ELASTICA_INTERLEAVED=1 cargo bench -p benches --bench elliptic -- ellip_f/f64/elastica`.
+mod common;
+use common::per_point;
 use std::hint::black_box;
-use std::time::Duration;
 
 use benches::{cast, elliptic as sets, N_POINTS};
 use criterion::measurement::WallTime;
-use criterion::{criterion_group, Bencher, BenchmarkGroup, Criterion, Throughput};
+use criterion::{BenchmarkGroup, Criterion, Throughput};
 use elastica_elliptic as ee;
 use elastica_real::Real;
 
@@ -33,22 +34,13 @@ fn group<'a>(c: &'a mut Criterion, name: &str, prec: &str) -> BenchmarkGroup<'a,
     g
 }
 
-/// One iteration: `f` on every point, inputs and results through `black_box`.
-fn run<T: Copy, const K: usize, R>(b: &mut Bencher<'_>, pts: &[[T; K]], f: impl Fn([T; K]) -> R) {
-    b.iter(|| {
-        for &p in pts {
-            black_box(f(black_box(p)));
-        }
-    });
-}
-
 /// A group with `elastica` and `ellip` on the same set.
 macro_rules! pair {
     ($c:expr, $name:literal, $prec:expr, $set:expr, $ours:expr, $peer:expr) => {{
         let pts = &$set;
         let mut g = group($c, $name, $prec);
-        g.bench_function("elastica", |b| run(b, pts, $ours));
-        g.bench_function("ellip", |b| run(b, pts, $peer));
+        g.bench_function("elastica", |b| per_point(b, pts, $ours));
+        g.bench_function("ellip", |b| per_point(b, pts, $peer));
         g.finish();
     }};
 }
@@ -140,11 +132,11 @@ macro_rules! elliptic_benches {
 
             let mut g = group(c, "jacobi_sncndn", prec);
             g.bench_function("elastica", |b| {
-                run(b, &u_m, |[u, m]| ee::jacobi_sncndn(u, m))
+                per_point(b, &u_m, |[u, m]| ee::jacobi_sncndn(u, m))
             });
             // libm baseline: Real::sin_cos is libm::sincos / libm::sincosf, inlined.
             g.bench_function("libm_sin_cos", |b| {
-                run(b, &u_m, |[u, _]| <$t as Real>::sin_cos(u))
+                per_point(b, &u_m, |[u, _]| <$t as Real>::sin_cos(u))
             });
             g.finish();
         }
@@ -154,19 +146,7 @@ macro_rules! elliptic_benches {
 elliptic_benches!(elliptic_f64, f64);
 elliptic_benches!(elliptic_f32, f32);
 
-/// Short measurement so the whole bench runs in about two minutes on 2 cores.
-fn config() -> Criterion {
-    Criterion::default()
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(50)
-}
-
-criterion_group! {
-    name = elliptic;
-    config = config();
-    targets = elliptic_f64, elliptic_f32
-}
+common::short_group!(elliptic, 1, 50, elliptic_f64, elliptic_f32);
 
 /// ns per call of one pass-batch: `passes` passes of `f` over `pts`.
 fn batch_ns<T: Copy, const K: usize, R>(

@@ -15,11 +15,12 @@
 //! Run: `cargo bench -p benches --bench jacobi_param`
 //! (smoke: `cargo bench -p benches --bench jacobi_param -- --test`; minimum-of-2000 figures,
 //! robust on a loaded machine: `JACOBI_PARAM_MIN=1 cargo bench -p benches --bench jacobi_param`).
+mod common;
+use common::per_point;
 use std::hint::black_box;
-use std::time::Duration;
 
 use benches::{SplitMix64, N_POINTS};
-use criterion::{criterion_group, Criterion, Throughput};
+use criterion::{Criterion, Throughput};
 use elastica_elliptic::{jacobi_sncndn, JacobiParam};
 use elastica_real::Real;
 
@@ -45,13 +46,7 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
             })
         });
         // Real::sin_cos: libm::sincos (f64), the pure-f32 trig_f32::sincosf (f32).
-        grp.bench_function("libm_sin_cos", |b| {
-            b.iter(|| {
-                for &u in &us {
-                    black_box(black_box(u).sin_cos());
-                }
-            })
-        });
+        grp.bench_function("libm_sin_cos", |b| per_point(b, &us, |u| u.sin_cos()));
         grp.finish();
     }
 }
@@ -98,18 +93,7 @@ fn jacobi_param(c: &mut Criterion) {
     bench_prec::<f32>(c, "f32");
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(30)
-}
-
-criterion_group! {
-    name = benches;
-    config = config();
-    targets = jacobi_param
-}
+common::short_group!(benches, 1, 30, jacobi_param);
 
 /// Minimum over many repetitions of one pass over the points, in ns per call: on a shared,
 /// loaded machine the minimum is far more repeatable than criterion's mean, since every

@@ -10,11 +10,11 @@
 //! f64 from the roots).
 //!
 //! Full run: `cargo bench -p benches --bench polyroots`; smoke run: add `-- --test`.
+mod common;
 use std::hint::black_box;
-use std::time::Duration;
 
 use benches::polyroots::{coeffs, random_set};
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{criterion_main, Criterion, Throughput};
 use elastica_polyroots::{cubic_roots, quartic_roots};
 use elastica_real::Real;
 
@@ -154,16 +154,5 @@ macro_rules! bench_prec {
 bench_prec!(bench_f64, f64);
 bench_prec!(bench_f32, f32);
 
-fn config() -> Criterion {
-    Criterion::default()
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(30)
-}
-
-criterion_group! {
-    name = polyroots;
-    config = config();
-    targets = bench_f64, bench_f32
-}
+common::short_group!(polyroots, 1, 30, bench_f64, bench_f32);
 criterion_main!(polyroots);

@@ -3,11 +3,12 @@
 //! are stated in). One rod per group; 256 arc lengths spread over ±10 periods.
 //!
 //!   cargo bench -p benches --bench rod
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+mod common;
+use common::per_point;
+use criterion::{criterion_main, BenchmarkId, Criterion};
 use elastica::{FrameWant, Rod, Want};
 use elastica_real::Real;
 use std::hint::black_box;
-use std::time::Duration;
 
 /// Generic rods (λ, tP, a): a general 3D rod and one near the axis-crossing set n = 1.
 const RODS: [(&str, f64, f64, f64); 2] = [
@@ -38,25 +39,13 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
         };
         let mut g = c.benchmark_group(format!("rod_{name}/{prec}"));
         g.bench_function(BenchmarkId::new("position", 256), |b| {
-            b.iter(|| {
-                for &x in &s {
-                    black_box(rod.position(black_box(x)).ok());
-                }
-            })
+            per_point(b, &s, |x| rod.position(x).ok())
         });
         g.bench_function(BenchmarkId::new("tangent", 256), |b| {
-            b.iter(|| {
-                for &x in &s {
-                    black_box(rod.sample(black_box(x), Want::TANGENT).ok());
-                }
-            })
+            per_point(b, &s, |x| rod.sample(x, Want::TANGENT).ok())
         });
         g.bench_function(BenchmarkId::new("full_frame", 256), |b| {
-            b.iter(|| {
-                for &x in &s {
-                    black_box(frame.sample(black_box(x), FrameWant::ALL).ok());
-                }
-            })
+            per_point(b, &s, |x| frame.sample(x, FrameWant::ALL).ok())
         });
         let mut out = vec![[T::ZERO; 3]; 256];
         let h = T::c(if s_per.is_finite() { s_per / 25.6 } else { 0.4 });
@@ -66,27 +55,13 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
             })
         });
         g.bench_function(BenchmarkId::new("libm_sin_cos", 256), |b| {
-            b.iter(|| {
-                for &x in &s {
-                    black_box(black_box(x).sin_cos());
-                }
-            })
+            per_point(b, &s, |x| x.sin_cos())
         });
         g.finish();
     }
 }
 
-fn rods(c: &mut Criterion) {
-    bench_prec::<f32>(c, "f32");
-    bench_prec::<f64>(c, "f64");
-}
+common::in_precisions!(rods, bench_prec, f32, f64);
 
-criterion_group! {
-    name = benches;
-    config = Criterion::default()
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(30);
-    targets = rods
-}
+common::short_group!(benches, 1, 30, rods);
 criterion_main!(benches);

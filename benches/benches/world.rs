@@ -5,11 +5,12 @@
 //! 256 arc lengths spread over ±5 unit lengths μ̃.
 //!
 //!   cargo bench -p benches --bench world
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+mod common;
+use common::per_point;
+use criterion::{criterion_main, BenchmarkId, Criterion};
 use elastica::{Stiffness, WorldRod};
 use elastica_real::Real;
 use std::hint::black_box;
-use std::time::Duration;
 
 /// A generic controller-style state: (K0, K3, tangent, d1, F, M).
 type State = (f64, f64, [f64; 3], [f64; 3], [f64; 3], [f64; 3]);
@@ -81,54 +82,24 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
         })
     });
     g.bench_function(BenchmarkId::new("world_position", 256), |b| {
-        b.iter(|| {
-            for &x in &sig {
-                black_box(rod.position(black_box(x)).ok());
-            }
-        })
+        per_point(b, &sig, |x| rod.position(x).ok())
     });
     g.bench_function(BenchmarkId::new("canonical_position", 256), |b| {
-        b.iter(|| {
-            for &x in &s_can {
-                black_box(canon.position(black_box(x)).ok());
-            }
-        })
+        per_point(b, &s_can, |x| canon.position(x).ok())
     });
     g.bench_function(BenchmarkId::new("world_frame", 256), |b| {
-        b.iter(|| {
-            for &x in &sig {
-                black_box(rod.frame(black_box(x)).ok());
-            }
-        })
+        per_point(b, &sig, |x| rod.frame(x).ok())
     });
     g.bench_function(BenchmarkId::new("canonical_orientation", 256), |b| {
-        b.iter(|| {
-            for &x in &s_can {
-                black_box(canon_frame.orientation(black_box(x)).ok());
-            }
-        })
+        per_point(b, &s_can, |x| canon_frame.orientation(x).ok())
     });
     g.bench_function(BenchmarkId::new("world_state", 256), |b| {
-        b.iter(|| {
-            for &x in &sig {
-                black_box(rod.state(black_box(x)).ok());
-            }
-        })
+        per_point(b, &sig, |x| rod.state(x).ok())
     });
     g.finish();
 }
 
-fn world(c: &mut Criterion) {
-    bench_prec::<f32>(c, "f32");
-    bench_prec::<f64>(c, "f64");
-}
+common::in_precisions!(world, bench_prec, f32, f64);
 
-criterion_group! {
-    name = benches;
-    config = Criterion::default()
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(30);
-    targets = world
-}
+common::short_group!(benches, 1, 30, world);
 criterion_main!(benches);
