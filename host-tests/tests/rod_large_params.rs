@@ -11,8 +11,6 @@
 //! the roots' absolute rounding ε|a|, and at |a| ≫ 1 with a − a_Min = O(1) the tangent's
 //! condition number grows like |a| (measured with this file's generator and |a| up to 1e4:
 //! 177 eps f64 at a = 7.5e7, 39 eps f32 at a = 1.6e4, against ≤ 26 eps for |a| ≤ 100).
-#![allow(clippy::unwrap_used, clippy::indexing_slicing)]
-
 mod rod_common;
 
 use elastica::param_limit;
@@ -59,22 +57,12 @@ fn run<T: Real>(q: Quantity) {
     );
 }
 
-#[test]
-fn position_f64() {
-    run::<f64>(Quantity::Position);
+fn position<T: Real>() {
+    run::<T>(Quantity::Position);
 }
 
-#[test]
-fn tangent_f64() {
-    run::<f64>(Quantity::Tangent);
+fn tangent<T: Real>() {
+    run::<T>(Quantity::Tangent);
 }
 
-#[test]
-fn position_f32() {
-    run::<f32>(Quantity::Position);
-}
-
-#[test]
-fn tangent_f32() {
-    run::<f32>(Quantity::Tangent);
-}
+host_tests::both_precisions!(position, tangent);
