@@ -204,7 +204,12 @@ fn solve<T: Real>(c: &BvpCase, p: &Problem, name: &str) -> Result<(), String> {
         v[i] = c.raw.1.value();
     }
     let vt: Vec<T> = v.iter().map(|&x| T::c(x)).collect();
-    let finite = vt.iter().all(|x| x.is_finite());
+    // only the values the solve is given count: a pinned tip has no tangent or d1 (15..21),
+    // and the guessed force (21..24) is passed only with `Start::Loads`
+    let finite = vt.iter().enumerate().all(|(i, x)| {
+        let used = !(c.pinned && (15..21).contains(&i)) && (i < 21 || c.start == Start::Loads);
+        !used || x.is_finite()
+    });
     let g = |i: usize| [vt[i], vt[i + 1], vt[i + 2]];
     let k = Stiffness {
         k0: vt[0],

@@ -23,6 +23,9 @@
 //! ε32|u| ≥ K(m), the rounding of u spans a quarter period and sn, cn, dn are not compared. An input
 //! in f32's subnormal range is rounded absolutely (u_min = 2^-149), not relatively: its term is
 //! |x_i ∂f/∂x_i|·(1 + u_min/(ε32 |x_i|)).
+//! Not compared either: Π(n; φ|m) beyond the first half-period where the complete Π(n|m) is
+//! below f32's normal range (|n| ≳ 2^84): the 2kΠ(n|m) term then carries Π's subnormal
+//! rounding times 2|k| (the kernel's documented range).
 //! Not compared: inputs beyond 2^100 and results beyond 2^±100 in magnitude (f32's range less
 //! a margin for its intermediates such as n sin²φ, φ/π, x·y; below it ulp32 is at least 2^-149
 //! absolute), and inputs where either precision returns an error.
@@ -169,6 +172,14 @@ pub fn agree(case: &EllipticCase) -> Result<(), String> {
         return Ok(());
     };
     let outs = if f == 13 || f == 14 { 3 } else { 1 };
+    if f == 8 && x[1].abs() > std::f64::consts::FRAC_PI_2 {
+        // Π(n; φ|m) = Π(n; r|m) + 2kΠ(n|m): a subnormal f32 Π(n|m) is rounded absolutely
+        if !el::ellip_pi(x[0], x[2])
+            .is_ok_and(|p| p == 0.0 || p.abs() >= f64::from(f32::MIN_POSITIVE))
+        {
+            return Ok(());
+        }
+    }
     if outs == 3 {
         // sn, cn, dn have period 4K: once the rounding of u in f32 spans a quarter period
         // (ε32 |u| ≥ K(m)), no digit of them is determined by the f32 input

@@ -20,7 +20,12 @@ use elastica_real::{Dd, Real};
 /// like log(0) = −∞): ±∞ (sign of φ) at n sin²φ = 1 exactly, and for n = 1 with |φ| > π/2 (the
 /// integrand's double pole at π/2, no principal value).
 ///
-/// Method: reduce φ = kπ + r (two-term π); s = sin r, c = cos r, Δ² = 1 − m s² formed
+/// Range: beyond the first half-period the 2kΠ(n|m) term is formed as a product, so where the
+/// principal value Π(n|m) (of order |n|^(−3/2) for |n| ≫ 1) is subnormal, its absolute
+/// rounding (2^-149 in `f32`, reached near |n| ≈ 2^84) is multiplied by 2|k|.
+///
+/// Method: reduce φ = kπ + r (two-term π; libm's exact reduction for |k| ≥ 2^(p−2));
+/// s = sin r, c = cos r, Δ² = 1 − m s² formed
 /// without cancellation (for m > 1 from a double-double sin²φ: the reciprocal-modulus
 /// transformation DLMF 19.7.4, Π(n; φ|m) = Π(n/m; β|1/m)/√m, leaves the Carlson form
 /// unchanged, so k = √m is never formed), and
