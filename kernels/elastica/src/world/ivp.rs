@@ -492,6 +492,15 @@ impl<T: Real> Elastic<T> {
         let (wtx, wty) = dl.t_perp;
         let cr = (rx * wry - ry * wrx) + (tx * wty - ty * wtx);
         let dt = (rx * wrx + ry * wry) + (tx * wtx + ty * wty);
+        // cr and dt vanish together as r⊥, t⊥ → 0 (t ∥ F ∥ M): as subnormals their quotients
+        // by h keep only a few bits and ca² + sa² drifts from 1 (7e-5 in f32 at 1e-41, a frame
+        // off orthonormal by 600 ε); an exact power-of-two scale brings them into range first
+        let (cr, dt) = if cr.abs().max(dt.abs()) < T::MIN_POSITIVE / T::EPS {
+            let big = T::ONE / (T::EPS * T::EPS);
+            (cr * big, dt * big)
+        } else {
+            (cr, dt)
+        };
         let h = cr.hypot(dt);
         let (ca, sa) = if h > z && h.is_finite() {
             (dt / h, cr / h)
