@@ -528,6 +528,32 @@ fn rj_limit<T: Real>(x: T, y: T, z: T, p: T) -> Option<T> {
 /// (about half of R_J for close arguments) takes the first-order corrections of its square
 /// roots' and sums' roundings (λ as a double word); the tail is compensated where it carries
 /// most of R_J (n ≤ 1).
+/// The tail 2^n R_J(x_n, y_n, z_n, p_n)/4^n of a 4^n-scaled duplication after n steps:
+/// `fac` = 2^n, the series about the double-word mean A_n = a + al = (x + y + z + 2p)/5
+/// (DLMF 19.36.2 in the scale-free ratios X = (A_n − x)/A_n, Y, Z, and P = −(X + Y + Z)/2 from
+/// the mean), compensated (`rsqrt3_mul1p`) where it carries most of R_J (n ≤ 1). Shared by [`rj_core`] and the Legendre triple's joint loop (`legendre_rfrj`).
+#[inline(always)]
+pub(crate) fn series_tail<T: Real>(x: T, y: T, z: T, mean: (T, T), fac: T, n: u32) -> T {
+    let (a, al) = mean;
+    let inv = T::ONE / a;
+    let xx = ((a - x) + al) * inv;
+    let yy = ((a - y) + al) * inv;
+    let zz = ((a - z) + al) * inv;
+    let pp = -(xx + yy + zz) * T::HALF;
+    let xyz = xx * yy * zz;
+    let p2 = pp * pp;
+    let e2 = xx * yy + xx * zz + yy * zz - T::THREE * p2;
+    let e3 = xyz + T::TWO * e2 * pp + T::c(4.0) * p2 * pp;
+    let e4 = (T::TWO * xyz + e2 * pp + T::THREE * p2 * pp) * pp;
+    let e5 = xyz * p2;
+    let t = series_j_t(e2, e3, e4, e5) - T::c(1.5) * al * inv;
+    if n <= 1 {
+        fac * rsqrt3_mul1p(a, t)
+    } else {
+        fac * ((T::ONE + t) / (a * a.sqrt()))
+    }
+}
+
 #[inline(always)]
 fn rj_core<T: Real>(x: T, y: T, z: T, p: T) -> (T, u32) {
     let (s1, e1) = x.two_sum(y);
@@ -602,23 +628,7 @@ fn rj_core<T: Real>(x: T, y: T, z: T, p: T) -> (T, u32) {
         (a, al) = (h, al + e);
         n += 1;
     }
-    let inv = T::ONE / a;
-    let xx = ((a - x) + al) * inv;
-    let yy = ((a - y) + al) * inv;
-    let zz = ((a - z) + al) * inv;
-    let pp = -(xx + yy + zz) * T::HALF;
-    let xyz = xx * yy * zz;
-    let p2 = pp * pp;
-    let e2 = xx * yy + xx * zz + yy * zz - T::THREE * p2;
-    let e3 = xyz + T::TWO * e2 * pp + T::c(4.0) * p2 * pp;
-    let e4 = (T::TWO * xyz + e2 * pp + T::THREE * p2 * pp) * pp;
-    let e5 = xyz * p2;
-    let t = series_j_t(e2, e3, e4, e5) - T::c(1.5) * al * inv;
-    let tail = if n <= 1 {
-        fac * rsqrt3_mul1p(a, t)
-    } else {
-        fac * ((T::ONE + t) / (a * a.sqrt()))
-    };
+    let tail = series_tail(x, y, z, (a, al), fac, n);
     if n == 0 {
         return (tail, 0);
     }

@@ -23,10 +23,10 @@
 //! Within [`fused_ok`] the cap is not reached: the unit test `fused_iterations` runs the
 //! corners of that range (c + Δ at `w_min`, Δ up to 2^24, p from ε² to 16 max(1, Δ²)) and
 //! asserts the largest count stays below it.
-use crate::carlson_common::{div_small_dw, rsqrt3_mul1p};
+use crate::carlson_common::div_small_dw;
 use crate::carlson_legendre::{rf_series, roots_ok};
 use crate::carlson_rc::rc1;
-use crate::carlson_rd::series_j_t;
+use crate::carlson_rj::series_tail;
 use elastica_real::{Dd, Real};
 
 /// Whether [`rf_rj_legendre`] takes (c, Δ, p): the roots c, 1, Δ within the root form's range
@@ -114,24 +114,8 @@ fn rf_rj_n<T: Real>(c: T, d2: T, p: T) -> (T, T, u32) {
         n += 1;
     }
     let rf = fac * rf_series(x, y, z);
-    // R_J's series about the double-word mean (DLMF 19.36.2, as in the general kernel)
-    let inv = T::ONE / a;
-    let xx = ((a - x) + al) * inv;
-    let yy = ((a - y) + al) * inv;
-    let zz = ((a - z) + al) * inv;
-    let pz = -(xx + yy + zz) * T::HALF;
-    let xyz = xx * yy * zz;
-    let p2 = pz * pz;
-    let e2 = xx * yy + xx * zz + yy * zz - T::THREE * p2;
-    let e3 = xyz + T::TWO * e2 * pz + T::c(4.0) * p2 * pz;
-    let e4 = (T::TWO * xyz + e2 * pz + T::THREE * p2 * pz) * pz;
-    let e5 = xyz * p2;
-    let ts = series_j_t(e2, e3, e4, e5) - T::c(1.5) * al * inv;
-    let tail = if n <= 1 {
-        fac * rsqrt3_mul1p(a, ts)
-    } else {
-        fac * ((T::ONE + ts) / (a * a.sqrt()))
-    };
+    // R_J's series about the double-word mean (DLMF 19.36.2), as in the general kernel
+    let tail = series_tail(x, y, z, (a, al), fac, n);
     // 6·sum_h exactly as a double word (2·(2s + s)), then everything small first
     let (h3, e3h) = (sum_h + sum_h).two_sum(sum_h);
     let h6 = h3 + h3;
