@@ -13,8 +13,11 @@ use elastica_real::Real;
 /// coefficient for widely spread roots; Newton refinement of the factor coefficients to the
 /// smallest componentwise backward error; cancellation-free quadratics with double-word
 /// discriminants; Newton polish of each real root with compensated residuals; exact multiple
-/// roots detected by the vanishing of the derivatives at the root of p^(m−1). `c4 = 0` reduces
-/// to the cubic, `c0 = 0` to the root 0 and a cubic.
+/// roots detected by the vanishing of the derivatives at the root of p^(m−1); a backward-error
+/// acceptance test on every real root (|p(x)| ≤ 4 eps·Σ|cᵢ||x|ⁱ), and where it fails, the split
+/// of a root isolated by the Newton polygon (coefficients spread beyond the resolvent's range)
+/// and the Taylor shift to the centroid (wide clusters), whichever has the smaller backward
+/// error. `c4 = 0` reduces to the cubic, `c0 = 0` to the root 0 and a cubic.
 ///
 /// Domain: finite coefficients, not all zero; roots beyond `T::MAX` are omitted.
 ///

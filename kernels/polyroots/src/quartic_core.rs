@@ -12,6 +12,14 @@
 //!    compensated residuals): if p, …, p^(m−2) all vanish at x* to the double-word rounding
 //!    floor, the cluster is replaced by x* repeated m times. An exactly representable multiple
 //!    root of exact coefficients is therefore reported with its multiplicity.
+//! 7. Acceptance: every real root must have |p(x)| ≤ 4·eps·Σ|cᵢ||x|ⁱ (compensated Horner; a
+//!    correctly rounded simple root has at most 2 eps) and the factorization a componentwise
+//!    backward error ≤ 2^-20. Otherwise two alternatives are solved and the one with the
+//!    smallest worst backward error kept: an extreme root isolated by the Newton polygon
+//!    (coefficients spread so far that the resolvent's terms lose all digits) is split off and
+//!    the cubic left by stable deflation solved; a cluster wider than step 6's threshold, where
+//!    the factor refinement stalls (its Jacobian, the resultant of the two factors, nearly
+//!    vanishes), is solved after the Taylor shift to the centroid −c3/(4c4).
 
 use crate::cubic_core::cubic_core;
 use crate::eft::{comp_horner, comp_horner_dd, Dd};
@@ -175,11 +183,123 @@ fn quartic_inner<T: Real>(coef: [Dd<T>; 5], clusters: bool) -> Result<Quartic<T>
 /// Up to four complex roots as (re, im) with conjugates listed both.
 type Zs<T> = [(T, T); 4];
 
+/// Largest relative backward error of the real roots of `q`: max |p(x)|/(eps·Σ|cᵢ||x|ⁱ) with
+/// p(x) by compensated Horner (∞ for a non-finite ratio).
+fn worst_backward<T: Real>(cs: &[Dd<T>; 5], q: &Quartic<T>) -> T {
+    let mut w = T::ZERO;
+    for x in q.real.iter().take(q.nr) {
+        let (v, _) = comp_horner(cs, *x);
+        let ax = x.abs();
+        let mut s = T::ZERO;
+        for ci in cs.iter() {
+            s = s * ax + ci.hi.abs();
+        }
+        let r = v.abs() / (T::EPS * s);
+        w = w.max(if r.is_nan() { T::infinity() } else { r });
+    }
+    w
+}
+
 fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
+    let (q, ferr) = solve_factored(cs, clusters);
+    let w = worst_backward(cs, &q);
+    // Accepted: every real root within ACCEPT_EPS·eps·Σ|cᵢ||x|ⁱ (a correctly rounded simple root
+    // has at most (d/2)·eps = 2 eps) from a factorization that is not broken.
+    let accept = T::c(ACCEPT_EPS);
+    let broken = ferr.is_nan() || ferr > T::c(FACTOR_BROKEN);
+    if w <= accept && !broken {
+        return q;
+    }
+    let mut best = (q, w);
+    let consider = |alt: Option<Quartic<T>>, best: &mut (Quartic<T>, T)| {
+        if let Some(a) = alt {
+            let wa = worst_backward(cs, &a);
+            if wa < best.1 || (broken && wa <= accept) {
+                *best = (a, wa);
+            }
+        }
+    };
+    consider(split_isolated(cs), &mut best);
+    if clusters && best.1 > accept {
+        let [c4, c3, _, _, _] = *cs;
+        let x0 = -(c3.t() / c4.t()) * T::c(0.25);
+        consider(shifted(cs, x0), &mut best);
+    }
+    best.0
+}
+
+/// Relative backward error (in eps) below which the factored roots are accepted.
+const ACCEPT_EPS: f64 = 4.0;
+/// Componentwise backward error of the factorization above which it is no factorization of the
+/// quartic at all (the resolvent's terms spread beyond the working range): 2^-20, the closeness
+/// at which [`crate::factor`] stops trying candidates.
+const FACTOR_BROKEN: f64 = 9.536_743_164_062_5e-7;
+/// Separation (ratio of root magnitudes by the Newton polygon) below which an extreme root is
+/// split off: 2^-10.
+const ISOLATED: f64 = 9.765_625e-4;
+
+/// An extreme root far from the other three (the Newton polygon of |cᵢ| has a vertex at c3 or
+/// c1 with a slope change of at least 1/`ISOLATED`): that root by Newton on p from −c3/c4
+/// (−c0/c1), the cubic left by deflation (from the low end for the large root, from the high end
+/// for the small one: both stable), its real roots polished on p.
+fn split_isolated<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
+    let [c4, c3, c2, c1, c0] = cs.map(|c| c.t());
+    let k = T::c(ISOLATED);
+    let sep = |lead: T, next: T, rest: [T; 3]| -> bool {
+        if next == T::ZERO {
+            return false;
+        }
+        let r = k * (next / lead).abs();
+        let [a, b, c] = rest.map(|x| (x / next).abs());
+        a <= r && b <= r * r && c <= r * r * r
+    };
+    let mut out = Quartic::empty();
+    let (x1, cubic) = if sep(c4, c3, [c2, c1, c0]) {
+        let g = -c3 / c4;
+        let x = newton(cs, g, g.abs() * T::HALF);
+        let q0 = -c0 / x;
+        let e1 = c1 - q0;
+        let q1 = -e1 / x;
+        let e2 = c2 - q1;
+        let q2 = -e2 / x;
+        (x, [c3 - q2, e2, e1, c0])
+    } else if sep(c0, c1, [c2, c3, c4]) {
+        let g = -c0 / c1;
+        let x = newton(cs, g, g.abs() * T::HALF);
+        let r2 = c3 + x * c4;
+        let r1 = c2 + x * r2;
+        (x, [c4, r2, r1, c1 + x * r1])
+    } else {
+        return None;
+    };
+    if !x1.is_finite() {
+        return None;
+    }
+    cubic_with_pair(cubic.map(Dd::new), &mut out).ok()?;
+    // Polish the cubic's real roots on p, each inside a quarter of its distance to the others.
+    let mut pol = out;
+    for (k, x) in pol.real.iter_mut().enumerate().take(out.nr) {
+        let mut d = (*x - x1).abs();
+        for (j, y) in out.real.iter().enumerate().take(out.nr) {
+            if j != k {
+                d = d.min((*x - *y).abs());
+            }
+        }
+        for z in out.cplx.iter().take(out.nc) {
+            d = d.min((*x - z.0).abs() + z.1);
+        }
+        *x = newton(cs, *x, d * T::c(0.25));
+    }
+    pol.push_real(x1);
+    pol.sort();
+    Some(pol)
+}
+
+fn solve_factored<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> (Quartic<T>, T) {
     let [c4, c3, c2, c1, c0] = *cs;
     let a4 = c4.t();
     let m = [c3.t() / a4, c2.t() / a4, c1.t() / a4, c0.t() / a4];
-    let (f, _err) = factor(&m);
+    let (f, ferr) = factor(&m);
     let [a1, b1, a2, b2] = f;
     let mut zs: Zs<T> = [(T::ZERO, T::ZERO); 4];
     let mut real_mask = [false; 4];
@@ -201,7 +321,7 @@ fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     if let Some(x0) = multiple_roots(cs, &mut zs, &mut real_mask, &mut fixed, nz) {
         if clusters {
             if let Some(q) = shifted(cs, x0) {
-                return q;
+                return (q, ferr);
             }
         }
     }
@@ -218,7 +338,7 @@ fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
         }
     }
     out.sort();
-    out
+    (out, ferr)
 }
 
 /// For each close pair (spread below a quarter of the distance to the other roots): x* = the
