@@ -816,3 +816,140 @@ fn quartic_complex_pairs() {
     // The pairs of these cases are well conditioned except Q11/Q12 (two close pairs).
     assert!(s.p99 <= 1e-6, "{s}");
 }
+
+/// The per-root backward error that the fuzz property `polyroots` asserts
+/// (fuzz/props/src/polyroots.rs): |p(x)| / (eps·Σ|cᵢ||x|ⁱ) of each returned root x of the exact
+/// coefficients the solver was given, p in MPFR. Budget 2d = 8 (Wilkinson: x is a root of a
+/// polynomial within 8 eps componentwise of the input; a correctly rounded root has up to d/2).
+const BACKWARD_BUDGET_EPS: f64 = 8.0;
+
+fn root_backward_eps<T: Real>(c: &[T], x: T) -> f64 {
+    let (v, s) = eval(&exact_t(c), &fl(Real::to_f64(x)));
+    let r = Float::with_val(PREC, v.abs_ref()) / s;
+    r.to_f64() / T::EPS.to_f64()
+}
+
+/// A set checked by backward error per root, root count against MPFR (a differing count only
+/// where the whole root set is within 8u normwise, as [`Outcome`] does) and the forward error
+/// budget of the other sets.
+fn assert_backward_set<T: Real>(label: &str, polys: &[Vec<T>]) {
+    assert!(!polys.is_empty());
+    let mut out = Outcome::new();
+    let mut worst = (0.0f64, String::new());
+    let mut be = vec![];
+    for c in polys {
+        let r = solve_t(c).unwrap_or_else(|e| panic!("{e:?} for {c:?}"));
+        for &x in &r {
+            let b = root_backward_eps(c, x);
+            if b > worst.0 {
+                worst = (b, format!("root {x:?} of {c:?}"));
+            }
+            be.push(b);
+        }
+        out.check(label, &exact_t(c), &r);
+    }
+    let s = Stats::of(&be);
+    println!(
+        "{label}: {} polynomials, backward error per root (eps) {s}; worst {}",
+        polys.len(),
+        worst.1
+    );
+    assert!(s.n > 0);
+    assert!(
+        s.max <= BACKWARD_BUDGET_EPS,
+        "{label}: backward error {:.2} eps > {BACKWARD_BUDGET_EPS}: {}",
+        s.max,
+        worst.1
+    );
+    assert_budget(&out, label);
+}
+
+/// Four roots clustered at a centre x0 (4 and log-uniform in ±[1e-3, 1e3]): half lead·(x − x0)⁴
+/// rounded and each coefficient perturbed by a relative amount log-uniform in [eps, 2^-6] (the
+/// shape of the fuzz findings: the cluster splits by the fourth root of the perturbation), half
+/// from four roots x0(1 + δᵢ), |δᵢ| ≤ ρ, ρ log-uniform in [eps^(1/2), 2^-6].
+fn fourfold_clusters<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let eps = T::EPS.to_f64();
+    (0..n)
+        .map(|i| {
+            let x0 = if i % 4 == 0 {
+                4.0
+            } else {
+                let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                s * rng.log_uniform(1e-3, 1e3)
+            };
+            let lead = rng.log_uniform(1e-2, 1e2);
+            if i % 2 == 0 {
+                let c = round_coeffs::<T>(&poly_from_factors(lead, &[x0; 4], &[]));
+                c.iter()
+                    .map(|&x| {
+                        let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                        let d = s * rng.log_uniform(eps, 1.0 / 64.0);
+                        T::c(Real::to_f64(x) * (1.0 + d))
+                    })
+                    .collect()
+            } else {
+                let rho = rng.log_uniform(eps.sqrt(), 1.0 / 64.0);
+                let r: Vec<f64> = (0..4)
+                    .map(|_| x0 * (1.0 + rng.uniform(-rho, rho)))
+                    .collect();
+                round_coeffs::<T>(&poly_from_factors(lead, &r, &[]))
+            }
+        })
+        .collect()
+}
+
+/// Coefficients with random signs and magnitudes 2^u, u uniform in [−e/8, e/8] (e = 1024 f64,
+/// 128 f32): every spread up to the fuzz property's checked domain 2^(e/4), including the
+/// Newton polygons with isolated extreme roots of the fuzz findings (c3, c1 ≫ c4, c2, c0).
+/// Every fourth polynomial has |c4|, |c2|, |c0| near 1 and |c3|, |c1| at 2^(e/8)·[2^-8, 1].
+fn wide_spread<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let l = if T::MANTISSA_DIGITS > 24 { 128.0 } else { 16.0 };
+    (0..n)
+        .map(|i| {
+            (0..5)
+                .map(|j| {
+                    let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                    let u = if i % 4 == 0 {
+                        if j % 2 == 1 {
+                            rng.uniform(l - 8.0, l)
+                        } else {
+                            rng.uniform(-1.0, 1.0)
+                        }
+                    } else {
+                        rng.uniform(-l, l)
+                    };
+                    T::c(s * u.exp2())
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn quartic_fourfold_cluster_f64() {
+    assert_backward_set(
+        "quartic fourfold cluster f64",
+        &fourfold_clusters::<f64>(21, 2000),
+    );
+}
+
+#[test]
+fn quartic_fourfold_cluster_f32() {
+    assert_backward_set(
+        "quartic fourfold cluster f32",
+        &fourfold_clusters::<f32>(22, 2000),
+    );
+}
+
+#[test]
+fn quartic_wide_spread_f64() {
+    assert_backward_set("quartic wide spread f64", &wide_spread::<f64>(23, 2000));
+}
+
+#[test]
+fn quartic_wide_spread_f32() {
+    assert_backward_set("quartic wide spread f32", &wide_spread::<f32>(24, 2000));
+}

@@ -200,27 +200,83 @@ fn worst_backward<T: Real>(cs: &[Dd<T>; 5], q: &Quartic<T>) -> T {
     w
 }
 
+/// Componentwise backward error of the whole root set, in eps: ĉ = c4·Π(x − rⱼ)·Π(x² − 2aₖx +
+/// aₖ² + bₖ²) against c, each |ĉᵢ − cᵢ| relative to the same product of the roots' magnitudes
+/// (the scale of ĉᵢ's rounding). It sees missing or spurious real roots, which the per-root
+/// residual does not (inside a cluster |p| is small everywhere). ∞ for fewer than four roots or
+/// a non-finite value.
+fn set_backward<T: Real>(cs: &[Dd<T>; 5], q: &Quartic<T>) -> T {
+    if q.nr + 2 * q.nc != 4 {
+        return T::infinity();
+    }
+    let [c4, _, _, _, _] = *cs;
+    let lead = c4.t();
+    // coefficients highest degree first, p (signed) and a (with the roots' magnitudes)
+    let mut p = [lead, T::ZERO, T::ZERO, T::ZERO, T::ZERO];
+    let mut a = [lead.abs(), T::ZERO, T::ZERO, T::ZERO, T::ZERO];
+    let mut deg = 0usize;
+    // multiply by (x + u1) [linear] or (x² + u1 x + u0) [quadratic], in place, highest first
+    let mut mul = |u1: T, u0: T, quad: bool, v1: T, v0: T| {
+        let k = if quad { 2 } else { 1 };
+        let mut np = [T::ZERO; 5];
+        let mut na = [T::ZERO; 5];
+        for i in 0..=deg.min(4) {
+            let (Some(&pi), Some(&ai)) = (p.get(i), a.get(i)) else {
+                continue;
+            };
+            // coefficient of x^(deg−i): times x^k, times u1 x^(k−1), times u0 (quadratic)
+            let terms = [(i, T::ONE, T::ONE), (i + 1, u1, v1), (i + 2, u0, v0)];
+            for (j, (idx, f, g)) in terms.iter().enumerate() {
+                if j > k {
+                    break;
+                }
+                if let (Some(x), Some(y)) = (np.get_mut(*idx), na.get_mut(*idx)) {
+                    *x = *x + pi * *f;
+                    *y = *y + ai * *g;
+                }
+            }
+        }
+        p = np;
+        a = na;
+        deg += k;
+    };
+    for r in q.real.iter().take(q.nr) {
+        mul(-*r, T::ZERO, false, r.abs(), T::ZERO);
+    }
+    for z in q.cplx.iter().take(q.nc) {
+        let m = z.0 * z.0 + z.1 * z.1;
+        mul(-(z.0 + z.0), m, true, (z.0 + z.0).abs(), m);
+    }
+    let mut e = T::ZERO;
+    for ((pi, ai), ci) in p.iter().zip(a.iter()).zip(cs.iter()) {
+        let d = (*pi - ci.t()).abs() / (T::EPS * ai.max(ci.hi.abs()));
+        e = e.max(if d.is_nan() { T::infinity() } else { d });
+    }
+    e
+}
+
 fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
-    let (q, ferr) = solve_factored(cs, clusters);
-    let w = worst_backward(cs, &q);
+    let q = solve_factored(cs, clusters);
     // Accepted: every real root within ACCEPT_EPS·eps·Σ|cᵢ||x|ⁱ (a correctly rounded simple root
-    // has at most (d/2)·eps = 2 eps) from a factorization that is not broken.
-    let accept = T::c(ACCEPT_EPS);
-    let broken = ferr.is_nan() || ferr > T::c(FACTOR_BROKEN);
-    if w <= accept && !broken {
+    // has at most (d/2)·eps = 2 eps) and the root set within SET_ACCEPT_EPS componentwise.
+    let w = worst_backward(cs, &q);
+    let sb = set_backward(cs, &q);
+    if w <= T::c(ACCEPT_EPS) && sb <= T::c(SET_ACCEPT_EPS) {
         return q;
     }
-    let mut best = (q, w);
+    // one figure of merit: the per-root residual, the set's error on the same scale
+    let score = |w: T, sb: T| -> T { w.max(sb * T::c(ACCEPT_EPS / SET_ACCEPT_EPS)) };
+    let mut best = (q, score(w, sb));
     let consider = |alt: Option<Quartic<T>>, best: &mut (Quartic<T>, T)| {
         if let Some(a) = alt {
-            let wa = worst_backward(cs, &a);
-            if wa < best.1 || (broken && wa <= accept) {
-                *best = (a, wa);
+            let sa = score(worst_backward(cs, &a), set_backward(cs, &a));
+            if sa < best.1 {
+                *best = (a, sa);
             }
         }
     };
     consider(split_isolated(cs), &mut best);
-    if clusters && best.1 > accept {
+    if clusters && best.1 > T::c(ACCEPT_EPS) {
         let [c4, c3, _, _, _] = *cs;
         let x0 = -(c3.t() / c4.t()) * T::c(0.25);
         consider(shifted(cs, x0), &mut best);
@@ -228,12 +284,12 @@ fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     best.0
 }
 
-/// Relative backward error (in eps) below which the factored roots are accepted.
+/// Relative backward error per real root (in eps) below which the factored roots are accepted.
 const ACCEPT_EPS: f64 = 4.0;
-/// Componentwise backward error of the factorization above which it is no factorization of the
-/// quartic at all (the resolvent's terms spread beyond the working range): 2^-20, the closeness
-/// at which [`crate::factor`] stops trying candidates.
-const FACTOR_BROKEN: f64 = 9.536_743_164_062_5e-7;
+/// Componentwise backward error of the root set (in eps, [`set_backward`]) below which the
+/// factored roots are accepted: the rebuilt coefficients carry up to 2d − 1 = 7 roundings of
+/// their own, twice that for the roots' errors.
+const SET_ACCEPT_EPS: f64 = 16.0;
 /// Separation (ratio of root magnitudes by the Newton polygon) below which an extreme root is
 /// split off: 2^-10.
 const ISOLATED: f64 = 9.765_625e-4;
@@ -295,11 +351,11 @@ fn split_isolated<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
     Some(pol)
 }
 
-fn solve_factored<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> (Quartic<T>, T) {
+fn solve_factored<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     let [c4, c3, c2, c1, c0] = *cs;
     let a4 = c4.t();
     let m = [c3.t() / a4, c2.t() / a4, c1.t() / a4, c0.t() / a4];
-    let (f, ferr) = factor(&m);
+    let (f, _) = factor(&m);
     let [a1, b1, a2, b2] = f;
     let mut zs: Zs<T> = [(T::ZERO, T::ZERO); 4];
     let mut real_mask = [false; 4];
@@ -321,7 +377,7 @@ fn solve_factored<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> (Quartic<T>, T) {
     if let Some(x0) = multiple_roots(cs, &mut zs, &mut real_mask, &mut fixed, nz) {
         if clusters {
             if let Some(q) = shifted(cs, x0) {
-                return (q, ferr);
+                return q;
             }
         }
     }
@@ -338,7 +394,7 @@ fn solve_factored<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> (Quartic<T>, T) {
         }
     }
     out.sort();
-    (out, ferr)
+    out
 }
 
 /// For each close pair (spread below a quarter of the distance to the other roots): x* = the
