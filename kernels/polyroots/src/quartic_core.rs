@@ -13,9 +13,11 @@
 //!    floor, the cluster is replaced by x* repeated m times. An exactly representable multiple
 //!    root of exact coefficients is therefore reported with its multiplicity.
 //! 7. Acceptance: every real root must have |p(x)| ≤ 4·eps·Σ|cᵢ||x|ⁱ (compensated Horner; a
-//!    correctly rounded simple root has at most 2 eps) and the factorization a componentwise
-//!    backward error ≤ 2^-20. Otherwise two alternatives are solved and the one with the
-//!    smallest worst backward error kept: an extreme root isolated by the Newton polygon
+//!    correctly rounded simple root has at most 2 eps), and the coefficients rebuilt from all
+//!    roots (real and complex) must lie within 16·eps of the products of the roots' magnitudes
+//!    (this sees missing or spurious real roots in a cluster, where |p| is small everywhere).
+//!    Otherwise two alternatives are solved and the one with the smallest backward error on
+//!    both measures kept: an extreme root isolated by the Newton polygon
 //!    (coefficients spread so far that the resolvent's terms lose all digits) is split off and
 //!    the cubic left by stable deflation solved; a cluster wider than step 6's threshold, where
 //!    the factor refinement stalls (its Jacobian, the resultant of the two factors, nearly
