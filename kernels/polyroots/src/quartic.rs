@@ -14,7 +14,7 @@ use elastica_real::Real;
 /// smallest componentwise backward error; cancellation-free quadratics with double-word
 /// discriminants; Newton polish of each real root with compensated residuals; exact multiple
 /// roots detected by the vanishing of the derivatives at the root of p^(m−1); a backward-error
-/// acceptance test on every real root (|p(x)| ≤ 4 eps·Σ|cᵢ||x|ⁱ) and on the whole root set (the
+/// acceptance test on every real root (|p(x)| ≤ 6 eps·Σ|cᵢ||x|ⁱ) and on the whole root set (the
 /// rebuilt coefficients within 16 eps), and where it fails, the split
 /// of a root isolated by the Newton polygon (coefficients spread beyond the resolvent's range)
 /// and the Taylor shift to the centroid (wide clusters), whichever has the smaller backward

@@ -12,10 +12,12 @@
 //!    compensated residuals): if p, …, p^(m−2) all vanish at x* to the double-word rounding
 //!    floor, the cluster is replaced by x* repeated m times. An exactly representable multiple
 //!    root of exact coefficients is therefore reported with its multiplicity.
-//! 7. Acceptance: every real root must have |p(x)| ≤ 4·eps·Σ|cᵢ||x|ⁱ (compensated Horner; a
-//!    correctly rounded simple root has at most 2 eps), and the coefficients rebuilt from all
-//!    roots (real and complex) must lie within 16·eps of the products of the roots' magnitudes
-//!    (this sees missing or spurious real roots in a cluster, where |p| is small everywhere).
+//! 7. Acceptance: every real root must have |p(x)| ≤ 6·eps·Σ|cᵢ||x|ⁱ (compensated Horner, or
+//!    plain Horner where its error bound already suffices; a correctly rounded simple root has
+//!    at most 2 eps), and, when two roots lie within 2^-3 of each other, the coefficients rebuilt
+//!    from all roots (real and complex) must lie within 16·eps of the products of the roots'
+//!    magnitudes (this sees missing or spurious real roots in a cluster, where |p| is small
+//!    everywhere).
 //!    Otherwise two alternatives are solved and the one with the smallest backward error on
 //!    both measures kept: an extreme root isolated by the Newton polygon
 //!    (coefficients spread so far that the resolvent's terms lose all digits) is split off and
@@ -186,17 +188,27 @@ fn quartic_inner<T: Real>(coef: [Dd<T>; 5], clusters: bool) -> Result<Quartic<T>
 type Zs<T> = [(T, T); 4];
 
 /// Largest relative backward error of the real roots of `q`: max |p(x)|/(eps·Σ|cᵢ||x|ⁱ) with
-/// p(x) by compensated Horner (∞ for a non-finite ratio).
-fn worst_backward<T: Real>(cs: &[Dd<T>; 5], q: &Quartic<T>) -> T {
+/// p(x) by compensated Horner (∞ for a non-finite ratio). With `filter`, a root whose plain
+/// Horner residual p̂ already shows |p(x)| ≤ ACCEPT_EPS·eps·Σ counts as |p̂|/(eps·Σ) +
+/// PLAIN_MARGIN_EPS without the compensated evaluation: |p̂ − p| ≤ γ₈·Σ = 4 eps·Σ (Higham,
+/// Accuracy and Stability, §5.1, degree 4) plus ½ eps·Σ for the coefficients' low words.
+fn worst_backward<T: Real>(cs: &[Dd<T>; 5], q: &Quartic<T>, filter: bool) -> T {
     let mut w = T::ZERO;
+    let margin = T::c(PLAIN_MARGIN_EPS);
     for x in q.real.iter().take(q.nr) {
-        let (v, _) = comp_horner(cs, *x);
         let ax = x.abs();
-        let mut s = T::ZERO;
+        let (mut s, mut ph) = (T::ZERO, T::ZERO);
         for ci in cs.iter() {
             s = s * ax + ci.hi.abs();
+            ph = ph * *x + ci.hi;
         }
-        let r = v.abs() / (T::EPS * s);
+        let es = T::EPS * s;
+        let plain = ph.abs() / es + margin;
+        let r = if filter && plain <= T::c(ACCEPT_EPS) {
+            plain
+        } else {
+            comp_horner(cs, *x).0.abs() / es
+        };
         w = w.max(if r.is_nan() { T::infinity() } else { r });
     }
     w
@@ -257,12 +269,43 @@ fn set_backward<T: Real>(cs: &[Dd<T>; 5], q: &Quartic<T>) -> T {
     e
 }
 
+/// Whether two of the roots (real or complex) lie within `CLOSE_ROOTS` of their magnitudes,
+/// where the per-root residual cannot tell a root from a spurious one and the set's backward
+/// error decides.
+fn has_close_roots<T: Real>(q: &Quartic<T>) -> bool {
+    let mut zs: Zs<T> = [(T::ZERO, T::ZERO); 4];
+    let mut mask = [false; 4];
+    let mut n = 0usize;
+    for r in q.real.iter().take(q.nr) {
+        push_z(&mut zs, &mut mask, &mut n, (*r, T::ZERO), true);
+    }
+    for z in q.cplx.iter().take(q.nc) {
+        push_z(&mut zs, &mut mask, &mut n, (z.0, z.1), false);
+        push_z(&mut zs, &mut mask, &mut n, (z.0, -z.1), false);
+    }
+    let tau = T::c(CLOSE_ROOTS);
+    for (j, a) in zs.iter().enumerate().take(n) {
+        for b in zs.iter().take(n).skip(j + 1) {
+            let d = (a.0 - b.0).abs() + (a.1 - b.1).abs();
+            if d <= tau * (a.0.abs() + a.1.abs() + b.0.abs() + b.1.abs()) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
 fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     let q = solve_factored(cs, clusters);
     // Accepted: every real root within ACCEPT_EPS·eps·Σ|cᵢ||x|ⁱ (a correctly rounded simple root
     // has at most (d/2)·eps = 2 eps) and the root set within SET_ACCEPT_EPS componentwise.
-    let w = worst_backward(cs, &q);
-    let sb = set_backward(cs, &q);
+    let w = worst_backward(cs, &q, true);
+    let near = has_close_roots(&q);
+    let sb = if near || q.nr + 2 * q.nc != 4 {
+        set_backward(cs, &q)
+    } else {
+        T::ZERO
+    };
     if w <= T::c(ACCEPT_EPS) && sb <= T::c(SET_ACCEPT_EPS) {
         return q;
     }
@@ -271,7 +314,7 @@ fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     let mut best = (q, score(w, sb));
     let consider = |alt: Option<Quartic<T>>, best: &mut (Quartic<T>, T)| {
         if let Some(a) = alt {
-            let sa = score(worst_backward(cs, &a), set_backward(cs, &a));
+            let sa = score(worst_backward(cs, &a, false), set_backward(cs, &a));
             if sa < best.1 {
                 *best = (a, sa);
             }
@@ -286,8 +329,17 @@ fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     best.0
 }
 
-/// Relative backward error per real root (in eps) below which the factored roots are accepted.
-const ACCEPT_EPS: f64 = 4.0;
+/// Relative distance of two roots below which the root set's backward error is checked: 2^-3
+/// (the four-fold clusters of `host-tests/tests/polyroots.rs` split by up to (2^-6)^(1/4) ≈ 0.35
+/// relative, their closest pair by far less).
+const CLOSE_ROOTS: f64 = 0.125;
+/// Relative backward error per real root (in eps) below which the factored roots are accepted:
+/// 6, above the floor of a correctly rounded root ((d/2)·eps = 2 eps) by the plain-Horner
+/// filter's margin, below the 2d = 8 eps of Wilkinson's bound that the fuzz property asserts.
+const ACCEPT_EPS: f64 = 6.0;
+/// The plain-Horner filter's error bound in eps·Σ|cᵢ||x|ⁱ: γ₈ = 4 (degree 4) plus ½ for the
+/// coefficients' low words, rounded up.
+const PLAIN_MARGIN_EPS: f64 = 4.5;
 /// Componentwise backward error of the root set (in eps, [`set_backward`]) below which the
 /// factored roots are accepted: the rebuilt coefficients carry up to 2d − 1 = 7 roundings of
 /// their own, twice that for the roots' errors.
