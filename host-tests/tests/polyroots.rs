@@ -953,3 +953,52 @@ fn quartic_wide_spread_f64() {
 fn quartic_wide_spread_f32() {
     assert_backward_set("quartic wide spread f32", &wide_spread::<f32>(24, 2000));
 }
+
+/// Three roots clustered at x0 (perturbed as in [`fourfold_clusters`]) and one more root at
+/// x0·k, k log-uniform in ±[2^-6, 2^6]: the cluster off the centroid.
+fn threefold_clusters<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let eps = T::EPS.to_f64();
+    (0..n)
+        .map(|i| {
+            let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let x0 = s * rng.log_uniform(1e-3, 1e3);
+            let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let far = x0 * s * rng.log_uniform(1.0 / 64.0, 64.0);
+            let lead = rng.log_uniform(1e-2, 1e2);
+            if i % 2 == 0 {
+                let c = round_coeffs::<T>(&poly_from_factors(lead, &[x0, x0, x0, far], &[]));
+                c.iter()
+                    .map(|&x| {
+                        let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                        let d = s * rng.log_uniform(eps, 1.0 / 64.0);
+                        T::c(Real::to_f64(x) * (1.0 + d))
+                    })
+                    .collect()
+            } else {
+                let rho = rng.log_uniform(eps.sqrt(), 1.0 / 64.0);
+                let mut r: Vec<f64> = (0..3)
+                    .map(|_| x0 * (1.0 + rng.uniform(-rho, rho)))
+                    .collect();
+                r.push(far);
+                round_coeffs::<T>(&poly_from_factors(lead, &r, &[]))
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn quartic_threefold_cluster_f64() {
+    assert_backward_set(
+        "quartic threefold cluster f64",
+        &threefold_clusters::<f64>(25, 2000),
+    );
+}
+
+#[test]
+fn quartic_threefold_cluster_f32() {
+    assert_backward_set(
+        "quartic threefold cluster f32",
+        &threefold_clusters::<f32>(26, 2000),
+    );
+}
