@@ -273,21 +273,32 @@ fn set_backward<T: Real>(cs: &[Dd<T>; 5], q: &Quartic<T>) -> T {
 /// where the per-root residual cannot tell a root from a spurious one and the set's backward
 /// error decides.
 fn has_close_roots<T: Real>(q: &Quartic<T>) -> bool {
-    let mut zs: Zs<T> = [(T::ZERO, T::ZERO); 4];
-    let mut mask = [false; 4];
-    let mut n = 0usize;
-    for r in q.real.iter().take(q.nr) {
-        push_z(&mut zs, &mut mask, &mut n, (*r, T::ZERO), true);
-    }
-    for z in q.cplx.iter().take(q.nc) {
-        push_z(&mut zs, &mut mask, &mut n, (z.0, z.1), false);
-        push_z(&mut zs, &mut mask, &mut n, (z.0, -z.1), false);
-    }
     let tau = T::c(CLOSE_ROOTS);
-    for (j, a) in zs.iter().enumerate().take(n) {
-        for b in zs.iter().take(n).skip(j + 1) {
-            let d = (a.0 - b.0).abs() + (a.1 - b.1).abs();
-            if d <= tau * (a.0.abs() + a.1.abs() + b.0.abs() + b.1.abs()) {
+    let near = |a: (T, T), b: (T, T)| {
+        (a.0 - b.0).abs() + (a.1 - b.1).abs()
+            <= tau * (a.0.abs() + a.1.abs() + b.0.abs() + b.1.abs())
+    };
+    let (nr, nc) = (q.nr.min(4), q.nc.min(2));
+    // Real roots are sorted: for two of one sign the relative distance grows with the gap, so
+    // neighbours suffice (of opposite signs they are never within 2^-3).
+    for w in q.real.windows(2).take(nr.saturating_sub(1)) {
+        if let [a, b] = *w {
+            if near((a, T::ZERO), (b, T::ZERO)) {
+                return true;
+            }
+        }
+    }
+    for (k, z) in q.cplx.iter().enumerate().take(nc) {
+        if near(*z, (z.0, -z.1)) {
+            return true;
+        }
+        for r in q.real.iter().take(nr) {
+            if near(*z, (*r, T::ZERO)) {
+                return true;
+            }
+        }
+        if let Some(w) = q.cplx.get(k + 1).filter(|_| k + 1 < nc) {
+            if near(*z, *w) || near(*z, (w.0, -w.1)) {
                 return true;
             }
         }
