@@ -1002,3 +1002,43 @@ fn quartic_threefold_cluster_f32() {
         &threefold_clusters::<f32>(26, 2000),
     );
 }
+
+/// Even-dominant quartics: |c4|, |c0| = 2^u, u uniform in [−4, 4], c2 the same or 2^-(e/8)·that
+/// (every other polynomial), and odd coefficients c3, c1 at 2^-u, u uniform in [e/16, e/8]
+/// (e = 1024 f64, 128 f32): all four roots near |c0/c4|^(1/4), the odd terms negligible there,
+/// the factorization's α's tiny (the fuzz finding of 1000x⁴ + 3.3e-57x³ − 2.3e-37x² + 1e-18x − 4).
+fn even_dominant<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let l = if T::MANTISSA_DIGITS > 24 { 128.0 } else { 16.0 };
+    (0..n)
+        .map(|i| {
+            let mut sgn = || if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let (s4, s3, s2, s1, s0) = (sgn(), sgn(), sgn(), sgn(), sgn());
+            let c2 = if i % 2 == 0 {
+                rng.uniform(-4.0, 4.0)
+            } else {
+                -rng.uniform(l / 2.0, l)
+            };
+            [
+                s4 * rng.uniform(-4.0, 4.0).exp2(),
+                s3 * (-rng.uniform(l / 2.0, l)).exp2(),
+                s2 * c2.exp2(),
+                s1 * (-rng.uniform(l / 2.0, l)).exp2(),
+                s0 * rng.uniform(-4.0, 4.0).exp2(),
+            ]
+            .iter()
+            .map(|&x| T::c(x))
+            .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn quartic_even_dominant_f64() {
+    assert_backward_set("quartic even dominant f64", &even_dominant::<f64>(27, 2000));
+}
+
+#[test]
+fn quartic_even_dominant_f32() {
+    assert_backward_set("quartic even dominant f32", &even_dominant::<f32>(28, 2000));
+}

@@ -16,9 +16,9 @@ use elastica_real::Real;
 /// roots detected by the vanishing of the derivatives at the root of p^(m−1); a backward-error
 /// acceptance test on every real root (|p(x)| ≤ 6 eps·Σ|cᵢ||x|ⁱ) and on the whole root set (the
 /// rebuilt coefficients within 16 eps), and where it fails, the split
-/// of a root isolated by the Newton polygon (coefficients spread beyond the resolvent's range)
-/// and the Taylor shift to the centroid (wide clusters), whichever has the smaller backward
-/// error. `c4 = 0` reduces to the cubic, `c0 = 0` to the root 0 and a cubic.
+/// of a root isolated by the Newton polygon (coefficients spread beyond the resolvent's range),
+/// the even part as a quadratic in x² (negligible odd terms) and the Taylor shift to the
+/// centroid (wide clusters), whichever has the smallest backward error. `c4 = 0` reduces to the cubic, `c0 = 0` to the root 0 and a cubic.
 ///
 /// Domain: finite coefficients, not all zero; roots beyond `T::MAX` are omitted.
 ///

@@ -18,12 +18,14 @@
 //!    from all roots (real and complex) must lie within 16·eps of the products of the roots'
 //!    magnitudes (this sees missing or spurious real roots in a cluster, where |p| is small
 //!    everywhere).
-//!    Otherwise two alternatives are solved and the one with the smallest backward error on
-//!    both measures kept: an extreme root isolated by the Newton polygon
+//!    Otherwise up to three alternatives are solved and the one with the smallest backward
+//!    error on both measures kept: an extreme root isolated by the Newton polygon
 //!    (coefficients spread so far that the resolvent's terms lose all digits) is split off and
-//!    the cubic left by stable deflation solved; a cluster wider than step 6's threshold, where
-//!    the factor refinement stalls (its Jacobian, the resultant of the two factors, nearly
-//!    vanishes), is solved after the Taylor shift to the centroid −c3/(4c4).
+//!    the cubic left by stable deflation solved; the even part c4x⁴ + c2x² + c0 is solved as a
+//!    quadratic in x² (odd terms negligible at the roots, where the factorization's relative
+//!    measure of its tiny α's fails); a cluster wider than step 6's threshold, where the factor
+//!    refinement stalls (its Jacobian, the resultant of the two factors, nearly vanishes), is
+//!    solved after the Taylor shift to the centroid −c3/(4c4).
 
 use crate::cubic_core::cubic_core;
 use crate::eft::{comp_horner, comp_horner_dd, Dd};
@@ -332,6 +334,9 @@ fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
         }
     };
     consider(split_isolated(cs), &mut best);
+    if best.1 > T::c(ACCEPT_EPS) {
+        consider(even_part(cs), &mut best);
+    }
     if clusters && best.1 > T::c(ACCEPT_EPS) {
         let [c4, c3, _, _, _] = *cs;
         let x0 = -(c3.t() / c4.t()) * T::c(0.25);
@@ -397,23 +402,62 @@ fn split_isolated<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
         return None;
     }
     cubic_with_pair(cubic.map(Dd::new), &mut out).ok()?;
-    // Polish the cubic's real roots on p, each inside a quarter of its distance to the others.
-    let mut pol = out;
-    for (k, x) in pol.real.iter_mut().enumerate().take(out.nr) {
-        let mut d = (*x - x1).abs();
-        for (j, y) in out.real.iter().enumerate().take(out.nr) {
+    out.push_real(x1);
+    Some(polish_reals(cs, out))
+}
+
+/// Each real root of `q` polished by Newton on p inside a quarter of its distance to the other
+/// roots; sorted.
+fn polish_reals<T: Real>(cs: &[Dd<T>; 5], q: Quartic<T>) -> Quartic<T> {
+    let mut pol = q;
+    for (k, x) in pol.real.iter_mut().enumerate().take(q.nr) {
+        let mut d = T::infinity();
+        for (j, y) in q.real.iter().enumerate().take(q.nr) {
             if j != k {
                 d = d.min((*x - *y).abs());
             }
         }
-        for z in out.cplx.iter().take(out.nc) {
+        for z in q.cplx.iter().take(q.nc) {
             d = d.min((*x - z.0).abs() + z.1);
         }
         *x = newton(cs, *x, d * T::c(0.25));
     }
-    pol.push_real(x1);
     pol.sort();
-    Some(pol)
+    pol
+}
+
+/// The roots of the even part c4 x⁴ + c2 x² + c0 (the quadratic in x², then ±√ of its roots,
+/// complex ones by the principal square root), real ones polished on p: the answer when the odd
+/// terms are negligible at the roots, where the resolvent's relative measures of the tiny α's
+/// fail.
+fn even_part<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
+    let [c4, _, c2, _, c0] = *cs;
+    let q = quad_core([c4, c2, c0]).ok()?;
+    let mut out = Quartic::empty();
+    if let Some((re, im)) = q.complex {
+        // √(re + i·im) = u + i·v, u = √((|y| + re)/2) (or v first when re < 0), v = im/(2u)
+        let m = re.hypot(im);
+        let (u, v) = if re >= T::ZERO {
+            let u = ((m + re) * T::HALF).sqrt();
+            (u, im / (u + u))
+        } else {
+            let v = ((m - re) * T::HALF).sqrt();
+            (im / (v + v), v)
+        };
+        out.push_cplx(u, v);
+        out.push_cplx(-u, v);
+    } else {
+        for y in q.roots.iter().take(q.len) {
+            let r = y.abs().sqrt();
+            if *y >= T::ZERO {
+                out.push_real(-r);
+                out.push_real(r);
+            } else {
+                out.push_cplx(T::ZERO, r);
+            }
+        }
+    }
+    Some(polish_reals(cs, out))
 }
 
 fn solve_factored<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
