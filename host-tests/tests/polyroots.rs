@@ -1042,3 +1042,46 @@ fn quartic_even_dominant_f64() {
 fn quartic_even_dominant_f32() {
     assert_backward_set("quartic even dominant f32", &even_dominant::<f32>(28, 2000));
 }
+
+/// Two pairs far apart (a Newton-polygon vertex at c2): a small real pair x0(1 ± δ), |x0| in
+/// [1/2, 2], δ log-uniform in [eps^(1/2), 2^-4] (or a complex pair x0 ± i·δx0), and a large
+/// pair at R = 2^u, u uniform in [e/64, e/16] (e = 1024 f64, 128 f32), real ±R·(1, k) or complex
+/// (the fuzz finding 4.9e-33x⁴ + 4.9e-33x³ − x² − 2x − 1, a close pair at −1 next to ±1.4e16).
+fn pairs_apart<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let eps = T::EPS.to_f64();
+    let l = if T::MANTISSA_DIGITS > 24 { 128.0 } else { 16.0 };
+    (0..n)
+        .map(|i| {
+            let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let x0 = s * rng.log_uniform(0.5, 2.0);
+            let d = rng.log_uniform(eps.sqrt(), 1.0 / 16.0);
+            let big = rng.uniform(l / 8.0, l / 2.0).exp2();
+            let k = if rng.unit() < 0.5 { -1.0 } else { 1.0 } * rng.log_uniform(0.5, 2.0);
+            let mut real = vec![];
+            let mut pairs = vec![];
+            if i % 3 == 2 {
+                pairs.push((x0, d * x0.abs()));
+            } else {
+                real.extend([x0 * (1.0 - d), x0 * (1.0 + d)]);
+            }
+            if i % 2 == 1 {
+                pairs.push((big * k * 0.5, big));
+            } else {
+                real.extend([big, big * k]);
+            }
+            let lead = rng.log_uniform(1e-2, 1e2);
+            round_coeffs::<T>(&poly_from_factors(lead, &real, &pairs))
+        })
+        .collect()
+}
+
+#[test]
+fn quartic_pairs_apart_f64() {
+    assert_backward_set("quartic pairs apart f64", &pairs_apart::<f64>(29, 2000));
+}
+
+#[test]
+fn quartic_pairs_apart_f32() {
+    assert_backward_set("quartic pairs apart f32", &pairs_apart::<f32>(30, 2000));
+}

@@ -17,8 +17,9 @@ use elastica_real::Real;
 /// acceptance test on every real root (|p(x)| ≤ 6 eps·Σ|cᵢ||x|ⁱ) and on the whole root set (the
 /// rebuilt coefficients within 16 eps), and where it fails, the split
 /// of a root isolated by the Newton polygon (coefficients spread beyond the resolvent's range),
-/// the even part as a quadratic in x² (negligible odd terms) and the Taylor shift to the
-/// centroid (wide clusters), whichever has the smallest backward error. `c4 = 0` reduces to the cubic, `c0 = 0` to the root 0 and a cubic.
+/// the even part as a quadratic in x² (negligible odd terms), the two quadratics of a dominant
+/// c2 (pairs far apart) and the Taylor shift to the centroid (wide clusters), whichever has the
+/// smallest backward error. `c4 = 0` reduces to the cubic, `c0 = 0` to the root 0 and a cubic.
 ///
 /// Domain: finite coefficients, not all zero; roots beyond `T::MAX` are omitted.
 ///

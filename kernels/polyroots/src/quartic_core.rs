@@ -18,12 +18,13 @@
 //!    from all roots (real and complex) must lie within 16·eps of the products of the roots'
 //!    magnitudes (this sees missing or spurious real roots in a cluster, where |p| is small
 //!    everywhere).
-//!    Otherwise up to three alternatives are solved and the one with the smallest backward
+//!    Otherwise up to four alternatives are solved and the one with the smallest backward
 //!    error on both measures kept: an extreme root isolated by the Newton polygon
 //!    (coefficients spread so far that the resolvent's terms lose all digits) is split off and
 //!    the cubic left by stable deflation solved; the even part c4x⁴ + c2x² + c0 is solved as a
 //!    quadratic in x² (odd terms negligible at the roots, where the factorization's relative
-//!    measure of its tiny α's fails); a cluster wider than step 6's threshold, where the factor
+//!    measure of its tiny α's fails); the two pairs of a dominant c2 come from c4x² + c3x + c2
+//!    and c2x² + c1x + c0 without refinement; a cluster wider than step 6's threshold, where the factor
 //!    refinement stalls (its Jacobian, the resultant of the two factors, nearly vanishes), is
 //!    solved after the Taylor shift to the centroid −c3/(4c4).
 
@@ -337,6 +338,9 @@ fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     if best.1 > T::c(ACCEPT_EPS) {
         consider(even_part(cs), &mut best);
     }
+    if best.1 > T::c(ACCEPT_EPS) {
+        consider(middle_split(cs), &mut best);
+    }
     if clusters && best.1 > T::c(ACCEPT_EPS) {
         let [c4, c3, _, _, _] = *cs;
         let x0 = -(c3.t() / c4.t()) * T::c(0.25);
@@ -424,6 +428,25 @@ fn polish_reals<T: Real>(cs: &[Dd<T>; 5], q: Quartic<T>) -> Quartic<T> {
     }
     pol.sort();
     pol
+}
+
+/// The roots of c4 x² + c3 x + c2 (the large pair) and of c2 x² + c1 x + c0 (the small pair),
+/// real ones polished on p: the split at a dominant middle coefficient (the Newton polygon has a
+/// vertex at c2 with the two pairs far apart), solved without the factor refinement, which can
+/// lose a close small pair next to a huge one.
+fn middle_split<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
+    let [c4, c3, c2, c1, c0] = *cs;
+    let mut out = Quartic::empty();
+    for q in [quad_core([c4, c3, c2]).ok()?, quad_core([c2, c1, c0]).ok()?] {
+        if let Some((re, im)) = q.complex {
+            out.push_cplx(re, im);
+        } else {
+            for r in q.roots.iter().take(q.len) {
+                out.push_real(*r);
+            }
+        }
+    }
+    Some(polish_reals(cs, out))
 }
 
 /// The roots of the even part c4 x⁴ + c2 x² + c0 (the quadratic in x², then ±√ of its roots,
