@@ -326,11 +326,18 @@ fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     // one figure of merit: the per-root residual, the set's error on the same scale
     let score = |w: T, sb: T| -> T { w.max(sb * T::c(ACCEPT_EPS / SET_ACCEPT_EPS)) };
     let mut best = (q, score(w, sb));
-    let consider = |alt: Option<Quartic<T>>, best: &mut (Quartic<T>, T)| {
+    let mut best_w = w;
+    let accept = T::c(ACCEPT_EPS);
+    // An alternative replaces the best only if its score is smaller and its worst real root
+    // stays acceptable (or improves): a near-multiple pair's set error (√eps conditioning of the
+    // computed pair) must not buy a real root with a larger residual.
+    let mut consider = |alt: Option<Quartic<T>>, best: &mut (Quartic<T>, T)| {
         if let Some(a) = alt {
-            let sa = score(worst_backward(cs, &a, false), set_backward(cs, &a));
-            if sa < best.1 {
+            let wa = worst_backward(cs, &a, false);
+            let sa = score(wa, set_backward(cs, &a));
+            if sa < best.1 && (wa <= accept || wa < best_w) {
                 *best = (a, sa);
+                best_w = wa;
             }
         }
     };
