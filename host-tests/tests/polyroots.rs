@@ -816,3 +816,272 @@ fn quartic_complex_pairs() {
     // The pairs of these cases are well conditioned except Q11/Q12 (two close pairs).
     assert!(s.p99 <= 1e-6, "{s}");
 }
+
+/// The per-root backward error that the fuzz property `polyroots` asserts
+/// (fuzz/props/src/polyroots.rs): |p(x)| / (eps·Σ|cᵢ||x|ⁱ) of each returned root x of the exact
+/// coefficients the solver was given, p in MPFR. Budget 2d = 8 (Wilkinson: x is a root of a
+/// polynomial within 8 eps componentwise of the input; a correctly rounded root has up to d/2).
+const BACKWARD_BUDGET_EPS: f64 = 8.0;
+
+fn root_backward_eps<T: Real>(c: &[T], x: T) -> f64 {
+    let (v, s) = eval(&exact_t(c), &fl(Real::to_f64(x)));
+    let r = Float::with_val(PREC, v.abs_ref()) / s;
+    r.to_f64() / T::EPS.to_f64()
+}
+
+/// A set checked by backward error per root, root count against MPFR (a differing count only
+/// where the whole root set is within 8u normwise, as [`Outcome`] does) and the forward error
+/// budget of the other sets.
+fn assert_backward_set<T: Real>(label: &str, polys: &[Vec<T>]) {
+    assert!(!polys.is_empty());
+    let mut out = Outcome::new();
+    let mut worst = (0.0f64, String::new());
+    let mut be = vec![];
+    for c in polys {
+        let r = solve_t(c).unwrap_or_else(|e| panic!("{e:?} for {c:?}"));
+        for &x in &r {
+            let b = root_backward_eps(c, x);
+            if b > worst.0 {
+                worst = (b, format!("root {x:?} of {c:?}"));
+            }
+            be.push(b);
+        }
+        out.check(label, &exact_t(c), &r);
+    }
+    let s = Stats::of(&be);
+    println!(
+        "{label}: {} polynomials, backward error per root (eps) {s}; worst {}",
+        polys.len(),
+        worst.1
+    );
+    assert!(s.n > 0);
+    assert!(
+        s.max <= BACKWARD_BUDGET_EPS,
+        "{label}: backward error {:.2} eps > {BACKWARD_BUDGET_EPS}: {}",
+        s.max,
+        worst.1
+    );
+    assert_budget(&out, label);
+}
+
+/// Four roots clustered at a centre x0 (4 and log-uniform in ±[1e-3, 1e3]): half lead·(x − x0)⁴
+/// rounded and each coefficient perturbed by a relative amount log-uniform in [eps, 2^-6] (the
+/// shape of the fuzz findings: the cluster splits by the fourth root of the perturbation), half
+/// from four roots x0(1 + δᵢ), |δᵢ| ≤ ρ, ρ log-uniform in [eps^(1/2), 2^-6].
+fn fourfold_clusters<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let eps = T::EPS.to_f64();
+    (0..n)
+        .map(|i| {
+            let x0 = if i % 4 == 0 {
+                4.0
+            } else {
+                let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                s * rng.log_uniform(1e-3, 1e3)
+            };
+            let lead = rng.log_uniform(1e-2, 1e2);
+            if i % 2 == 0 {
+                let c = round_coeffs::<T>(&poly_from_factors(lead, &[x0; 4], &[]));
+                c.iter()
+                    .map(|&x| {
+                        let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                        let d = s * rng.log_uniform(eps, 1.0 / 64.0);
+                        T::c(Real::to_f64(x) * (1.0 + d))
+                    })
+                    .collect()
+            } else {
+                let rho = rng.log_uniform(eps.sqrt(), 1.0 / 64.0);
+                let r: Vec<f64> = (0..4)
+                    .map(|_| x0 * (1.0 + rng.uniform(-rho, rho)))
+                    .collect();
+                round_coeffs::<T>(&poly_from_factors(lead, &r, &[]))
+            }
+        })
+        .collect()
+}
+
+/// Coefficients with random signs and magnitudes 2^u, u uniform in [−e/8, e/8] (e = 1024 f64,
+/// 128 f32): every spread up to the fuzz property's checked domain 2^(e/4), including the
+/// Newton polygons with isolated extreme roots of the fuzz findings (c3, c1 ≫ c4, c2, c0).
+/// Every fourth polynomial has |c4|, |c2|, |c0| near 1 and |c3|, |c1| at 2^(e/8)·[2^-8, 1].
+fn wide_spread<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let l = if T::MANTISSA_DIGITS > 24 { 128.0 } else { 16.0 };
+    (0..n)
+        .map(|i| {
+            (0..5)
+                .map(|j| {
+                    let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                    let u = if i % 4 == 0 {
+                        if j % 2 == 1 {
+                            rng.uniform(l - 8.0, l)
+                        } else {
+                            rng.uniform(-1.0, 1.0)
+                        }
+                    } else {
+                        rng.uniform(-l, l)
+                    };
+                    T::c(s * u.exp2())
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn quartic_fourfold_cluster_f64() {
+    assert_backward_set(
+        "quartic fourfold cluster f64",
+        &fourfold_clusters::<f64>(21, 2000),
+    );
+}
+
+#[test]
+fn quartic_fourfold_cluster_f32() {
+    assert_backward_set(
+        "quartic fourfold cluster f32",
+        &fourfold_clusters::<f32>(22, 2000),
+    );
+}
+
+#[test]
+fn quartic_wide_spread_f64() {
+    assert_backward_set("quartic wide spread f64", &wide_spread::<f64>(23, 2000));
+}
+
+#[test]
+fn quartic_wide_spread_f32() {
+    assert_backward_set("quartic wide spread f32", &wide_spread::<f32>(24, 2000));
+}
+
+/// Three roots clustered at x0 (perturbed as in [`fourfold_clusters`]) and one more root at
+/// x0·k, k log-uniform in ±[2^-6, 2^6]: the cluster off the centroid.
+fn threefold_clusters<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let eps = T::EPS.to_f64();
+    (0..n)
+        .map(|i| {
+            let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let x0 = s * rng.log_uniform(1e-3, 1e3);
+            let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let far = x0 * s * rng.log_uniform(1.0 / 64.0, 64.0);
+            let lead = rng.log_uniform(1e-2, 1e2);
+            if i % 2 == 0 {
+                let c = round_coeffs::<T>(&poly_from_factors(lead, &[x0, x0, x0, far], &[]));
+                c.iter()
+                    .map(|&x| {
+                        let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                        let d = s * rng.log_uniform(eps, 1.0 / 64.0);
+                        T::c(Real::to_f64(x) * (1.0 + d))
+                    })
+                    .collect()
+            } else {
+                let rho = rng.log_uniform(eps.sqrt(), 1.0 / 64.0);
+                let mut r: Vec<f64> = (0..3)
+                    .map(|_| x0 * (1.0 + rng.uniform(-rho, rho)))
+                    .collect();
+                r.push(far);
+                round_coeffs::<T>(&poly_from_factors(lead, &r, &[]))
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn quartic_threefold_cluster_f64() {
+    assert_backward_set(
+        "quartic threefold cluster f64",
+        &threefold_clusters::<f64>(25, 2000),
+    );
+}
+
+#[test]
+fn quartic_threefold_cluster_f32() {
+    assert_backward_set(
+        "quartic threefold cluster f32",
+        &threefold_clusters::<f32>(26, 2000),
+    );
+}
+
+/// Even-dominant quartics: |c4|, |c0| = 2^u, u uniform in [−4, 4], c2 the same or 2^-(e/8)·that
+/// (every other polynomial), and odd coefficients c3, c1 at 2^-u, u uniform in [e/16, e/8]
+/// (e = 1024 f64, 128 f32): all four roots near |c0/c4|^(1/4), the odd terms negligible there,
+/// the factorization's α's tiny (the fuzz finding of 1000x⁴ + 3.3e-57x³ − 2.3e-37x² + 1e-18x − 4).
+fn even_dominant<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let l = if T::MANTISSA_DIGITS > 24 { 128.0 } else { 16.0 };
+    (0..n)
+        .map(|i| {
+            let mut sgn = || if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let (s4, s3, s2, s1, s0) = (sgn(), sgn(), sgn(), sgn(), sgn());
+            let c2 = if i % 2 == 0 {
+                rng.uniform(-4.0, 4.0)
+            } else {
+                -rng.uniform(l / 2.0, l)
+            };
+            [
+                s4 * rng.uniform(-4.0, 4.0).exp2(),
+                s3 * (-rng.uniform(l / 2.0, l)).exp2(),
+                s2 * c2.exp2(),
+                s1 * (-rng.uniform(l / 2.0, l)).exp2(),
+                s0 * rng.uniform(-4.0, 4.0).exp2(),
+            ]
+            .iter()
+            .map(|&x| T::c(x))
+            .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn quartic_even_dominant_f64() {
+    assert_backward_set("quartic even dominant f64", &even_dominant::<f64>(27, 2000));
+}
+
+#[test]
+fn quartic_even_dominant_f32() {
+    assert_backward_set("quartic even dominant f32", &even_dominant::<f32>(28, 2000));
+}
+
+/// Two pairs far apart (a Newton-polygon vertex at c2): a small real pair x0(1 ± δ), |x0| in
+/// [1/2, 2], δ log-uniform in [eps^(1/2), 2^-4] (or a complex pair x0 ± i·δx0), and a large
+/// pair at R = 2^u, u uniform in [e/64, e/16] (e = 1024 f64, 128 f32), real ±R·(1, k) or complex
+/// (the fuzz finding 4.9e-33x⁴ + 4.9e-33x³ − x² − 2x − 1, a close pair at −1 next to ±1.4e16).
+fn pairs_apart<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let eps = T::EPS.to_f64();
+    let l = if T::MANTISSA_DIGITS > 24 { 128.0 } else { 16.0 };
+    (0..n)
+        .map(|i| {
+            let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let x0 = s * rng.log_uniform(0.5, 2.0);
+            let d = rng.log_uniform(eps.sqrt(), 1.0 / 16.0);
+            let big = rng.uniform(l / 8.0, l / 2.0).exp2();
+            let k = if rng.unit() < 0.5 { -1.0 } else { 1.0 } * rng.log_uniform(0.5, 2.0);
+            let mut real = vec![];
+            let mut pairs = vec![];
+            if i % 3 == 2 {
+                pairs.push((x0, d * x0.abs()));
+            } else {
+                real.extend([x0 * (1.0 - d), x0 * (1.0 + d)]);
+            }
+            if i % 2 == 1 {
+                pairs.push((big * k * 0.5, big));
+            } else {
+                real.extend([big, big * k]);
+            }
+            let lead = rng.log_uniform(1e-2, 1e2);
+            round_coeffs::<T>(&poly_from_factors(lead, &real, &pairs))
+        })
+        .collect()
+}
+
+#[test]
+fn quartic_pairs_apart_f64() {
+    assert_backward_set("quartic pairs apart f64", &pairs_apart::<f64>(29, 2000));
+}
+
+#[test]
+fn quartic_pairs_apart_f32() {
+    assert_backward_set("quartic pairs apart f32", &pairs_apart::<f32>(30, 2000));
+}

@@ -12,6 +12,21 @@
 //!    compensated residuals): if p, …, p^(m−2) all vanish at x* to the double-word rounding
 //!    floor, the cluster is replaced by x* repeated m times. An exactly representable multiple
 //!    root of exact coefficients is therefore reported with its multiplicity.
+//! 7. Acceptance: every real root must have |p(x)| ≤ 6·eps·Σ|cᵢ||x|ⁱ (compensated Horner, or
+//!    plain Horner where its error bound already suffices; a correctly rounded simple root has
+//!    at most 2 eps), and, when two roots lie within 2^-3 of each other, the coefficients rebuilt
+//!    from all roots (real and complex) must lie within 16·eps of the products of the roots'
+//!    magnitudes (this sees missing or spurious real roots in a cluster, where |p| is small
+//!    everywhere).
+//!    Otherwise up to four alternatives are solved and the one with the smallest backward
+//!    error on both measures kept: an extreme root isolated by the Newton polygon
+//!    (coefficients spread so far that the resolvent's terms lose all digits) is split off and
+//!    the cubic left by stable deflation solved; the even part c4x⁴ + c2x² + c0 is solved as a
+//!    quadratic in x² (odd terms negligible at the roots, where the factorization's relative
+//!    measure of its tiny α's fails); the two pairs of a dominant c2 come from c4x² + c3x + c2
+//!    and c2x² + c1x + c0 without refinement; a cluster wider than step 6's threshold, where the factor
+//!    refinement stalls (its Jacobian, the resultant of the two factors, nearly vanishes), is
+//!    solved after the Taylor shift to the centroid −c3/(4c4).
 
 use crate::cubic_core::cubic_core;
 use crate::eft::{comp_horner, comp_horner_dd, Dd};
@@ -175,11 +190,311 @@ fn quartic_inner<T: Real>(coef: [Dd<T>; 5], clusters: bool) -> Result<Quartic<T>
 /// Up to four complex roots as (re, im) with conjugates listed both.
 type Zs<T> = [(T, T); 4];
 
+/// Largest relative backward error of the real roots of `q`: max |p(x)|/(eps·Σ|cᵢ||x|ⁱ) with
+/// p(x) by compensated Horner (∞ for a non-finite ratio). With `filter`, a root whose plain
+/// Horner residual p̂ already shows |p(x)| ≤ ACCEPT_EPS·eps·Σ counts as |p̂|/(eps·Σ) +
+/// PLAIN_MARGIN_EPS without the compensated evaluation: |p̂ − p| ≤ γ₈·Σ = 4 eps·Σ (Higham,
+/// Accuracy and Stability, §5.1, degree 4) plus ½ eps·Σ for the coefficients' low words.
+fn worst_backward<T: Real>(cs: &[Dd<T>; 5], q: &Quartic<T>, filter: bool) -> T {
+    let mut w = T::ZERO;
+    let margin = T::c(PLAIN_MARGIN_EPS);
+    for x in q.real.iter().take(q.nr) {
+        let ax = x.abs();
+        let (mut s, mut ph) = (T::ZERO, T::ZERO);
+        for ci in cs.iter() {
+            s = s * ax + ci.hi.abs();
+            ph = ph * *x + ci.hi;
+        }
+        let es = T::EPS * s;
+        let plain = ph.abs() / es + margin;
+        let r = if filter && plain <= T::c(ACCEPT_EPS) {
+            plain
+        } else {
+            comp_horner(cs, *x).0.abs() / es
+        };
+        w = w.max(if r.is_nan() { T::infinity() } else { r });
+    }
+    w
+}
+
+/// Componentwise backward error of the whole root set, in eps: ĉ = c4·Π(x − rⱼ)·Π(x² − 2aₖx +
+/// aₖ² + bₖ²) against c, each |ĉᵢ − cᵢ| relative to the same product of the roots' magnitudes
+/// (the scale of ĉᵢ's rounding). It sees missing or spurious real roots, which the per-root
+/// residual does not (inside a cluster |p| is small everywhere). ∞ for fewer than four roots or
+/// a non-finite value.
+fn set_backward<T: Real>(cs: &[Dd<T>; 5], q: &Quartic<T>) -> T {
+    if q.nr + 2 * q.nc != 4 {
+        return T::infinity();
+    }
+    let [c4, _, _, _, _] = *cs;
+    let lead = c4.t();
+    // coefficients highest degree first, p (signed) and a (with the roots' magnitudes)
+    let mut p = [lead, T::ZERO, T::ZERO, T::ZERO, T::ZERO];
+    let mut a = [lead.abs(), T::ZERO, T::ZERO, T::ZERO, T::ZERO];
+    let mut deg = 0usize;
+    // multiply by (x + u1) [linear] or (x² + u1 x + u0) [quadratic], in place, highest first
+    let mut mul = |u1: T, u0: T, quad: bool, v1: T, v0: T| {
+        let k = if quad { 2 } else { 1 };
+        let mut np = [T::ZERO; 5];
+        let mut na = [T::ZERO; 5];
+        for i in 0..=deg.min(4) {
+            let (Some(&pi), Some(&ai)) = (p.get(i), a.get(i)) else {
+                continue;
+            };
+            // coefficient of x^(deg−i): times x^k, times u1 x^(k−1), times u0 (quadratic)
+            let terms = [(i, T::ONE, T::ONE), (i + 1, u1, v1), (i + 2, u0, v0)];
+            for (j, (idx, f, g)) in terms.iter().enumerate() {
+                if j > k {
+                    break;
+                }
+                if let (Some(x), Some(y)) = (np.get_mut(*idx), na.get_mut(*idx)) {
+                    *x = *x + pi * *f;
+                    *y = *y + ai * *g;
+                }
+            }
+        }
+        p = np;
+        a = na;
+        deg += k;
+    };
+    for r in q.real.iter().take(q.nr) {
+        mul(-*r, T::ZERO, false, r.abs(), T::ZERO);
+    }
+    for z in q.cplx.iter().take(q.nc) {
+        let m = z.0 * z.0 + z.1 * z.1;
+        mul(-(z.0 + z.0), m, true, (z.0 + z.0).abs(), m);
+    }
+    let mut e = T::ZERO;
+    for ((pi, ai), ci) in p.iter().zip(a.iter()).zip(cs.iter()) {
+        let d = (*pi - ci.t()).abs() / (T::EPS * ai.max(ci.hi.abs()));
+        e = e.max(if d.is_nan() { T::infinity() } else { d });
+    }
+    e
+}
+
+/// Whether two of the roots (real or complex) lie within `CLOSE_ROOTS` of their magnitudes,
+/// where the per-root residual cannot tell a root from a spurious one and the set's backward
+/// error decides.
+fn has_close_roots<T: Real>(q: &Quartic<T>) -> bool {
+    let tau = T::c(CLOSE_ROOTS);
+    let near = |a: (T, T), b: (T, T)| {
+        (a.0 - b.0).abs() + (a.1 - b.1).abs()
+            <= tau * (a.0.abs() + a.1.abs() + b.0.abs() + b.1.abs())
+    };
+    let (nr, nc) = (q.nr.min(4), q.nc.min(2));
+    // Real roots are sorted: for two of one sign the relative distance grows with the gap, so
+    // neighbours suffice (of opposite signs they are never within 2^-3).
+    for w in q.real.windows(2).take(nr.saturating_sub(1)) {
+        if let [a, b] = *w {
+            if near((a, T::ZERO), (b, T::ZERO)) {
+                return true;
+            }
+        }
+    }
+    for (k, z) in q.cplx.iter().enumerate().take(nc) {
+        if near(*z, (z.0, -z.1)) {
+            return true;
+        }
+        for r in q.real.iter().take(nr) {
+            if near(*z, (*r, T::ZERO)) {
+                return true;
+            }
+        }
+        if let Some(w) = q.cplx.get(k + 1).filter(|_| k + 1 < nc) {
+            if near(*z, *w) || near(*z, (w.0, -w.1)) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
 fn solve_balanced<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
+    let q = solve_factored(cs, clusters);
+    // Accepted: every real root within ACCEPT_EPS·eps·Σ|cᵢ||x|ⁱ (a correctly rounded simple root
+    // has at most (d/2)·eps = 2 eps) and the root set within SET_ACCEPT_EPS componentwise.
+    let w = worst_backward(cs, &q, true);
+    let near = has_close_roots(&q);
+    let sb = if near || q.nr + 2 * q.nc != 4 {
+        set_backward(cs, &q)
+    } else {
+        T::ZERO
+    };
+    if w <= T::c(ACCEPT_EPS) && sb <= T::c(SET_ACCEPT_EPS) {
+        return q;
+    }
+    // one figure of merit: the per-root residual, the set's error on the same scale
+    let score = |w: T, sb: T| -> T { w.max(sb * T::c(ACCEPT_EPS / SET_ACCEPT_EPS)) };
+    let mut best = (q, score(w, sb));
+    let mut best_w = w;
+    let accept = T::c(ACCEPT_EPS);
+    // An alternative replaces the best only if its score is smaller and its worst real root
+    // stays acceptable (or improves): a near-multiple pair's set error (√eps conditioning of the
+    // computed pair) must not buy a real root with a larger residual.
+    let mut consider = |alt: Option<Quartic<T>>, best: &mut (Quartic<T>, T)| {
+        if let Some(a) = alt {
+            let wa = worst_backward(cs, &a, false);
+            let sa = score(wa, set_backward(cs, &a));
+            if sa < best.1 && (wa <= accept || wa < best_w) {
+                *best = (a, sa);
+                best_w = wa;
+            }
+        }
+    };
+    consider(split_isolated(cs), &mut best);
+    if best.1 > T::c(ACCEPT_EPS) {
+        consider(even_part(cs), &mut best);
+    }
+    if best.1 > T::c(ACCEPT_EPS) {
+        consider(middle_split(cs), &mut best);
+    }
+    if clusters && best.1 > T::c(ACCEPT_EPS) {
+        let [c4, c3, _, _, _] = *cs;
+        let x0 = -(c3.t() / c4.t()) * T::c(0.25);
+        consider(shifted(cs, x0), &mut best);
+    }
+    best.0
+}
+
+/// Relative distance of two roots below which the root set's backward error is checked: 2^-3
+/// (the four-fold clusters of `host-tests/tests/polyroots.rs` split by up to (2^-6)^(1/4) ≈ 0.35
+/// relative, their closest pair by far less).
+const CLOSE_ROOTS: f64 = 0.125;
+/// Relative backward error per real root (in eps) below which the factored roots are accepted:
+/// 6, above the floor of a correctly rounded root ((d/2)·eps = 2 eps) by the plain-Horner
+/// filter's margin, below the 2d = 8 eps of Wilkinson's bound that the fuzz property asserts.
+const ACCEPT_EPS: f64 = 6.0;
+/// The plain-Horner filter's error bound in eps·Σ|cᵢ||x|ⁱ: γ₈ = 4 (degree 4) plus ½ for the
+/// coefficients' low words, rounded up.
+const PLAIN_MARGIN_EPS: f64 = 4.5;
+/// Componentwise backward error of the root set (in eps, [`set_backward`]) below which the
+/// factored roots are accepted: the rebuilt coefficients carry up to 2d − 1 = 7 roundings of
+/// their own, twice that for the roots' errors.
+const SET_ACCEPT_EPS: f64 = 16.0;
+/// Separation (ratio of root magnitudes by the Newton polygon) below which an extreme root is
+/// split off: 2^-10.
+const ISOLATED: f64 = 9.765_625e-4;
+
+/// An extreme root far from the other three (the Newton polygon of |cᵢ| has a vertex at c3 or
+/// c1 with a slope change of at least 1/`ISOLATED`): that root by Newton on p from −c3/c4
+/// (−c0/c1), the cubic left by deflation (from the low end for the large root, from the high end
+/// for the small one: both stable), its real roots polished on p.
+fn split_isolated<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
+    let [c4, c3, c2, c1, c0] = cs.map(|c| c.t());
+    let k = T::c(ISOLATED);
+    let sep = |lead: T, next: T, rest: [T; 3]| -> bool {
+        if next == T::ZERO {
+            return false;
+        }
+        let r = k * (next / lead).abs();
+        let [a, b, c] = rest.map(|x| (x / next).abs());
+        a <= r && b <= r * r && c <= r * r * r
+    };
+    let mut out = Quartic::empty();
+    let (x1, cubic) = if sep(c4, c3, [c2, c1, c0]) {
+        let g = -c3 / c4;
+        let x = newton(cs, g, g.abs() * T::HALF);
+        let q0 = -c0 / x;
+        let e1 = c1 - q0;
+        let q1 = -e1 / x;
+        let e2 = c2 - q1;
+        let q2 = -e2 / x;
+        (x, [c3 - q2, e2, e1, c0])
+    } else if sep(c0, c1, [c2, c3, c4]) {
+        let g = -c0 / c1;
+        let x = newton(cs, g, g.abs() * T::HALF);
+        let r2 = c3 + x * c4;
+        let r1 = c2 + x * r2;
+        (x, [c4, r2, r1, c1 + x * r1])
+    } else {
+        return None;
+    };
+    if !x1.is_finite() {
+        return None;
+    }
+    cubic_with_pair(cubic.map(Dd::new), &mut out).ok()?;
+    out.push_real(x1);
+    Some(polish_reals(cs, out))
+}
+
+/// Each real root of `q` polished by Newton on p inside a quarter of its distance to the other
+/// roots; sorted.
+fn polish_reals<T: Real>(cs: &[Dd<T>; 5], q: Quartic<T>) -> Quartic<T> {
+    let mut pol = q;
+    for (k, x) in pol.real.iter_mut().enumerate().take(q.nr) {
+        let mut d = T::infinity();
+        for (j, y) in q.real.iter().enumerate().take(q.nr) {
+            if j != k {
+                d = d.min((*x - *y).abs());
+            }
+        }
+        for z in q.cplx.iter().take(q.nc) {
+            d = d.min((*x - z.0).abs() + z.1);
+        }
+        *x = newton(cs, *x, d * T::c(0.25));
+    }
+    pol.sort();
+    pol
+}
+
+/// The roots of c4 x² + c3 x + c2 (the large pair) and of c2 x² + c1 x + c0 (the small pair),
+/// real ones polished on p: the split at a dominant middle coefficient (the Newton polygon has a
+/// vertex at c2 with the two pairs far apart), solved without the factor refinement, which can
+/// lose a close small pair next to a huge one.
+fn middle_split<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
+    let [c4, c3, c2, c1, c0] = *cs;
+    let mut out = Quartic::empty();
+    for q in [quad_core([c4, c3, c2]).ok()?, quad_core([c2, c1, c0]).ok()?] {
+        if let Some((re, im)) = q.complex {
+            out.push_cplx(re, im);
+        } else {
+            for r in q.roots.iter().take(q.len) {
+                out.push_real(*r);
+            }
+        }
+    }
+    Some(polish_reals(cs, out))
+}
+
+/// The roots of the even part c4 x⁴ + c2 x² + c0 (the quadratic in x², then ±√ of its roots,
+/// complex ones by the principal square root), real ones polished on p: the answer when the odd
+/// terms are negligible at the roots, where the resolvent's relative measures of the tiny α's
+/// fail.
+fn even_part<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
+    let [c4, _, c2, _, c0] = *cs;
+    let q = quad_core([c4, c2, c0]).ok()?;
+    let mut out = Quartic::empty();
+    if let Some((re, im)) = q.complex {
+        // √(re + i·im) = u + i·v, u = √((|y| + re)/2) (or v first when re < 0), v = im/(2u)
+        let m = re.hypot(im);
+        let (u, v) = if re >= T::ZERO {
+            let u = ((m + re) * T::HALF).sqrt();
+            (u, im / (u + u))
+        } else {
+            let v = ((m - re) * T::HALF).sqrt();
+            (im / (v + v), v)
+        };
+        out.push_cplx(u, v);
+        out.push_cplx(-u, v);
+    } else {
+        for y in q.roots.iter().take(q.len) {
+            let r = y.abs().sqrt();
+            if *y >= T::ZERO {
+                out.push_real(-r);
+                out.push_real(r);
+            } else {
+                out.push_cplx(T::ZERO, r);
+            }
+        }
+    }
+    Some(polish_reals(cs, out))
+}
+
+fn solve_factored<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     let [c4, c3, c2, c1, c0] = *cs;
     let a4 = c4.t();
     let m = [c3.t() / a4, c2.t() / a4, c1.t() / a4, c0.t() / a4];
-    let (f, _err) = factor(&m);
+    let (f, _) = factor(&m);
     let [a1, b1, a2, b2] = f;
     let mut zs: Zs<T> = [(T::ZERO, T::ZERO); 4];
     let mut real_mask = [false; 4];
