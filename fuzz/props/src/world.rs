@@ -13,7 +13,7 @@
 //! frame budget of issue 9 (host-tests `world_ivp`), L = μ̃ = √(K0/|F|) (K0/|M| when F = 0);
 //! continuity |r(σ + h) − r(σ)| ≤ h + 2·64 eps·max(L, |σ|) + eps·(|r(σ)| + |r(σ + h)|) for
 //! h = L/1024 (two positions each within the position budget, each rounded to the output format;
-//! for t ∥ F ∥ M with |M|² < 4K0|F| the budget is world_ivp's
+//! for t ∥ F ∥ M with |M|² ≤ 4K0|F| the budget is world_ivp's
 //! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor). These hold at any
 //! conditioning: an orthonormal frame and a unit tangent are what the kernel forms, whatever
 //! the rod. The frame's d3 is not compared with the tangent: near t ∥ F ∥ M both are at the
@@ -302,15 +302,18 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
         // each of r(σ), r(σ + h) within the position budget 64 eps·max(L, |σ|) of a path with
         // |r'| = 1; for t ∥ F ∥ M with |M|² < 4 K0 |F| the budget is world_ivp's SHORTFALL of
         // that set (1.5e6 f64, 1.07e6 f32: the state's conditioning floor)
-        let pos_budget = if c.kind == Kind::Aligned && mm2 < 4.0 * k0 * fm {
-            if T::MANTISSA_DIGITS == 24 {
-                1.07e6
+        // (the boundary |M|² = 4 K0 |F| included, to the rounding of the two sides: the
+        // critical twist of the straight rod, where the conditioning is at its worst)
+        let pos_budget =
+            if c.kind == Kind::Aligned && mm2 <= 4.0 * k0 * fm * (1.0 + 8.0 * f64::EPSILON) {
+                if T::MANTISSA_DIGITS == 24 {
+                    1.07e6
+                } else {
+                    1.5e6
+                }
             } else {
-                1.5e6
-            }
-        } else {
-            64.0
-        };
+                64.0
+            };
         // plus the rounding of each coordinate to the output format, up to eps·|r| per point:
         // with σ, L ≪ |r0| (the base at distance ~1, a stiff rod with L ~ 1e-4) that rounding is
         // larger than the position budget's absolute size

@@ -226,7 +226,7 @@ pub fn jacobi_am<T: Real>(u: T, m: T) -> Result<T> {
 /// m ≤ 1/2: ε(r) = r E/K + Z(r) with the theta series of Jacobi's Z (DLMF 22.16.32);
 /// m > 1/2: ε(r) = r(1 − E′/K′) + dn sc + iZ(ir | m_c) (Jacobi's imaginary transformation,
 /// DLMF 22.16.31), so the large cancelling terms of r − (m/3) sn³ R_D near m = 1 never appear.
-/// m = 1: tanh u. m > 1: ε(u|m) = ∫₀ᵘ cn²(√m t | 1/m) dt = √m (ε(v|μ) − μ_c v) with
+/// m = 1: tanh u. m ∉ [0, 1] with |m| u² ≤ ε: u(1 − m u²/3). m > 1: ε(u|m) = ∫₀ᵘ cn²(√m t | 1/m) dt = √m (ε(v|μ) − μ_c v) with
 /// v = √m u, the difference formed from the AGM sums without cancellation (for m > 1 the
 /// integral, not E(am u | m), which stops growing with u once am turns back); m < 0: DLMF
 /// 19.7.5 in Jacobi's variables for −1 ≤ m < 0, E(am u | m) by [`crate::ellip_einc`] below
@@ -247,6 +247,14 @@ pub fn jacobi_epsilon<T: Real>(u: T, m: T) -> Result<T> {
         return Err(Error::NotFinite);
     }
     if !(T::ZERO..=T::ONE).contains(&m) {
+        // |m| u² ≤ ε: ε(u|m) = u − m u³/3 + O(m(1 + m)u⁵) (DLMF 22.16.27 with dn² = 1 − m sn²),
+        // the next term below ε² relative. The transformations would form √m (ε(v|μ) − μ_c v)
+        // ≈ u from a difference of order μ v = u/√m, which underflows for m ≫ 1 (f32 lost half
+        // of ε(1.27e-27 | 4.85e24) to a subnormal).
+        let t = (m * u) * u;
+        if t.abs() <= T::EPS {
+            return Ok(u * (T::ONE - t / T::THREE));
+        }
         return Ok(ext::epsilon(&ext::map(u, m), m));
     }
     Ok(JacobiParam::from_m(m)?.epsilon(u))
