@@ -321,7 +321,9 @@ fn check_solution<T: Real>(
     let l = len.to_f64();
     let k0 = k.k0.to_f64();
     // pinned: the tip-moment part is allowed up to tol · max(1, |F| L²/K0) (BvpOptions::tol)
-    let fl = norm(to64(s.base.force)) * l * l / k0;
+    // |F| by hypot: with K0 near 1e-231 (raw inputs) the forces' squares underflow
+    let [f0, f1, f2] = to64(s.base.force);
+    let fl = f0.hypot(f1).hypot(f2) * (l / k0) * l;
     let allowed = if pinned { tol * fl.max(1.0) } else { tol };
     if !(claimed <= allowed) {
         return Err(format!("Ok with residual {claimed} > allowed {allowed}"));

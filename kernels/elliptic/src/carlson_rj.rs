@@ -308,7 +308,12 @@ fn rj_big_p<T: Real>(x: T, y: T, z: T, p: T) -> T {
     let f = crate::carlson_rf::rf(a, b, c);
     let r = rc(a * (b / c), p * (q / c));
     let j = rj_pos_near(a, b, c, q).0;
-    ((T::THREE * f - T::THREE * r) - dq * j) / pc
+    // subnormal arguments: dq may underflow to 0 while R_J(q) ~ c^(−3/2) overflows; the
+    // product (of order c/p of the rest) is then dropped rather than made NaN by 0·∞, and R_J
+    // itself overflows to +∞ with 3R_F/(p − c)
+    let t = dq * j;
+    let t = if t.is_nan() { T::ZERO } else { t };
+    ((T::THREE * f - T::THREE * r) - t) / pc
 }
 
 /// R_J for p > 0 whose arguments fit the exponent range after the power-of-4 scaling `4^j`
