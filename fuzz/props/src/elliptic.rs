@@ -7,7 +7,8 @@
 //! Both precisions evaluate the same inputs, the case's values rounded to f32 (exact in f64).
 //! The f64 result stands for the exact value y (its own error is ~2^-29 of f32's). A kernel
 //! within its budget B (ulps of f32, the issue budgets: K, E, R_F, R_C 2; R_D 3; R_J, Π,
-//! F, E(φ), am, ε 4; Π(φ) 8; sn cn dn 4 eps absolute) on its test sets behaves, on any input,
+//! F, E(φ), am, ε 4; Π(φ) 8; principal values 32; sn cn dn 4 eps absolute) on its test sets
+//! behaves, on any input,
 //! like the exact function of inputs that its internal roundings perturbed: each derived
 //! argument (1 − m, u reduced by the period, the spread of R_J's arguments, …) carries a relative
 //! error of a few ε/2. So the tolerance is the budget plus the conditioning of f at x:
@@ -129,10 +130,26 @@ fn check_prec<T: Real>(case: &EllipticCase) -> Result<(), String> {
     }
 }
 
-/// The issue budget of function `f` in f32 ulps (sn, cn, dn: eps absolute); principal values
-/// (Π, Π(φ) with n > 1, R_J with p < 0, R_C with y < 0) have the same budget here: their
-/// cancellation enters through the condition numbers.
-fn budget(f: u8) -> f64 {
+/// The issue budget of function `f` at `x` in f32 ulps (sn, cn, dn: eps absolute). Principal
+/// values (Π(n|m) with n > 1, Π(n; φ|m) across n sin²φ = 1, R_J with p < 0, R_C with y < 0)
+/// have the documented principal-value budget 32 (README, host-tests `elliptic_carlson`
+/// `PV_BUDGET`): their formulas' terms cancel inside the kernel, which the inputs' condition
+/// numbers do not see (R_J(2.8e-45, 6.4e19, 6.4e19, −2) in f32: 25 ulp at an input condition
+/// of 1.5).
+fn budget(f: u8, x: &[f64; 4]) -> f64 {
+    let pv = match f % NFUNC {
+        5 => x[0] > 1.0,
+        8 => {
+            x[0] > 1.0
+                && (x[1].abs() >= core::f64::consts::FRAC_PI_2 || x[0] * x[1].sin().powi(2) > 1.0)
+        }
+        11 => x[3] < 0.0,
+        12 => x[1] < 0.0,
+        _ => false,
+    };
+    if pv {
+        return 32.0;
+    }
     match f % NFUNC {
         0..=4 | 9 | 12 => 2.0, // agm, K, E, R_F, R_C
         10 => 3.0,             // R_D
@@ -241,14 +258,14 @@ pub fn agree(case: &EllipticCase) -> Result<(), String> {
             continue;
         }
         let unit = if outs == 3 { eps } else { ulp32(b) };
-        let tol = budget(f) * unit + COND_C * eps * cond[k];
+        let tol = budget(f, &x) * unit + COND_C * eps * cond[k];
         let d = (a - b).abs();
         if !(d <= tol) {
             return Err(format!(
                 "func {f}: f32 vs f64 at {:?} (output {k}): f32 {a:e}, f64 {b:e}, |Δ| = {d:e} > \
                  {} ulp32 + {COND_C} eps32·cond (cond {:e}) = {tol:e}",
                 &x[..n],
-                budget(f),
+                budget(f, &x),
                 cond[k]
             ));
         }
