@@ -321,9 +321,8 @@ fn check_solution<T: Real>(
     let l = len.to_f64();
     let k0 = k.k0.to_f64();
     // pinned: the tip-moment part is allowed up to tol · max(1, |F| L²/K0) (BvpOptions::tol)
-    // |F| by hypot: with K0 near 1e-231 (raw inputs) the forces' squares underflow
-    let [f0, f1, f2] = to64(s.base.force);
-    let fl = f0.hypot(f1).hypot(f2) * (l / k0) * l;
+    // (norm by hypot: with K0 near 1e-231 (raw inputs) the forces' squares underflow)
+    let fl = norm(to64(s.base.force)) * (l / k0) * l;
     let allowed = if pinned { tol * fl.max(1.0) } else { tol };
     if !(claimed <= allowed) {
         return Err(format!("Ok with residual {claimed} > allowed {allowed}"));
@@ -334,7 +333,7 @@ fn check_solution<T: Real>(
         .map_err(|e| format!("the solution's rod has no tip state: {e:?}"))?;
     let dp = norm(sub(to64(st.position), to64(tip.position))) / l;
     let measured = if pinned {
-        dp.max(norm(to64(st.moment)) * l / k0)
+        dp.max(norm(to64(st.moment)) * (l / k0))
     } else {
         let fr = st.frame.map(to64);
         let target = frame(to64(tip.tangent), to64(tip.d1));

@@ -25,8 +25,10 @@ pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+/// |a| by hypot, so that components beyond 1e154 or below 1e-154 (raw stiffnesses near the
+/// ends of the range make loads that large or small) neither overflow nor underflow.
 pub(crate) fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
+    a[0].hypot(a[1]).hypot(a[2])
 }
 
 pub(crate) fn scale(k: f64, a: [f64; 3]) -> [f64; 3] {
