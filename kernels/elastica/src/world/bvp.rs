@@ -329,6 +329,14 @@ fn validate<T: Real>(
     Ok(unit_frame(base.tangent, Some(base.d1))?)
 }
 
+/// A guess's loads are inputs too: non-finite ones are `NotFinite` before any other check.
+fn guess_finite<T: Real>(guess: &Guess<'_, T>) -> Result<(), BvpError> {
+    match guess {
+        Guess::Loads(l) if !(finite(l.force) && finite(l.moment)) => Err(BvpError::NotFinite),
+        _ => Ok(()),
+    }
+}
+
 /// |r1 − r0| ≤ L, else `Unreachable`.
 fn reachable<T: Real>(r0: [T; 3], r1: [T; 3], length: T) -> Result<(), BvpError> {
     let d = norm(sub(r1, r0));
@@ -400,6 +408,7 @@ impl<T: Real> WorldRod<T> {
             return Err(BvpError::NotFinite);
         }
         let frame1 = unit_frame(tip.tangent, Some(tip.d1))?;
+        guess_finite(&guess)?;
         reachable(base.position, tip.position, length)?;
         let p = solve::Problem::new(
             stiffness,
@@ -470,6 +479,7 @@ impl<T: Real> WorldRod<T> {
         if !finite(tip_position) {
             return Err(BvpError::NotFinite);
         }
+        guess_finite(&guess)?;
         reachable(base.position, tip_position, length)?;
         let p = solve::Problem::new(
             stiffness,
