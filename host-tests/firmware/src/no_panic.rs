@@ -54,14 +54,46 @@ fn opaque<T: Real>(x: f64) -> T {
 fn real<T: Real>() {
     let (x, y, z) = (opaque::<T>(0.3), opaque::<T>(0.7), opaque::<T>(1.9));
     let i = black_box(3i32);
-    keep!(<T as Real>::c(black_box(0.1)), Real::to_f64(x), Real::to_i32_sat(x), <T as Real>::from_i32(i));
-    keep!(Real::sqrt(x), Real::cbrt(x), Real::sin(x), Real::cos(x), Real::sin_cos(x));
-    keep!(Real::tan(x), Real::asin(x), Real::acos(x), Real::atan(x), Real::atan2(x, y));
+    keep!(
+        <T as Real>::c(black_box(0.1)),
+        Real::to_f64(x),
+        Real::to_i32_sat(x),
+        <T as Real>::from_i32(i)
+    );
+    keep!(
+        Real::sqrt(x),
+        Real::cbrt(x),
+        Real::sin(x),
+        Real::cos(x),
+        Real::sin_cos(x)
+    );
+    keep!(
+        Real::tan(x),
+        Real::asin(x),
+        Real::acos(x),
+        Real::atan(x),
+        Real::atan2(x, y)
+    );
     keep!(Real::exp(x), Real::exp_m1(x), Real::ln(z), Real::ln_1p(x));
-    keep!(Real::sinh(x), Real::cosh(x), Real::tanh(x), Real::asinh(x), Real::atanh(x));
-    keep!(Real::hypot(x, y), Real::mul_add(x, y, z), Real::copysign(x, y));
+    keep!(
+        Real::sinh(x),
+        Real::cosh(x),
+        Real::tanh(x),
+        Real::asinh(x),
+        Real::atanh(x)
+    );
+    keep!(
+        Real::hypot(x, y),
+        Real::mul_add(x, y, z),
+        Real::copysign(x, y)
+    );
     keep!(Real::scalbn(x, i), Real::frexp(x), Real::rint(z));
-    keep!(Real::two_prod(x, y), Real::two_prod_in(x, y), Real::two_sum(x, y), Real::split(x));
+    keep!(
+        Real::two_prod(x, y),
+        Real::two_prod_in(x, y),
+        Real::two_sum(x, y),
+        Real::split(x)
+    );
 }
 
 /// The double-word type of `elastica_real` (re-exported by polyroots for `cubic_roots_dd`).
@@ -70,10 +102,27 @@ fn real_dd<T: Real>() {
     let (x, y, z) = (opaque::<T>(0.3), opaque::<T>(0.7), opaque::<T>(-1.9));
     let (d, e) = (Dd::prod(x, y), Dd::sum(z, y));
     let (f, g) = (Dd::renorm(y, z), Dd::from_sqrt(y));
-    keep!(Dd::<T>::frac_pi_2(), Dd::new(x), Dd::t(d), Dd::is_zero(e), Dd::abs_t(e));
+    keep!(
+        Dd::<T>::frac_pi_2(),
+        Dd::new(x),
+        Dd::t(d),
+        Dd::is_zero(e),
+        Dd::abs_t(e)
+    );
     keep!(Dd::neg(d), Dd::scale(d, z), Dd::scalbn(d, black_box(-3)));
-    keep!(Dd::add(d, e), Dd::sub(d, f), Dd::add_accurate(d, e), Dd::sub_accurate(f, g));
-    keep!(Dd::add_t(d, z), Dd::mul(d, e), Dd::mul_in(d, f), Dd::mul_t(d, z), Dd::div(d, e));
+    keep!(
+        Dd::add(d, e),
+        Dd::sub(d, f),
+        Dd::add_accurate(d, e),
+        Dd::sub_accurate(f, g)
+    );
+    keep!(
+        Dd::add_t(d, z),
+        Dd::mul(d, e),
+        Dd::mul_in(d, f),
+        Dd::mul_t(d, z),
+        Dd::div(d, e)
+    );
     keep!(Dd::sqrt(d), Dd::sqrt_in(g), Dd::sqrt_t(d));
 }
 
@@ -81,18 +130,33 @@ fn real_dd<T: Real>() {
 fn real_small() {
     use elastica_real::trig_f32;
     let x = opaque::<f32>(1e6);
-    keep!(trig_f32::sincosf(x), trig_f32::sinf(x), trig_f32::cosf(x), trig_f32::tanf(x));
+    keep!(
+        trig_f32::sincosf(x),
+        trig_f32::sinf(x),
+        trig_f32::cosf(x),
+        trig_f32::tanf(x)
+    );
 }
 
 /// Elliptic integrals, Carlson forms, Jacobi functions, and the raw kernels.
 fn elliptic<T: Real>() {
     use elastica_elliptic as el;
     use elastica_elliptic::JacobiParam;
-    let (x, y, z, p) = (opaque::<T>(0.3), opaque::<T>(0.7), opaque::<T>(1.9), opaque::<T>(-0.4));
+    let (x, y, z, p) = (
+        opaque::<T>(0.3),
+        opaque::<T>(0.7),
+        opaque::<T>(1.9),
+        opaque::<T>(-0.4),
+    );
     keep!(el::agm(x, y));
     keep!(el::carlson_rf(x, y, z), el::carlson_rd(x, y, z));
     keep!(el::carlson_rj(x, y, z, p), el::carlson_rc(x, p));
-    keep!(el::ellip_k(x), el::ellip_k_mc(y), el::ellip_e(x), el::ellip_e_mc(y));
+    keep!(
+        el::ellip_k(x),
+        el::ellip_k_mc(y),
+        el::ellip_e(x),
+        el::ellip_e_mc(y)
+    );
     keep!(el::ellip_pi(p, x), el::ellip_pi_c(p, y, y));
     keep!(el::ellip_f(z, x), el::ellip_f_mc(z, y));
     keep!(el::ellip_einc(z, x), el::ellip_einc_mc(z, y));
@@ -100,7 +164,11 @@ fn elliptic<T: Real>() {
     keep!(el::jacobi_am(z, x), el::jacobi_epsilon(z, x));
     keep!(el::jacobi_sncndn(z, x), el::jacobi_sncndn_mc(z, y));
     if let Ok(j) = JacobiParam::new(y) {
-        keep!(JacobiParam::sncndn(&j, z), JacobiParam::am(&j, z), JacobiParam::epsilon(&j, z));
+        keep!(
+            JacobiParam::sncndn(&j, z),
+            JacobiParam::am(&j, z),
+            JacobiParam::epsilon(&j, z)
+        );
         keep!(JacobiParam::m(&j), JacobiParam::mc(&j));
         keep!(JacobiParam::quarter_period(&j), JacobiParam::ellip_e(&j));
     }
@@ -116,10 +184,22 @@ fn elliptic<T: Real>() {
 fn polyroots<T: Real>() {
     use elastica_polyroots as pr;
     use elastica_polyroots::{CubicRoots, Dd, QuarticRoots, Roots};
-    let (x, y, z, p) = (opaque::<T>(0.3), opaque::<T>(0.7), opaque::<T>(1.9), opaque::<T>(-0.4));
-    keep!(pr::quadratic_roots(x, y, p), pr::cubic_discriminant(x, y, z, p));
+    let (x, y, z, p) = (
+        opaque::<T>(0.3),
+        opaque::<T>(0.7),
+        opaque::<T>(1.9),
+        opaque::<T>(-0.4),
+    );
+    keep!(
+        pr::quadratic_roots(x, y, p),
+        pr::cubic_discriminant(x, y, z, p)
+    );
     if let Ok(r) = pr::cubic_roots(x, y, z, p) {
-        keep!(Roots::as_slice(&r).first().copied(), Roots::len(&r), Roots::is_empty(&r));
+        keep!(
+            Roots::as_slice(&r).first().copied(),
+            Roots::len(&r),
+            Roots::is_empty(&r)
+        );
     }
     keep!(pr::quartic_roots(x, y, z, p, y));
     if let Ok(r) = pr::cubic_roots_with_gaps(x, y, z, p) {
@@ -139,19 +219,49 @@ fn polyroots<T: Real>() {
 /// Domain, parameter constructors, rod constructors and evaluation.
 fn rod<T: elastica::GlamReal>() {
     use elastica::{Rod, Want};
-    let (l, t, a, s) = (opaque::<T>(0.3), opaque::<T>(0.2), opaque::<T>(1.5), opaque::<T>(7.25));
+    let (l, t, a, s) = (
+        opaque::<T>(0.3),
+        opaque::<T>(0.2),
+        opaque::<T>(1.5),
+        opaque::<T>(7.25),
+    );
     let one = opaque::<T>(1.0);
-    keep!(elastica::param_limit::<T>(), elastica::a_min(l, t), elastica::a_low(l, t));
-    keep!(elastica::z_params(l, t, a, one, -one), elastica::helix_params(a, l, one));
-    keep!(elastica::envelope_params(a, l, a), elastica::roots_params(-l, t, a));
-    keep!(Rod::from_roots(-l, t, a, black_box(0)), Rod::from_z(l, t, a, one, -one));
-    keep!(Rod::from_helix(l, t, one), Rod::from_envelope(a, l, a, black_box(1)));
+    keep!(
+        elastica::param_limit::<T>(),
+        elastica::a_min(l, t),
+        elastica::a_low(l, t)
+    );
+    keep!(
+        elastica::z_params(l, t, a, one, -one),
+        elastica::helix_params(a, l, one)
+    );
+    keep!(
+        elastica::envelope_params(a, l, a),
+        elastica::roots_params(-l, t, a)
+    );
+    keep!(
+        Rod::from_roots(-l, t, a, black_box(0)),
+        Rod::from_z(l, t, a, one, -one)
+    );
+    keep!(
+        Rod::from_helix(l, t, one),
+        Rod::from_envelope(a, l, a, black_box(1))
+    );
     let Ok(rod) = Rod::new(l, t, a) else {
         return;
     };
-    keep!(Rod::params(&rod), Rod::roots(&rod), Rod::singular(&rod), Rod::kind(&rod));
+    keep!(
+        Rod::params(&rod),
+        Rod::roots(&rod),
+        Rod::singular(&rod),
+        Rod::kind(&rod)
+    );
     keep!(Rod::constants(&rod), Rod::phase(&rod, s));
-    keep!(Rod::sample(&rod, s, Want::ALL), Rod::position(&rod, s), Rod::cylindrical(&rod, s));
+    keep!(
+        Rod::sample(&rod, s, Want::ALL),
+        Rod::position(&rod, s),
+        Rod::cylindrical(&rod, s)
+    );
     keep!(Rod::tangent(&rod, s), Rod::curvature(&rod, s));
     keep!(Rod::position_vec(&rod, s), Rod::tangent_vec(&rod, s));
     let ss = [s, l, t, a];
@@ -168,10 +278,24 @@ fn rod<T: elastica::GlamReal>() {
 /// Frames, ζ, loading and the glam forms.
 fn frame<T: elastica::GlamReal>() {
     use elastica::{FrameWant, Rod, RodFrame, Units};
-    let (l, t, a, s) = (opaque::<T>(0.3), opaque::<T>(0.2), opaque::<T>(1.5), opaque::<T>(7.25));
+    let (l, t, a, s) = (
+        opaque::<T>(0.3),
+        opaque::<T>(0.2),
+        opaque::<T>(1.5),
+        opaque::<T>(7.25),
+    );
     if let Some(u) = Units::new(a, l) {
-        keep!(Units::mu(&u), Units::length(&u, s), Units::arc_from(&u, s), Units::moment(&u, t));
-        keep!(Units::force(&u, t), Units::per_length(&u, a), Units::lambda(&u, l));
+        keep!(
+            Units::mu(&u),
+            Units::length(&u, s),
+            Units::arc_from(&u, s),
+            Units::moment(&u, t)
+        );
+        keep!(
+            Units::force(&u, t),
+            Units::per_length(&u, a),
+            Units::lambda(&u, l)
+        );
         keep!(Units::energy_density(&u, l));
     }
     let Ok(rod) = Rod::new(l, t, a) else {
@@ -180,10 +304,17 @@ fn frame<T: elastica::GlamReal>() {
     let Ok(fr) = Rod::with_frame(&rod, opaque(1.3), l) else {
         return;
     };
-    keep!(RodFrame::rod(&fr).params(), RodFrame::k0k3(&fr), RodFrame::constants(&fr));
+    keep!(
+        RodFrame::rod(&fr).params(),
+        RodFrame::k0k3(&fr),
+        RodFrame::constants(&fr)
+    );
     keep!(RodFrame::orientation(&fr, s), RodFrame::zeta(&fr, s));
     if let Ok(ph) = Rod::phase(&rod, t) {
-        keep!(RodFrame::orientation_phase(&fr, t, &ph), RodFrame::zeta_phase(&fr, &ph));
+        keep!(
+            RodFrame::orientation_phase(&fr, t, &ph),
+            RodFrame::zeta_phase(&fr, &ph)
+        );
     }
     if let Ok(o) = RodFrame::orientation(&fr, l) {
         let ss = [s, l];
@@ -193,35 +324,67 @@ fn frame<T: elastica::GlamReal>() {
     keep!(RodFrame::frame_mat3(&fr, s), RodFrame::frame_quat(&fr, s));
     keep!(RodFrame::frame(&fr, s), RodFrame::position_frame(&fr, t));
     keep!(RodFrame::hamiltonian(&fr), RodFrame::twist(&fr));
-    keep!(RodFrame::curvature(&fr, s), RodFrame::torsion(&fr, s), RodFrame::loading(&fr, s));
+    keep!(
+        RodFrame::curvature(&fr, s),
+        RodFrame::torsion(&fr, s),
+        RodFrame::loading(&fr, s)
+    );
     keep!(RodFrame::sample(&fr, s, FrameWant::ALL));
     keep!(RodFrame::darboux_from(&fr, [l, t, a], [t, l, a]));
     use elastica::GlamReal;
     let rows = [[l, t, a], [t, a, l], [a, l, t]];
-    keep!(<T as GlamReal>::vec3([l, t, a]), <T as GlamReal>::mat3_cols(rows));
+    keep!(
+        <T as GlamReal>::vec3([l, t, a]),
+        <T as GlamReal>::mat3_cols(rows)
+    );
     keep!(<T as GlamReal>::quat_from_rows(rows));
 }
 
 /// Geometry, classification, closed shapes, envelope solvers.
 fn geometry<T: Real>() {
     use elastica::{Class, CoreHelix, Rod};
-    let (l, t, a, s) = (opaque::<T>(0.3), opaque::<T>(0.2), opaque::<T>(1.5), opaque::<T>(7.25));
+    let (l, t, a, s) = (
+        opaque::<T>(0.3),
+        opaque::<T>(0.2),
+        opaque::<T>(1.5),
+        opaque::<T>(7.25),
+    );
     let one = opaque::<T>(1.0);
-    keep!(Rod::closed(opaque(0.5), a, one, -one), elastica::closed_a(l, t, a, a + a));
-    keep!(elastica::closed_z3_range(opaque::<T>(0.4)), elastica::axis_cphi_line(l));
+    keep!(
+        Rod::closed(opaque(0.5), a, one, -one),
+        elastica::closed_a(l, t, a, a + a)
+    );
+    keep!(
+        elastica::closed_z3_range(opaque::<T>(0.4)),
+        elastica::axis_cphi_line(l)
+    );
     keep!(elastica::envelope_asymptote(a, l, black_box(3), a, a + a));
-    keep!(elastica::envelope_p_h(a, l, a, black_box(3)), elastica::helix_of(l, t));
+    keep!(
+        elastica::envelope_p_h(a, l, a, black_box(3)),
+        elastica::helix_of(l, t)
+    );
     keep!(elastica::bisect(|x| Some(x * x - a), T::ZERO, a + T::ONE));
     let Ok(rod) = Rod::new(l, t, a) else {
         return;
     };
     let h = Rod::core_helix(&rod);
-    keep!(CoreHelix::speed(&h), CoreHelix::point(&h, s), CoreHelix::frenet(&h, s));
+    keep!(
+        CoreHelix::speed(&h),
+        CoreHelix::point(&h, s),
+        CoreHelix::frenet(&h, s)
+    );
     keep!(CoreHelix::tube_point(&h, s, l));
-    keep!(Class::as_str(Rod::class(&rod)), Rod::chirality(&rod), Rod::frontiers(&rod));
+    keep!(
+        Class::as_str(Rod::class(&rod)),
+        Rod::chirality(&rod),
+        Rod::frontiers(&rod)
+    );
     keep!(Rod::p_g(&rod), Rod::s_h_perp(&rod, s), Rod::phi_f(&rod, s));
     keep!(Rod::core_frame_coords(&rod, s), Rod::is_closed(&rod));
-    keep!(Rod::winding(&rod, black_box(16)), Rod::closing_k0k3(&rod, black_box(3), black_box(2)));
+    keep!(
+        Rod::winding(&rod, black_box(16)),
+        Rod::closing_k0k3(&rod, black_box(3), black_box(2))
+    );
 }
 
 /// Rods between two poses: the boundary-value solvers (clamped, pinned; cold, warm, paths).
@@ -248,15 +411,35 @@ fn bvp<T: Real>() {
         ..tip
     };
     if let Ok(s) = WorldRod::clamped(k, len, base, tip, Guess::None) {
-        keep!(WorldRod::clamped_with(k, len, base, tip2, Guess::Warm(&s), &o));
+        keep!(WorldRod::clamped_with(
+            k,
+            len,
+            base,
+            tip2,
+            Guess::Warm(&s),
+            &o
+        ));
         let mut out = [None; 2];
-        keep!(WorldRod::clamped_path(k, len, base, &[tip, tip2], Guess::Warm(&s), &o, &mut out), out);
+        keep!(
+            WorldRod::clamped_path(k, len, base, &[tip, tip2], Guess::Warm(&s), &o, &mut out),
+            out
+        );
     }
     let p1 = [opaque::<T>(0.3), T::ZERO, opaque::<T>(0.8)];
     if let Ok(s) = WorldRod::pinned(k, len, base, p1, Guess::None) {
-        keep!(WorldRod::pinned_with(k, len, base, p1, Guess::Loads(s.base), &o));
+        keep!(WorldRod::pinned_with(
+            k,
+            len,
+            base,
+            p1,
+            Guess::Loads(s.base),
+            &o
+        ));
         let mut out = [None; 1];
-        keep!(WorldRod::pinned_path(k, len, base, &[p1], Guess::Warm(&s), &o, &mut out), out);
+        keep!(
+            WorldRod::pinned_path(k, len, base, &[p1], Guess::Warm(&s), &o, &mut out),
+            out
+        );
     }
 }
 
@@ -277,7 +460,11 @@ fn world<T: Real>() {
     let z = [opaque::<T>(0.0); 3];
     for (ff, dd) in [(f, d1), (z, None), (f, None)] {
         if let Ok(rod) = WorldRod::from_state(k, r0, t, dd, ff, m) {
-            keep!(WorldRod::params(&rod), WorldRod::unit_length(&rod), WorldRod::s_offset(&rod));
+            keep!(
+                WorldRod::params(&rod),
+                WorldRod::unit_length(&rod),
+                WorldRod::s_offset(&rod)
+            );
             keep!(WorldRod::position(&rod, s), WorldRod::tangent(&rod, s));
             keep!(WorldRod::frame(&rod, s), WorldRod::state(&rod, s));
         }

@@ -213,18 +213,7 @@ fn counts<T: Real>(t: &Timer, vs: &[Vector], prec: &str) {
                 }
             }
         }
-        let line = |what: &str, c: &Count| {
-            if c.n > 0 {
-                hprintln!(
-                    "INSN|{}|{}|n={}|worst={}|mean={}",
-                    prec,
-                    what,
-                    c.n,
-                    c.worst,
-                    c.mean()
-                );
-            }
-        };
+        let line = |what: &str, c: &Count| insn_line(prec, what, c);
         match k {
             Kind::Rod => {
                 line("Rod::new", &c_new);
@@ -243,6 +232,20 @@ fn counts<T: Real>(t: &Timer, vs: &[Vector], prec: &str) {
             }
             _ => line(k.name(), &c),
         }
+    }
+}
+
+/// One `INSN|prec|what|n=…|worst=…|mean=…` line (nothing for an empty count).
+fn insn_line(prec: &str, what: &str, c: &Count) {
+    if c.n > 0 {
+        hprintln!(
+            "INSN|{}|{}|n={}|worst={}|mean={}",
+            prec,
+            what,
+            c.n,
+            c.worst,
+            c.mean()
+        );
     }
 }
 
@@ -278,30 +281,25 @@ fn bvp_counts<T: Real>(t: &Timer, prec: &str) {
     };
     let mut tip2 = tip;
     tip2.position[0] = tip2.position[0] + T::c(0.003);
-    let mut c = Count::default();
-    c.add(t.count(|| {
-        let _ = black_box(WorldRod::clamped_with(
-            k,
-            len,
-            base,
-            black_box(tip2),
-            Guess::Warm(&first),
-            &o,
-        ));
-    }));
-    let line = |what: &str, c: &Count| {
-        hprintln!(
-            "INSN|{}|{}|n={}|worst={}|mean={}",
-            prec,
-            what,
-            c.n,
-            c.worst,
-            c.mean()
-        );
+    // one timed solve (REPS runs) towards `to` from `guess`
+    let timed = |to: Pose<T>, guess: Guess<'_, T>| {
+        let mut c = Count::default();
+        c.add(t.count(|| {
+            let _ = black_box(WorldRod::clamped_with(
+                k,
+                len,
+                base,
+                black_box(to),
+                guess,
+                &o,
+            ));
+        }));
+        c
     };
+    let c = timed(tip2, Guess::Warm(&first));
     match WorldRod::clamped_with(k, len, base, tip2, Guess::Warm(&first), &o) {
         Ok(s) => {
-            line("bvp clamped warm (1 % of L)", &c);
+            insn_line(prec, "bvp clamped warm (1 % of L)", &c);
             hprintln!(
                 "BVP|{}|warm|iterations={}|rods={}",
                 prec,
@@ -311,18 +309,11 @@ fn bvp_counts<T: Real>(t: &Timer, prec: &str) {
         }
         Err(_) => hprintln!("BVP|{}|warm solve failed", prec),
     }
-    let mut cc = Count::default();
-    cc.add(t.count(|| {
-        let _ = black_box(WorldRod::clamped_with(
-            k,
-            len,
-            base,
-            black_box(tip),
-            Guess::None,
-            &o,
-        ));
-    }));
-    line("bvp clamped cold (README rod)", &cc);
+    insn_line(
+        prec,
+        "bvp clamped cold (README rod)",
+        &timed(tip, Guess::None),
+    );
 }
 
 #[entry]
