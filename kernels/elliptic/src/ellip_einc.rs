@@ -312,24 +312,8 @@ mod tests {
     /// use confirmed at some of the points.
     #[test]
     fn corner_form_matches_direct() {
-        let mut taken = 0;
-        for &mc in &[1e-3, 1e-6, 1e-9, 1e-12, 1e-15] {
-            let m = 1.0 - mc;
-            for j in 0..60 {
-                let delta = 10f64.powf(-0.25 * f64::from(j));
-                let phi = core::f64::consts::FRAC_PI_2 - delta;
-                let (s, c) = phi.sin_cos();
-                let want = einc_red(s, c, m, 1.0 - m);
-                let got = einc_general(phi, m, 1.0 - m);
-                assert!(
-                    (got - want).abs() <= 3.0 * f64::EPSILON * want.abs(),
-                    "E({phi}|{m}): {got} vs {want}"
-                );
-                if corner(s, c, m, 1.0 - m).is_some() {
-                    taken += 1;
-                }
-            }
-        }
-        assert!(taken > 20, "{taken}");
+        tiny_checks::corner_matches_direct("E", einc_red, einc_general, |s, c, m, mc| {
+            corner(s, c, m, mc).is_some()
+        });
     }
 }

@@ -304,6 +304,38 @@ pub(crate) fn tiny_r<T: Real>(s2: T, m: T) -> bool {
 pub(crate) mod tiny_checks {
     use elastica_real::Real;
 
+    /// The complementary-amplitude form near m = 1, φ = π/2 against the direct one on both
+    /// sides of its seams: `red(s, c, m, m_c)` (which takes the corner form where it applies)
+    /// against `general(φ, m, m_c)` within 3 ulps, for m_c = 1e-3 … 1e-15 and π/2 − φ =
+    /// 10^(−j/4); `taken(s, c, m, m_c)` says whether the corner form applied, which must
+    /// happen at more than 20 of the points.
+    pub(crate) fn corner_matches_direct(
+        name: &str,
+        red: fn(f64, f64, f64, f64) -> f64,
+        general: fn(f64, f64, f64) -> f64,
+        taken: fn(f64, f64, f64, f64) -> bool,
+    ) {
+        let mut n = 0;
+        for &mc in &[1e-3, 1e-6, 1e-9, 1e-12, 1e-15] {
+            let m = 1.0 - mc;
+            for j in 0..60 {
+                let delta = 10f64.powf(-0.25 * f64::from(j));
+                let phi = core::f64::consts::FRAC_PI_2 - delta;
+                let (s, c) = phi.sin_cos();
+                let want = red(s, c, m, 1.0 - m);
+                let got = general(phi, m, 1.0 - m);
+                assert!(
+                    (got - want).abs() <= 3.0 * f64::EPSILON * want.abs(),
+                    "{name}({phi}|{m}): {got} vs {want}"
+                );
+                if taken(s, c, m, 1.0 - m) {
+                    n += 1;
+                }
+            }
+        }
+        assert!(n > 20, "{n}");
+    }
+
     /// `first(φ, m, m_c)` (the first-order form for |m| ≤ `T::FE_TINY_M`) against
     /// `general(φ, m, m_c)` (the Carlson path) for m = ±tiny_m and smaller, φ up to 1e4:
     /// within 2 ulps of the value.
