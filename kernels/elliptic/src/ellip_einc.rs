@@ -204,16 +204,7 @@ pub(crate) fn einc_general<T: Real>(phi: T, m: T, mc: T) -> T {
 fn corner<T: Real>(s: T, c: T, m: T, mc: T) -> Option<(T, T)> {
     let d2 = mc + m * (c * c);
     let d = d2.sqrt();
-    let s1 = T::ONE + s.abs();
-    let w = c + d;
-    if !(m > T::ZERO && mc > T::ZERO) || mc * (s1 * s1) < T::c(16.0) * (w * w) * d2 {
-        return None;
-    }
-    let sm = mc.sqrt();
-    let u = sm * s.abs();
-    if tiny_r(s * s, m) || !roots_ok(u, d, sm) {
-        return None;
-    }
+    let (u, sm) = crate::legendre_reduce::corner_roots(s, c, d2, d, m, mc)?;
     let (f, rd3) = rf_rd3_roots(u, d, sm, T::RD_TAIL_Q);
     let h = mc * c * f + m * mc * (c * c * c) * rd3;
     let e = e_m_mc(m, mc);

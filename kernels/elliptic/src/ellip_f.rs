@@ -3,7 +3,7 @@
 use crate::carlson_legendre::{rf_legendre, rf_roots, roots_ok, w_min};
 use crate::carlson_rf::rf;
 use crate::ellip_k::k_mc;
-use crate::legendre_reduce::{big_m_args, check, delta2, reduce, tiny_r};
+use crate::legendre_reduce::{big_m_args, check, corner_roots, delta2, reduce, tiny_r};
 use crate::{Error, Result};
 use elastica_real::{Dd, Real};
 
@@ -178,16 +178,7 @@ pub(crate) fn f_general<T: Real>(phi: T, m: T, mc: T) -> T {
 /// direct form's budget); otherwise `None` (the direct form).
 #[inline(always)]
 fn corner<T: Real>(s: T, c: T, d2: T, d: T, m: T, mc: T) -> Option<(T, T)> {
-    let s1 = T::ONE + s.abs();
-    let w = c + d;
-    if !(m > T::ZERO && mc > T::ZERO) || mc * (s1 * s1) < T::c(16.0) * (w * w) * d2 {
-        return None;
-    }
-    let sm = mc.sqrt();
-    let u = sm * s.abs();
-    if tiny_r(s * s, m) || !roots_ok(u, sm, d) {
-        return None;
-    }
+    let (u, sm) = corner_roots(s, c, d2, d, m, mc)?;
     let g = c * rf_roots(u, sm, d);
     let k = k_mc(mc);
     if g * T::c(8.0) <= k {

@@ -298,6 +298,24 @@ pub(crate) fn tiny_r<T: Real>(s2: T, m: T) -> bool {
     s2 * (T::ONE + m.abs()) <= T::FE_TINY_R
 }
 
+/// Where F's and E's complementary-amplitude forms near m = 1, φ = π/2 apply (0 < m < 1, the
+/// spread test √m_c (1 + |s|) ≥ 4 (c + Δ) Δ in squares, r not tiny, the roots √m_c |s|, √m_c,
+/// Δ within the closed-form first step's range): those two roots (√m_c |s|, √m_c), else `None`.
+#[inline(always)]
+pub(crate) fn corner_roots<T: Real>(s: T, c: T, d2: T, d: T, m: T, mc: T) -> Option<(T, T)> {
+    let s1 = T::ONE + s.abs();
+    let w = c + d;
+    if !(m > T::ZERO && mc > T::ZERO) || mc * (s1 * s1) < T::c(16.0) * (w * w) * d2 {
+        return None;
+    }
+    let sm = mc.sqrt();
+    let u = sm * s.abs();
+    if tiny_r(s * s, m) || !crate::carlson_legendre::roots_ok(u, sm, d) {
+        return None;
+    }
+    Some((u, sm))
+}
+
 /// Test support shared by F and E (`ellip_f`, `ellip_einc` tests): their tiny-m and tiny-r
 /// forms against the Carlson paths, in both precisions.
 #[cfg(test)]
