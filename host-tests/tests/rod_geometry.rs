@@ -318,6 +318,85 @@ fn helix_radius_pitch_and_inverse() {
     assert!(seen[0] && seen[1], "both sg = ±1 occur: {seen:?}");
 }
 
+/// Rods built at a = fl(a_Min), which the constructor clamps to the helix u2 = u3 (ERRATA C6),
+/// are their own core helix: the positions turn at the core helix's c_φ. Random (λ, tP) over
+/// many scales plus the theta fuzz target's f32 finding (λ = tP = −3.1664968e-8,
+/// a = −1.9999999, 7.4e-9 below the exact a_Min): there the roots (u1, c, c), c = 6e−8, and
+/// q = 2tP − λa disagree by a's rounding, and a rate taken from q turned 6 % faster than the
+/// helix of those roots (|Δr| = 1.5e−5 at s = 1, 127 eps32).
+fn clamped_helix_is_its_core_helix<T: Real>() -> f64 {
+    let mut rng = Rng::new(23);
+    let mut cases: Vec<(f64, f64)> = Vec::new();
+    for _ in 0..400 {
+        let sc = 10f64.powf(rng.uniform(-8.0, 2.0));
+        cases.push((rng.uniform(-1.0, 1.0) * sc, rng.uniform(-1.0, 1.0) * sc));
+    }
+    let eps = T::EPS.to_f64();
+    let (mut worst, mut clamped) = (0f64, 0usize);
+    for (l, t) in cases {
+        let (lt, tt) = (T::c(l), T::c(t));
+        let Ok(am) = elastica::a_min(lt, tt) else {
+            continue;
+        };
+        // a = fl(a_Min) and its neighbours within the clamp's reach (half-ulp steps)
+        for k in -2..=2 {
+            let a = am + T::c(k as f64 * 0.5) * T::EPS * am.abs();
+            let Ok(rod) = Rod::new(lt, tt, a) else {
+                continue;
+            };
+            if rod.kind() != elastica::Kind::Helix {
+                continue;
+            }
+            clamped += 1;
+            let h = rod.core_helix();
+            let u3 = rod.constants().u3.to_f64();
+            for s in [0.5, 1.0, 3.0, -7.0] {
+                let p = rod.position(T::c(s)).unwrap();
+                let q = h.point(T::c(s));
+                let d = (0..3)
+                    .map(|i| (p[i].to_f64() - q[i].to_f64()).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                worst = worst.max(d / (eps * 1f64.max(s.abs()).max(u3.sqrt())));
+            }
+        }
+    }
+    // the finding's own input (a = −1.9999999 in f32; below a_Min, rejected, in f64)
+    if let Ok(rod) = Rod::new(
+        T::c(-3.166_496_8e-8),
+        T::c(-3.166_496_8e-8),
+        T::c(-1.999_999_9),
+    ) {
+        let (p, q) = (
+            rod.position(T::ONE).unwrap(),
+            rod.core_helix().point(T::ONE),
+        );
+        let d = (0..3)
+            .map(|i| (p[i].to_f64() - q[i].to_f64()).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        worst = worst.max(d / eps);
+    }
+    assert!(clamped > 100, "{clamped} clamped helices");
+    println!(
+        "clamped helix vs core helix p = {}: max {worst:.2} eps·max(1, |s|, √u3)",
+        T::MANTISSA_DIGITS
+    );
+    worst
+}
+
+#[test]
+fn clamped_helix_is_its_core_helix_f64() {
+    let w = clamped_helix_is_its_core_helix::<f64>();
+    assert!(w <= 32.0, "{w}");
+}
+
+#[test]
+fn clamped_helix_is_its_core_helix_f32() {
+    let w = clamped_helix_is_its_core_helix::<f32>();
+    assert!(w <= 32.0, "{w}");
+}
+
 // ---------------------------------------------------------------- S_G sign rule (ERRATA B9)
 
 /// S_G = sign(p_G) checked against the winding of φ_F over one period, counted independently of

@@ -202,7 +202,8 @@ pub(crate) struct ZTerm<T> {
 pub(crate) struct PhiTerm<T> {
     /// q = 2tP − λa = σ√(−u1 u2 u3); its sign σ is the direction of the φ turn.
     pub(crate) q: T,
-    /// φ̇(0) = λ/2 + σ√(−u1 n_c)/2.
+    /// φ̇(0) = λ/2 + σ√(−u1 n_c)/2 (eq. 2.25b at u = u3), in the most accurate of its three
+    /// forms (`PhiTerm::new`): the rate ξ is fitted to, and on a helix the rate it turns at.
     pub(crate) phidot0: T,
     /// The quotient ξ.
     pub(crate) xi: Quotient<T>,
@@ -356,7 +357,9 @@ impl<T: Real> PhiTerm<T> {
             nome.kp,
         );
         let mut xi = Quotient::new(nome, QKind::C, zr, sig_q);
-        if !sing.straight {
+        let rate = if sing.straight {
+            phidot0
+        } else {
             // φ̇(0) = (λ + σ√(−u1 n_c))/2 (absolute error ≈ ε(|λ| + √(−u1 n_c))), or the same
             // rate from eq. 2.25b at u = u3, (tP − λ(a − u3)/2)/u3 (error ≈ ε(|tP| + |λ v1|)/u3),
             // whichever is the more accurate: the second where the first's terms nearly cancel
@@ -384,15 +387,30 @@ impl<T: Real> PhiTerm<T> {
             } else {
                 ((q + lu3) / (r.u3 + r.u3), (q.abs() + lu3.abs()) / r.u3)
             };
-            let rate0 = if r.u3 > z && rate_c.is_finite() && T::c(4.0) * err_c < err_a.min(err_b) {
-                rate_c
-            } else if r.u3 > z && err_b < err_a {
-                (tp - lambda * r.v1 * T::HALF) / r.u3
-            } else {
-                phidot0
-            };
+            let (rate0, err0) =
+                if r.u3 > z && rate_c.is_finite() && T::c(4.0) * err_c < err_a.min(err_b) {
+                    (rate_c, err_c)
+                } else if r.u3 > z && err_b < err_a {
+                    ((tp - lambda * r.v1 * T::HALF) / r.u3, err_b)
+                } else {
+                    (phidot0, err_a)
+                };
+            // On a helix the three forms agree to their rounding only if (λ, tP, a) and the
+            // roots are consistent (q² = −u1 u3², eq. 2.28c). The helix clamp of ERRATA C6
+            // builds the roots (u1, c, c) for an a that lies up to its rounding below a_Min, so
+            // q disagrees with them: the q forms then turn at a rate that is not the helix's
+            // (by ≈ f(c)/(8c²φ̇), which grows without bound as c → 0, e.g. 6 % at c = 6e−8 in
+            // f32). There the roots' own form is taken, so that ρ, φ̇ and ż describe one helix
+            // (|t|² = u3 φ̇² + ż² = 1) and the core helix (c_φ = φ̇(0)) is the rod itself.
+            let rate0 =
+                if sing.helix && (rate0 - phidot0).abs() > T::c(8.0) * T::EPS * (err0 + err_a) {
+                    phidot0
+                } else {
+                    rate0
+                };
             xi.fit(nome, &an.b0, r.u3.sqrt(), rate0, s_per);
-        }
+            rate0
+        };
         let phi_per = if !s_per.is_finite() {
             T::infinity()
         } else {
@@ -403,7 +421,7 @@ impl<T: Real> PhiTerm<T> {
         };
         PhiTerm {
             q,
-            phidot0,
+            phidot0: rate,
             xi,
             per: phi_per,
         }
