@@ -30,17 +30,11 @@ const SHORTFALLS: &[Shortfall] = &[
     // Principal values next to a zero of R_J(p < 0): the value is ~1e-3 of ∫|integrand|, and
     // the kernel's error is ≤ 1.2 ulp of that scale (the `ulps/kappa` line): the loss is the
     // cancellation of DLMF 19.20.14's terms, not a wrong value. Budget 32. Re-measured after
-    // R_C and R_J's p ≫ max form (2026-12-26): f32 192.1 → 95.1, f64 3836.2 → 1913.2 (the worst
-    // point, [6.506, 5.045, 3.058, −2.015], keeps 0.92 ulp/κ).
-    ("carlson_rj", "f32", "pv:p<0", 95.1),   // measured 95.072
-    ("carlson_rj", "f64", "pv:p<0", 1913.2), // measured 1913.140
-    // The held-out principal value R_J(11603544, 31.33, 290.07, −93.75) = 2.86e-8: the
-    // integrand's positive and negative parts cancel by κ = 620 (∫|f| / |∫f|), and the error is
-    // 0.37 ulp of that scale; DLMF 19.20.14's terms (pivot the largest argument) cancel by 65,
-    // so reaching 32 ulp would need each term (an R_J and an R_C) to about 0.5 ulp. A
-    // long-double implementation has the 11 bits this needs; this kernel does not.
-    ("carlson_rj", "f64", "pv:x>>y,z,-p", 228.5), // measured 228.466
-    ("carlson_rj", "f32", "pv:x>>y,z,-p", 358.1), // measured 358.000
+    // the principal value's one-step duplication form (taken where the transformation's terms
+    // cancel and the step's error estimate is smaller): f32 95.1 → 42.1, f64 1913.2 → 735.2
+    // (the worst f64 point, [6.506, 5.045, 3.058, −2.015], keeps 0.92 ulp/κ).
+    ("carlson_rj", "f32", "pv:p<0", 42.1),  // measured 42.042
+    ("carlson_rj", "f64", "pv:p<0", 735.2), // measured 735.140
 ];
 
 /// The justification of the principal-value shortfalls above, asserted: next to a zero of R_J

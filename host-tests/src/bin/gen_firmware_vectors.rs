@@ -55,10 +55,9 @@ const PER_KIND: usize = 32;
 /// host tests report too (README "Where a budget is missed"); the generator fails on any other
 /// vector over budget, and on an entry here that no vector needs.
 const SHORTFALL: &[(Kind, &str, &str, f64)] = &[
-    // R_J principal value next to a zero of R_J: (9.8924150, 2.6173389, 4.8520341, −2.0236728),
-    // measured 50.02 ulp (budget 32); host-tests elliptic_carlson's SHORTFALL for the whole set
-    // is 192.1 ulp, ≤ 1.37 ulp of the cancelling terms' scale (asserted there).
-    (Kind::Rj, "f32", "pv:p<0", 50.1),
+    // none: the R_J principal value next to a zero, (9.8924150, 2.6173389, 4.8520341,
+    // −2.0236728) in f32, was 50.02 ulp with DLMF 19.20.14 alone and is within 32 with the
+    // one-step duplication form
 ];
 
 struct Table {

@@ -109,10 +109,10 @@ fn rj_pv<T: Real>(x: T, y: T, z: T, p: T) -> T {
         // overflows, a scaling by 1/4 (exact unless an argument is subnormal, which then
         // loses at most two bits)
         if (hi - p).is_finite() {
-            return rj_pv_core(x, y, z, p);
+            return rj_pv_best(x, y, z, p);
         }
         let (x, y, z, p) = (x.scalbn(-2), y.scalbn(-2), z.scalbn(-2), p.scalbn(-2));
-        return rj_pv_core(x, y, z, p).scalbn(-3);
+        return rj_pv_best(x, y, z, p).scalbn(-3);
     }
     let j = scale_exp(l, h, 1, 2);
     if j != 0 {
@@ -122,13 +122,80 @@ fn rj_pv<T: Real>(x: T, y: T, z: T, p: T) -> T {
             z.scalbn(2 * j),
             p.scalbn(2 * j),
         );
-        return rj_pv_core(x, y, z, p).scalbn(3 * j);
+        return rj_pv_best(x, y, z, p).scalbn(3 * j);
     }
-    rj_pv_core(x, y, z, p)
+    rj_pv_best(x, y, z, p)
 }
 
+/// The principal value by DLMF 19.20.14 ([`rj_pv_core`]), or, where its terms cancel and one
+/// duplication step is the more accurate, by that step ([`rj_pv_step`]).
 #[inline]
-fn rj_pv_core<T: Real>(x: T, y: T, z: T, p: T) -> T {
+fn rj_pv_best<T: Real>(x: T, y: T, z: T, p: T) -> T {
+    let (v, scale) = rj_pv_core(x, y, z, p);
+    // each of the transformation's terms carries a few ulps of its own size (R_J 4, R_F and
+    // the R_C term 2, their weights 1–2): an error of about 4ε·scale
+    if scale <= T::TWO * v.abs() {
+        return v;
+    }
+    match rj_pv_step(x, y, z, p) {
+        Some((d, err)) if err < T::c(4.0) * scale => d,
+        _ => v,
+    }
+}
+
+/// One duplication step (DLMF 19.26.9 with the R_C form of Carlson 1995 eq. 2.39–2.40), which
+/// holds for the principal value: with λ = √x√y + √x√z + √y√z,
+/// R_J(x, y, z, p) = 3 R_C(α, β) + ¼ R_J(x₁, y₁, z₁, p₁), α = s², s = p Σ√x + Π√x,
+/// β = p(p + λ)², and the arguments t₁ = (t + λ)/4. Where p + λ > 0 the remaining R_J has
+/// p₁ > 0, and the principal value's R_C term is 3 atanh(s/h)/h with h² = α − β = |d|²,
+/// d = s + i√(−p)(p + λ) the product Π(√p + √x) at √p = i√(−p) (DLMF 19.2.20 and 19.2.19 with
+/// the sign of s, checked against mpmath's principal values on both signs). Where s > 0 both
+/// terms are ≥ 0 and do not cancel, unlike the transformation's, which cancel by 65 at
+/// R_J(11603544, 31.33, 290.07, −93.75) = 2.86e−8; where s < 0 they cancel, which the
+/// estimate counts.
+///
+/// s and w = λ − q (q = −p) cancel there too (s by 100, as Π√x ≈ qΣ√x), and the R_C term is
+/// proportional to s where |s| ≪ h: both are formed in double word from the double-word
+/// square roots (error ≈ 4u²(qΣ√x + Π√x), u²(λ + q)), then rounded. The error estimate, in
+/// units of ε: 6 ulps of each term (R_J 4, the atanh term 3, the arguments' roundings), plus
+/// the double-word residue of s with its weight ∂A/∂s = 3/h² − A s/h². `None` where
+/// p + λ ≤ 0 or a term is not finite.
+#[inline(never)]
+#[cold]
+fn rj_pv_step<T: Real>(x: T, y: T, z: T, p: T) -> Option<(T, T)> {
+    let q = -p;
+    let (dx, dy, dz) = (Dd::from_sqrt(x), Dd::from_sqrt(y), Dd::from_sqrt(z));
+    let lam = lambda_dw(dx, dy, dz);
+    let w = lam.add_t(-q).t();
+    if w <= T::ZERO || w.is_nan() {
+        return None;
+    }
+    let sig = dx.add(dy).add(dz);
+    let pr = dx.mul(dy).mul(dz);
+    let s = pr.sub_accurate(sig.mul_t(q)).t();
+    let b = q.sqrt() * w;
+    let h = s.hypot(b);
+    if !(h > T::ZERO && h.is_finite()) {
+        return None;
+    }
+    let cb = b / h;
+    let a = (T::THREE * atanh_c(s.abs() / h, cb * cb) / h).copysign(s);
+    let four = T::c(4.0);
+    let lt = lam.t();
+    let bb = rj_pos((x + lt) / four, (y + lt) / four, (z + lt) / four, w / four) / four;
+    let v = a + bb;
+    let ds = four * T::EPS * (q * sig.hi + pr.hi);
+    let err = T::c(6.0) * (a.abs() + bb) + ds * (T::THREE / (h * h) + a * s / (h * h));
+    if v.is_finite() && err.is_finite() {
+        Some((v, err))
+    } else {
+        None
+    }
+}
+
+/// DLMF 19.20.14: the value and the sum of its terms' magnitudes (both divided by z + q).
+#[inline]
+fn rj_pv_core<T: Real>(x: T, y: T, z: T, p: T) -> (T, T) {
     // sort x ≤ y ≤ z (z largest makes p' > 0 and, measured against MPFR, leaves no
     // cancellation between the terms unless the principal value itself is near a zero)
     let (x, y) = if x > y { (y, x) } else { (x, y) };
@@ -167,17 +234,22 @@ fn rj_pv_core<T: Real>(x: T, y: T, z: T, p: T) -> T {
     // the sum first and one division (fewer roundings where the terms cancel), unless a
     // term overflows before the division
     let a = -((z - x) / zq) * (z - y);
-    let num = (a * rjp - T::THREE * f) + T::THREE * gs * z.sqrt() * g;
+    let (t1, t2) = (a * rjp, T::THREE * f);
+    let t3 = T::THREE * gs * z.sqrt() * g;
+    let num = (t1 - t2) + t3;
     if num.is_finite() && a.is_finite() && in_range {
-        return num / zq;
+        return (num / zq, (t1.abs() + t2 + t3.abs()) / zq);
     }
     let v = if cv == T::ZERO { T::ZERO } else { cv * rjp };
-    if in_range {
-        return (v - T::THREE * (f / zq)) + (gs * g) * (T::THREE * (z.sqrt() / zq));
-    }
-    // the ratio forms (products out of range): the weight √z/(z+q) folded in before the
-    // divisions by √p'√q (which alone may overflow where the term does not)
-    (v - T::THREE * (f / zq)) + T::THREE * pv_rc_term_w(x, y, pp, q, z.sqrt() / zq)
+    let t2 = T::THREE * (f / zq);
+    let t3 = if in_range {
+        (gs * g) * (T::THREE * (z.sqrt() / zq))
+    } else {
+        // the ratio forms (products out of range): the weight √z/(z+q) folded in before the
+        // divisions by √p'√q (which alone may overflow where the term does not)
+        T::THREE * pv_rc_term_w(x, y, pp, q, z.sqrt() / zq)
+    };
+    ((v - t2) + t3, v.abs() + t2 + t3.abs())
 }
 
 /// w·√(xy/a) R_C(a, p'q) (see [`pv_rc_term`]) in its ratio forms, with the weight w applied

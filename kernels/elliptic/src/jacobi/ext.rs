@@ -85,12 +85,21 @@ pub(crate) fn map<T: Real>(u: T, m: T) -> Mapped<T> {
     }
 }
 
-/// First-order correction of (sn, cn, dn) by δu at parameter m.
+/// Correction of (sn, cn, dn) by δu at parameter m: the amplitude moves by θ = dn δu
+/// (d am/du = dn), so (sn, cn) turn by θ, as a rotation with sin θ ≈ θ − θ³/6 and
+/// cos θ ≈ 1 − θ²/2 + θ⁴/24. Its norm is 1 + O(θ⁶), so sn² + cn² = 1 holds to rounding
+/// however large dn is (|θ| ≤ |v_l| ≤ 2⁻¹⁰, `map`); the first-order form sn + cn dn δu,
+/// cn − sn dn δu was off by θ² (9e−14 at m = −2.3e23, u = 4, where dn = 1.3e9). dn to first
+/// order, dn − m sn cn δu.
 #[inline(always)]
 fn correct<T: Real>(j: SnCnDn<T>, m: T, du: T) -> SnCnDn<T> {
+    let th = j.dn * du;
+    let t2 = th * th;
+    let sin = th - th * t2 * T::c(1.0 / 6.0);
+    let cos = T::ONE - t2 * T::HALF + t2 * t2 * T::c(1.0 / 24.0);
     SnCnDn {
-        sn: j.sn + j.cn * j.dn * du,
-        cn: j.cn - j.sn * j.dn * du,
+        sn: j.sn * cos + j.cn * sin,
+        cn: j.cn * cos - j.sn * sin,
         dn: j.dn - m * j.sn * j.cn * du,
     }
 }

@@ -170,8 +170,10 @@ fn outside_unit<T: Real>() {
         -2.0,
         -300.0,
         -1e12,
+        -2.266_886_125_671_319e23,
+        -1e30,
     ];
-    let us = [0.0, 1e-20, 0.3, 1.5, -2.7, 11.0, 400.0, -1e6, 1e30];
+    let us = [0.0, 1e-20, 0.3, 1.5, -2.7, 4.0, 11.0, 400.0, -1e6, 1e30];
     let eps = T::EPS.to_f64();
     for &m in &ms {
         let mt = T::c(m);
@@ -186,12 +188,15 @@ fn outside_unit<T: Real>() {
             );
             // ε(1e30 | −1e12) ≈ 5e41 overflows f32: infinite then, never NaN.
             assert!(a.is_finite() && !e.is_nan(), "{u} {m} {a:?} {e:?}");
+            // sn² + cn² = 1 at every point, also where √|m|·u has lost the phase (the
+            // low-order correction turns (sn, cn) as a rotation: at m = −2.3e23, u = 4 the
+            // first-order form was 400 eps off, with dn = 1.3e9)
+            let (s, c, d) = (j.sn.to_f64(), j.cn.to_f64(), j.dn.to_f64());
+            assert!((s * s + c * c - 1.0).abs() <= 8.0 * eps, "{u} {m} {j:?}");
             if u.abs() > 1e5 || m.abs() > 1e5 {
                 continue;
             }
-            let (s, c, d) = (j.sn.to_f64(), j.cn.to_f64(), j.dn.to_f64());
             let mm = mt.to_f64();
-            assert!((s * s + c * c - 1.0).abs() <= 8.0 * eps, "{u} {m} {j:?}");
             assert!(
                 (d * d + mm * s * s - 1.0).abs() <= 8.0 * eps * (1.0 - mm).max(1.0),
                 "{u} {m} {j:?}"
