@@ -19,10 +19,12 @@
 //! η). The relative condition numbers are estimated from the f64 kernel by one-sided
 //! differences, |x_i ∂f/∂x_i| ≈ max_± |f(x_i(1 ± δ)) − f(x)|/δ with δ = 2^-26 (f64 rounding
 //! noise ≤ 2^-26 |f|, well below ε32 |f|); a side that leaves the domain is not used, a variable
-//! with no usable side skips the comparison. For sn, cn, dn the unit is absolute (B·ε32 + …)
-//! and the u-term is the analytic |u ∂/∂u| (a secant across many periods saturates); where
-//! ε32|u| ≥ K(m), the rounding of u spans a quarter period and sn, cn, dn are not compared. An input
-//! in f32's subnormal range is rounded absolutely (u_min = 2^-149), not relatively: its term is
+//! with no usable side skips the comparison. For sn, cn, dn the unit is absolute (B·ε32 + …).
+//! The Jacobi functions (sn, cn, dn, am, ε) depend on u through the phase u/K: their u-term is
+//! the analytic |u ∂/∂u| (∂am = dn, ∂ε = dn²; a secant across many periods saturates), and
+//! where ε32|u| ≥ K (the quarter period: K(m), or K(1/m)/√m for m > 1) the rounding of u spans
+//! a quarter period and they are not compared (f32 am(−1 | 5.96e28) is then 0, f64 4e−15). An
+//! input in f32's subnormal range is rounded absolutely (u_min = 2^-149), not relatively: its term is
 //! |x_i ∂f/∂x_i|·(1 + u_min/(ε32 |x_i|)).
 //! Not compared either: Π(n; φ|m) beyond the first half-period where the complete Π(n|m) is
 //! below f32's normal range (|n| ≳ 2^84): the 2kΠ(n|m) term then carries Π's subnormal
@@ -165,6 +167,18 @@ const DELTA: f64 = 1.0 / 67_108_864.0; // 2^-26
 /// Largest magnitude compared (2^100).
 const RANGE: f64 = 1.2676506002282294e30;
 
+/// The quarter period in u of the Jacobi functions at parameter m: K(m) for m ≤ 1 (also m < 0,
+/// where K(m) = K(μ)/√(1 − m); +∞ at m = 1, no period), K(1/m)/√m for m > 1 (DLMF 22.17.2);
+/// `None` where K is not available.
+fn quarter_period(m: f64) -> Option<f64> {
+    let k = if m > 1.0 {
+        el::ellip_k(1.0 / m).ok()? / m.sqrt()
+    } else {
+        el::ellip_k(m).ok()?
+    };
+    (!k.is_nan()).then_some(k)
+}
+
 /// f32 ulp of a value given in f64 (2^-149 floor).
 fn ulp32(y: f64) -> f64 {
     let a = y.abs() as f32;
@@ -197,15 +211,17 @@ pub fn agree(case: &EllipticCase) -> Result<(), String> {
             return Ok(());
         }
     }
-    if outs == 3 {
-        // sn, cn, dn have period 4K: once the rounding of u in f32 spans a quarter period
-        // (ε32 |u| ≥ K(m)), no digit of them is determined by the f32 input
-        let k = if f == 13 {
-            el::ellip_k(x[1])
-        } else {
-            el::ellip_k_mc(x[1])
-        };
-        if !k.is_ok_and(|k| f64::from(f32::EPSILON) * x[0].abs() < k) {
+    // the Jacobi functions' parameter m (f 14 takes m_c)
+    let jac_m = match f {
+        13 | 15 | 16 => Some(x[1]),
+        14 => Some(1.0 - x[1]),
+        _ => None,
+    };
+    if let Some(m) = jac_m {
+        // sn, cn, dn (period 4K), am and ε (am − πu/(2K) and ε − E u/K periodic) are
+        // functions of the phase u/K: once the rounding of u in f32 spans a quarter period
+        // (ε32 |u| ≥ K), no digit of their periodic part is determined by the f32 input
+        if !quarter_period(m).is_some_and(|k| f64::from(f32::EPSILON) * x[0].abs() < k) {
             return Ok(());
         }
     }
@@ -233,13 +249,22 @@ pub fn agree(case: &EllipticCase) -> Result<(), String> {
         let Some(mut b) = best else {
             return Ok(()); // no usable side: the conditioning is unknown here
         };
-        if (f == 13 || f == 14) && i == 0 {
-            // sn, cn, dn are periodic in u: a secant across many periods saturates at 2/δ,
-            // so the u-term is the analytic |u ∂/∂u| (∂sn = cn dn, ∂cn = −sn dn,
-            // ∂dn = −m sn cn)
-            let [sn, cn, dn] = y64;
-            let m = if f == 13 { x[1] } else { 1.0 - x[1] };
-            let an = [(cn * dn).abs(), (sn * dn).abs(), (m * sn * cn).abs()];
+        if let (Some(m), 0) = (jac_m, i) {
+            // periodic in u: a secant across many periods saturates at 2/δ, so the u-term is
+            // the analytic |u ∂/∂u| (∂sn = cn dn, ∂cn = −sn dn, ∂dn = −m sn cn, ∂am = dn,
+            // ∂ε = dn²)
+            let Ok(j) = el::jacobi_sncndn(xi, m) else {
+                return Ok(());
+            };
+            let an = match f {
+                15 => [j.dn.abs(), 0.0, 0.0],
+                16 => [j.dn * j.dn, 0.0, 0.0],
+                _ => [
+                    (j.cn * j.dn).abs(),
+                    (j.sn * j.dn).abs(),
+                    (m * j.sn * j.cn).abs(),
+                ],
+            };
             for k in 0..3 {
                 b[k] = b[k].max(xi.abs() * an[k]);
             }
