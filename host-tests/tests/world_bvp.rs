@@ -31,7 +31,7 @@
 //! Run: `cargo test -p host-tests --test world_bvp -- --nocapture`.
 #![allow(clippy::needless_range_loop)]
 
-use elastica::{BvpError, BvpOptions, Guess, Loads, Pose, Stiffness, WorldRod};
+use elastica::{BvpError, BvpOptions, Clamped, Guess, Loads, Pose, Stiffness, WorldRod};
 use elastica_real::Real;
 use host_tests::mp_kirchhoff::{KState, Kirchhoff};
 use host_tests::prec_name;
@@ -1000,6 +1000,105 @@ fn stability_against_mpfr_jacobi() {
     assert!(undecided * 4 <= cases.len());
 }
 
+/// A planar end-rotation family of the clamped rod K0 = 1, K3 = 0.7, L = 1 (base at the origin
+/// along z): the tip at (0, 0, d), its tangent turned by α in the x–z plane, in the sense `turn`
+/// (±1), followed from the first buckled mode by warm starts in α.
+struct EndRotation {
+    d: f64,
+    turn: f64,
+    note: &'static str,
+}
+
+impl EndRotation {
+    fn k() -> Stiffness<f64> {
+        Stiffness {
+            k0: 1.0f64,
+            k3: 0.7,
+        }
+    }
+
+    fn base() -> Pose<f64> {
+        Pose {
+            position: [0.0; 3],
+            tangent: [0.0, 0.0, 1.0],
+            d1: [1.0, 0.0, 0.0],
+        }
+    }
+
+    fn pose(&self, d: f64, a: f64) -> Pose<f64> {
+        Pose {
+            position: [0.0, 0.0, d],
+            tangent: [self.turn * a.sin(), 0.0, a.cos()],
+            d1: [a.cos(), 0.0, -self.turn * a.sin()],
+        }
+    }
+
+    /// The MPFR case of the solution (base loads f, m) at α.
+    fn case(&self, a: f64, f: [f64; 3], m: [f64; 3]) -> Case {
+        let tp = self.pose(self.d, a);
+        Case {
+            k0: 1.0,
+            k3: 0.7,
+            len: 1.0,
+            base: [[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            force: f,
+            moment: m,
+            tip: [tp.position, tp.d1, cross(tp.tangent, tp.d1), tp.tangent],
+            note: self.note,
+        }
+    }
+
+    /// The first mode near the Euler load at the tip height 0.999 (α = 1e-3), then shortened to
+    /// d along a path of 50 poses.
+    fn start(&self, o: &BvpOptions<f64>) -> Clamped<f64> {
+        let (k, base) = (Self::k(), Self::base());
+        let pi2 = std::f64::consts::PI.powi(2);
+        let g1 = Guess::Loads(Loads {
+            force: [0.0, 0.0, -4.0 * pi2],
+            moment: [0.0, 0.4, 0.0],
+        });
+        let s0 = WorldRod::clamped(k, 1.0, base, self.pose(0.999, 1e-3), g1).unwrap();
+        let path: Vec<Pose<f64>> = (1..=50)
+            .map(|i| self.pose(0.999 - (0.999 - self.d) * i as f64 / 50.0, 1e-3))
+            .collect();
+        let mut out = vec![None; path.len()];
+        WorldRod::clamped_path(k, 1.0, base, &path, Guess::Warm(&s0), o, &mut out).unwrap();
+        out[49].unwrap()
+    }
+
+    /// One continuation step from (α, prev): the warm solve at α + step, accepted (α and prev
+    /// advance) where it converges and no base force component jumps by 2 or more; otherwise
+    /// the step is halved and `None` returned.
+    fn advance(
+        &self,
+        o: &BvpOptions<f64>,
+        a: &mut f64,
+        step: &mut f64,
+        prev: &mut Clamped<f64>,
+    ) -> Option<Clamped<f64>> {
+        let pose = self.pose(self.d, *a + *step);
+        match WorldRod::clamped_with(Self::k(), 1.0, Self::base(), pose, Guess::Warm(prev), o) {
+            Ok(s) if (0..3).all(|i| (s.base.force[i] - prev.base.force[i]).abs() < 2.0) => {
+                *a += *step;
+                *prev = s;
+                Some(s)
+            }
+            _ => {
+                *step *= 0.5;
+                None
+            }
+        }
+    }
+}
+
+/// MPFR's count of conjugate points along the rod of `c` (sign changes of the Jacobi
+/// determinant over 400 steps) and the far-end Jacobian's conditioning ratio.
+fn mp_conjugate_points(c: &Case, f: [f64; 3], m: [f64; 3]) -> (usize, f64) {
+    let (dets, cond) = mp_conjugate_dets(c, f, m, 400);
+    let changes = dets.windows(2).filter(|w| w[0].1 * w[1].1 <= 0.0).count();
+    (changes, cond)
+}
+
 /// A fold (limit point) of a planar family: the clamped rod (K0 = 1, K3 = 0.7, L = 1) on its
 /// first buckled mode with the tip at (0, 0, 0.6), its tip tangent turned by α in the bending
 /// plane. Followed by warm starts in α (step halved on a failure or a jump of the loads), the
@@ -1010,69 +1109,26 @@ fn stability_against_mpfr_jacobi() {
 /// is well conditioned; the kernel's stability verdict equals the MPFR one along the branch.
 #[test]
 fn fold_of_end_rotation() {
-    let k = Stiffness {
-        k0: 1.0f64,
-        k3: 0.7,
+    let fam = EndRotation {
+        d: 0.6,
+        turn: 1.0,
+        note: "fold",
     };
-    let base = Pose {
-        position: [0.0; 3],
-        tangent: [0.0, 0.0, 1.0],
-        d1: [1.0, 0.0, 0.0],
-    };
-    let d = 0.6;
-    let pose = |d: f64, a: f64| Pose {
-        position: [0.0, 0.0, d],
-        tangent: [a.sin(), 0.0, a.cos()],
-        d1: [a.cos(), 0.0, -a.sin()],
-    };
-    let case = |a: f64, f: [f64; 3], m: [f64; 3]| {
-        let tp = pose(d, a);
-        Case {
-            k0: 1.0,
-            k3: 0.7,
-            len: 1.0,
-            base: [[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-            force: f,
-            moment: m,
-            tip: [tp.position, tp.d1, cross(tp.tangent, tp.d1), tp.tangent],
-            note: "fold",
-        }
-    };
-    let pi2 = std::f64::consts::PI.powi(2);
-    // the first mode near the Euler load, then shortened to d along a path
-    let g1 = Guess::Loads(Loads {
-        force: [0.0, 0.0, -4.0 * pi2],
-        moment: [0.0, 0.4, 0.0],
-    });
+    let (k, base) = (EndRotation::k(), EndRotation::base());
     let o = BvpOptions::default();
-    let s0 = WorldRod::clamped(k, 1.0, base, pose(0.999, 1e-3), g1).unwrap();
-    let path: Vec<Pose<f64>> = (1..=50)
-        .map(|i| pose(0.999 - (0.999 - d) * i as f64 / 50.0, 1e-3))
-        .collect();
-    let mut out = vec![None; path.len()];
-    WorldRod::clamped_path(k, 1.0, base, &path, Guess::Warm(&s0), &o, &mut out).unwrap();
-    let mut prev = out[49].unwrap();
+    let mut prev = fam.start(&o);
     let (mut a, mut step) = (1e-3, 0.02);
     let mut verdicts = Vec::new();
     let mut next_check = 0.25;
     while a < 3.0 && step > 1e-7 {
-        match WorldRod::clamped_with(k, 1.0, base, pose(d, a + step), Guess::Warm(&prev), &o) {
-            Ok(s) if (0..3).all(|i| (s.base.force[i] - prev.base.force[i]).abs() < 2.0) => {
-                a += step;
-                prev = s;
-                if a >= next_check {
-                    next_check += 0.25;
-                    let (dets, cond) = mp_conjugate_dets(
-                        &case(a, s.base.force, s.base.moment),
-                        s.base.force,
-                        s.base.moment,
-                        400,
-                    );
-                    let changes = dets.windows(2).filter(|w| w[0].1 * w[1].1 <= 0.0).count();
-                    verdicts.push((a, s.stable, changes == 0 && cond > 1e-7, cond));
-                }
-            }
-            _ => step *= 0.5,
+        let Some(s) = fam.advance(&o, &mut a, &mut step, &mut prev) else {
+            continue;
+        };
+        if a >= next_check {
+            next_check += 0.25;
+            let c = fam.case(a, s.base.force, s.base.moment);
+            let (changes, cond) = mp_conjugate_points(&c, s.base.force, s.base.moment);
+            verdicts.push((a, s.stable, changes == 0 && cond > 1e-7, cond));
         }
     }
     let fold = a;
@@ -1088,11 +1144,10 @@ fn fold_of_end_rotation() {
     assert!(verdicts.first().is_some_and(|v| v.3 > 1e-3));
     let mut conds = Vec::new();
     for gap in [1e-3, 1e-4] {
-        let s = WorldRod::clamped_with(k, 1.0, base, pose(d, fold - gap), Guess::Warm(&prev), &o)
-            .unwrap();
-        let c = case(fold - gap, s.base.force, s.base.moment);
-        let (dets, cond) = mp_conjugate_dets(&c, s.base.force, s.base.moment, 400);
-        let changes = dets.windows(2).filter(|w| w[0].1 * w[1].1 <= 0.0).count();
+        let pose = fam.pose(fam.d, fold - gap);
+        let s = WorldRod::clamped_with(k, 1.0, base, pose, Guess::Warm(&prev), &o).unwrap();
+        let c = fam.case(fold - gap, s.base.force, s.base.moment);
+        let (changes, cond) = mp_conjugate_points(&c, s.base.force, s.base.moment);
         println!(
             "fold: α* − {gap:.0e}: cond(J(L)) {cond:.3e}, conjugate points {changes}, kernel stable {:?}",
             s.stable
@@ -1114,74 +1169,38 @@ fn fold_of_end_rotation() {
 /// the matrix from a singular one; disagreements are printed as SHORTFALL.
 #[test]
 fn stability_resolution_limit() {
-    let k = Stiffness {
-        k0: 1.0f64,
-        k3: 0.7,
+    let fam = EndRotation {
+        d: 0.9,
+        turn: -1.0,
+        note: "tensioned",
     };
-    let base = Pose {
-        position: [0.0; 3],
-        tangent: [0.0, 0.0, 1.0],
-        d1: [1.0, 0.0, 0.0],
-    };
-    let d = 0.9;
-    let pose = |d: f64, a: f64| Pose {
-        position: [0.0, 0.0, d],
-        tangent: [-a.sin(), 0.0, a.cos()],
-        d1: [a.cos(), 0.0, a.sin()],
-    };
-    let pi2 = std::f64::consts::PI.powi(2);
-    let g1 = Guess::Loads(Loads {
-        force: [0.0, 0.0, -4.0 * pi2],
-        moment: [0.0, 0.4, 0.0],
-    });
     let o = BvpOptions::default();
-    let s0 = WorldRod::clamped(k, 1.0, base, pose(0.999, 1e-3), g1).unwrap();
-    let path: Vec<Pose<f64>> = (1..=50)
-        .map(|i| pose(0.999 - (0.999 - d) * i as f64 / 50.0, 1e-3))
-        .collect();
-    let mut out = vec![None; path.len()];
-    WorldRod::clamped_path(k, 1.0, base, &path, Guess::Warm(&s0), &o, &mut out).unwrap();
-    let mut prev = out[49].unwrap();
+    let mut prev = fam.start(&o);
     let (mut a, mut step) = (1e-3, 0.02);
     let mut next = 0.5;
     let (mut checked, mut short) = (0, Vec::new());
     while a < 2.1 && step > 1e-5 {
-        match WorldRod::clamped_with(k, 1.0, base, pose(d, a + step), Guess::Warm(&prev), &o) {
-            Ok(s) if (0..3).all(|i| (s.base.force[i] - prev.base.force[i]).abs() < 2.0) => {
-                a += step;
-                prev = s;
-                if a < next {
-                    continue;
-                }
-                next += if a < 1.85 { 0.5 } else { 0.08 };
-                let tp = pose(d, a);
-                let c = Case {
-                    k0: 1.0,
-                    k3: 0.7,
-                    len: 1.0,
-                    base: [[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-                    force: s.base.force,
-                    moment: s.base.moment,
-                    tip: [tp.position, tp.d1, cross(tp.tangent, tp.d1), tp.tangent],
-                    note: "tensioned",
-                };
-                let (dets, cond) = mp_conjugate_dets(&c, s.base.force, s.base.moment, 400);
-                let changes = dets.windows(2).filter(|w| w[0].1 * w[1].1 <= 0.0).count();
-                let mp = changes == 0 && cond > 1e-7;
-                println!(
-                    "resolution: α {a:.3}, F L²/K0 {:.1}, cond(J(L)) {cond:.2e}, MPFR stable {mp}, kernel {:?}",
-                    norm(s.base.force),
-                    s.stable
-                );
-                checked += 1;
-                if cond > 1e-5 {
-                    assert_eq!(s.stable, Some(mp), "α = {a}");
-                } else if s.stable != Some(mp) {
-                    assert_eq!(s.stable, Some(false), "α = {a}: kernel stable, MPFR not");
-                    short.push(format!("α {a:.3} cond {cond:.2e}"));
-                }
-            }
-            _ => step *= 0.5,
+        let Some(s) = fam.advance(&o, &mut a, &mut step, &mut prev) else {
+            continue;
+        };
+        if a < next {
+            continue;
+        }
+        next += if a < 1.85 { 0.5 } else { 0.08 };
+        let c = fam.case(a, s.base.force, s.base.moment);
+        let (changes, cond) = mp_conjugate_points(&c, s.base.force, s.base.moment);
+        let mp = changes == 0 && cond > 1e-7;
+        println!(
+            "resolution: α {a:.3}, F L²/K0 {:.1}, cond(J(L)) {cond:.2e}, MPFR stable {mp}, kernel {:?}",
+            norm(s.base.force),
+            s.stable
+        );
+        checked += 1;
+        if cond > 1e-5 {
+            assert_eq!(s.stable, Some(mp), "α = {a}");
+        } else if s.stable != Some(mp) {
+            assert_eq!(s.stable, Some(false), "α = {a}: kernel stable, MPFR not");
+            short.push(format!("α {a:.3} cond {cond:.2e}"));
         }
     }
     assert!(
