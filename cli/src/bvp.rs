@@ -77,17 +77,6 @@ pub struct Args {
     time: bool,
 }
 
-/// One point in the output (world frame; `frame`: rows d1, d2, d3).
-#[derive(Serialize)]
-struct Point {
-    sigma: f64,
-    x: f64,
-    y: f64,
-    z: f64,
-    frame: [[f64; 3]; 3],
-    moment: [f64; 3],
-}
-
 #[derive(Serialize)]
 struct Output {
     force: [f64; 3],
@@ -97,7 +86,7 @@ struct Output {
     residual: f64,
     iterations: u32,
     stable: Option<bool>,
-    points: Vec<Point>,
+    points: Vec<crate::ivp::Point<f64>>,
 }
 
 fn run_inner(a: &Args) -> Result<String, String> {
@@ -149,19 +138,7 @@ fn run_inner(a: &Args) -> Result<String, String> {
         .sigma
         .as_ref()
         .map_or_else(|| vec![0.0, len], |s| s.0.clone());
-    let mut points = Vec::with_capacity(sig.len());
-    for &x in &sig {
-        let st = s.rod.state(x).map_err(|e| format!("sigma = {x:?}: {e}"))?;
-        let [p0, p1, p2] = st.position;
-        points.push(Point {
-            sigma: x,
-            x: p0,
-            y: p1,
-            z: p2,
-            frame: st.frame,
-            moment: st.moment,
-        });
-    }
+    let points = crate::ivp::points(&s.rod, &sig)?;
     Ok(json(&Output {
         force: s.base.force,
         moment: s.base.moment,

@@ -66,15 +66,35 @@ pub struct Args {
     f32: bool,
 }
 
-/// One point in the output (world frame; `frame`: rows d1, d2, d3).
+/// One point in the output (world frame; `frame`: rows d1, d2, d3); `elastica ivp` and
+/// `elastica bvp` print the same points.
 #[derive(Serialize)]
-struct Point<T> {
+pub(crate) struct Point<T> {
     sigma: T,
     x: T,
     y: T,
     z: T,
     frame: [[T; 3]; 3],
     moment: [T; 3],
+}
+
+/// The rod's points at the arc lengths `sigma` (an error names the σ that failed).
+pub(crate) fn points<T: Real>(rod: &WorldRod<T>, sigma: &[T]) -> Result<Vec<Point<T>>, String> {
+    sigma
+        .iter()
+        .map(|&s| {
+            let st = rod.state(s).map_err(|e| format!("sigma = {s:?}: {e}"))?;
+            let [x, y, z] = st.position;
+            Ok(Point {
+                sigma: s,
+                x,
+                y,
+                z,
+                frame: st.frame,
+                moment: st.moment,
+            })
+        })
+        .collect()
 }
 
 #[derive(Serialize)]
@@ -103,21 +123,8 @@ fn json_of<T: Real + Serialize>(a: &Args) -> Result<String, String> {
     )
     .map_err(|e| e.to_string())?;
     let p = rod.params();
-    let mut points = Vec::with_capacity(a.sigma.0.len());
-    for &s in &a.sigma.0 {
-        let st = rod
-            .state(T::c(s))
-            .map_err(|e| format!("sigma = {s:?}: {e}"))?;
-        let [x, y, z] = st.position;
-        points.push(Point {
-            sigma: T::c(s),
-            x,
-            y,
-            z,
-            frame: st.frame,
-            moment: st.moment,
-        });
-    }
+    let sigma: Vec<T> = a.sigma.0.iter().map(|&s| T::c(s)).collect();
+    let points = points(&rod, &sigma)?;
     Ok(json(&Output {
         lambda: p.map(|x| x.0),
         tp: p.map(|x| x.1),
