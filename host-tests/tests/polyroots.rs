@@ -1085,3 +1085,127 @@ fn quartic_pairs_apart_f64() {
 fn quartic_pairs_apart_f32() {
     assert_backward_set("quartic pairs apart f32", &pairs_apart::<f32>(30, 2000));
 }
+
+/// An extreme root beside a near-double pair and a simple root (the fuzz finding
+/// 2x⁴ − 1.1e52x³ − 1.7e52x² + 1.0e38x + 5.7e51, roots 5.7e51, −1 ± 4.2e-9i and 0.5): the pair
+/// x0(1 ± δ) or x0 ± iδx0 (every third polynomial), |x0| in [1/2, 2], δ log-uniform in
+/// [eps, 16√eps] (after rounding the coefficients the pair may be real or complex), the simple
+/// root −x0/2 (odd polynomials: the symmetric functions of the three small roots cancel in c1,
+/// as in the finding) or x0·k, k log-uniform in ±[1/4, 4], and the extreme root ±2^u, u uniform
+/// in [e/16, e/4 − 8] (e = 1024 f64, 128 f32). The factor refinement can settle on a spurious
+/// factorization there (the terms of b = α1α2 + β1 + β2 cancel), the extreme root is split
+/// off, and the cubic left by deflation holds the near-double pair.
+fn isolated_near_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let eps = T::EPS.to_f64();
+    let e = if T::MANTISSA_DIGITS > 24 {
+        1024.0
+    } else {
+        128.0
+    };
+    (0..n)
+        .map(|i| {
+            let mut sgn = || if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let (s0, s1, s2) = (sgn(), sgn(), sgn());
+            let x0 = s0 * rng.log_uniform(0.5, 2.0);
+            let d = rng.log_uniform(eps, 16.0 * eps.sqrt());
+            let x1 = if i % 2 == 1 {
+                -x0 * 0.5
+            } else {
+                x0 * s1 * rng.log_uniform(0.25, 4.0)
+            };
+            let far = s2 * rng.uniform(e / 16.0, e / 4.0 - 8.0).exp2();
+            let (real, pairs) = if i % 3 == 2 {
+                (vec![x1, far], vec![(x0, d * x0.abs())])
+            } else {
+                (vec![x0 * (1.0 - d), x0 * (1.0 + d), x1, far], vec![])
+            };
+            let lead = rng.log_uniform(1e-2, 1e2);
+            round_coeffs::<T>(&poly_from_factors(lead, &real, &pairs))
+        })
+        .collect()
+}
+
+/// Members of [`isolated_near_double`]'s family where the factorization fails and the split of
+/// the extreme root decides (the fuzz finding `quartic-wide-spread-f64-4` and eight polynomials
+/// of that construction in f64 arithmetic with the simple root −x0/2; beyond f32's range).
+const ISOLATED_NEAR_DOUBLE_F64: [[f64; 5]; 9] = [
+    [
+        2.0000000000000036,
+        -1.1489399359438541e52,
+        -1.723409903915773e52,
+        1.0204636566369737e38,
+        5.744699679719291e51,
+    ],
+    [
+        0.11345310780050623,
+        -1.7855715097017963e38,
+        -2.884659866920411e38,
+        -0.07087037292110068,
+        1.1153869754927452e38,
+    ],
+    [
+        0.021696564979840884,
+        -1.600599061282203e55,
+        1.6660331783107942e55,
+        0.0036248536147473385,
+        -2.674127124934659e54,
+    ],
+    [
+        0.9681675571889642,
+        3.686739308601769e62,
+        8.97528212370132e62,
+        -2.069492185051915,
+        -7.880534862816027e62,
+    ],
+    [
+        0.5055682145611006,
+        2.433469163889707e47,
+        4.422162624598946e47,
+        -0.44947193104757804,
+        -2.1634589610974313e47,
+    ],
+    [
+        0.011811668803505463,
+        5.954800285638792e31,
+        8.774134372681803e31,
+        -0.005597817430109157,
+        -2.822114756712023e31,
+    ],
+    [
+        0.72768757043794,
+        -2.8510173194055473e62,
+        -2.323081337731657e62,
+        -0.058322329902027105,
+        2.2850187280056635e61,
+    ],
+    [
+        4.2122149454539946,
+        -3.3793896421235887e44,
+        -5.1131837880303884e44,
+        -2.161554329822524,
+        1.7341789076963462e44,
+    ],
+    [
+        7.656729793939173,
+        1.915408754626454e41,
+        5.664853079082477e41,
+        -29.34412041133672,
+        -7.340729873630656e41,
+    ],
+];
+
+#[test]
+fn quartic_isolated_near_double_f64() {
+    let mut polys = isolated_near_double::<f64>(31, 4000);
+    polys.extend(ISOLATED_NEAR_DOUBLE_F64.iter().map(|c| c.to_vec()));
+    assert_backward_set("quartic isolated near-double f64", &polys);
+}
+
+#[test]
+fn quartic_isolated_near_double_f32() {
+    assert_backward_set(
+        "quartic isolated near-double f32",
+        &isolated_near_double::<f32>(32, 4000),
+    );
+}

@@ -16,7 +16,8 @@ use elastica_real::Real;
 /// roots detected by the vanishing of the derivatives at the root of p^(m−1); a backward-error
 /// acceptance test on every real root (|p(x)| ≤ 6 eps·Σ|cᵢ||x|ⁱ) and on the whole root set (the
 /// rebuilt coefficients within 16 eps), and where it fails, the split
-/// of a root isolated by the Newton polygon (coefficients spread beyond the resolvent's range),
+/// of a root isolated by the Newton polygon (coefficients spread beyond the resolvent's range;
+/// close pairs of the cubic left get the exact real/complex decision),
 /// the even part as a quadratic in x² (negligible odd terms), the two quadratics of a dominant
 /// c2 (pairs far apart) and the Taylor shift to the centroid (wide clusters), whichever has the
 /// smallest backward error. `c4 = 0` reduces to the cubic, `c0 = 0` to the root 0 and a cubic.
@@ -62,7 +63,8 @@ pub struct QuarticRoots<T> {
 }
 
 impl<T: Copy> QuarticRoots<T> {
-    /// The complex pairs `re ± i·im` as `(re, im)` with `im > 0`.
+    /// The complex pairs `re ± i·im` as `(re, im)` with `im > 0` (`im = 0` only for a cubic's,
+    /// `c4 = 0`, near-double pair that its deflated quadratic rounds onto the real axis).
     pub fn complex_pairs(&self) -> &[(T, T)] {
         self.pairs.get(..self.npairs).unwrap_or(&[])
     }

@@ -21,7 +21,8 @@
 //!    Otherwise up to four alternatives are solved and the one with the smallest backward
 //!    error on both measures kept: an extreme root isolated by the Newton polygon
 //!    (coefficients spread so far that the resolvent's terms lose all digits) is split off and
-//!    the cubic left by stable deflation solved; the even part c4x⁴ + c2x² + c0 is solved as a
+//!    the cubic left by stable deflation solved (a close pair decided real or complex by the
+//!    sign of p·p'' at the root of p' between its members, as for the factored roots); the even part c4x⁴ + c2x² + c0 is solved as a
 //!    quadratic in x² (odd terms negligible at the roots, where the factorization's relative
 //!    measure of its tiny α's fails); the two pairs of a dominant c2 come from c4x² + c3x + c2
 //!    and c2x² + c1x + c0 without refinement; a cluster wider than step 6's threshold, where the factor
@@ -120,8 +121,17 @@ fn cubic_with_pair<T: Real>(c: [Dd<T>; 4], out: &mut Quartic<T>) -> Result<()> {
             k + q1 * x1
         };
         if let Ok(q) = quad_core([Dd::new(a), Dd::new(q1), Dd::new(q0)]) {
-            if let Some((re, im)) = q.complex {
-                out.push_cplx(re, im);
+            match (q.complex, q.roots) {
+                (Some((re, im)), _) => out.push_cplx(re, im),
+                // The cubic's discriminant (double-word, exact sign) says complex, the deflated
+                // quadratic's rounded coefficients say real: a near-double pair whose
+                // imaginary part is below the deflation's resolution. It stays a pair (the
+                // cubic has one real root), re ± i·gap/2, as close to the exact pair as the
+                // quadratic's own roots (both within √ of the discriminant's rounding).
+                (None, [x1, x2]) if q.len == 2 => {
+                    out.push_cplx((x1 + x2) * T::HALF, q.gap * T::HALF)
+                }
+                _ => {}
             }
         }
     }
@@ -378,7 +388,9 @@ const ISOLATED: f64 = 9.765_625e-4;
 /// An extreme root far from the other three (the Newton polygon of |cᵢ| has a vertex at c3 or
 /// c1 with a slope change of at least 1/`ISOLATED`): that root by Newton on p from −c3/c4
 /// (−c0/c1), the cubic left by deflation (from the low end for the large root, from the high end
-/// for the small one: both stable), its real roots polished on p.
+/// for the small one: both stable); its close pairs decided real or complex on p itself (the
+/// deflated coefficients' rounding cannot decide a near-double pair) and its real roots polished
+/// on p ([`resolve_and_polish`]).
 fn split_isolated<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
     let [c4, c3, c2, c1, c0] = cs.map(|c| c.t());
     let k = T::c(ISOLATED);
@@ -414,7 +426,36 @@ fn split_isolated<T: Real>(cs: &[Dd<T>; 5]) -> Option<Quartic<T>> {
     }
     cubic_with_pair(cubic.map(Dd::new), &mut out).ok()?;
     out.push_real(x1);
-    Some(polish_reals(cs, out))
+    Some(resolve_and_polish(cs, out))
+}
+
+/// The real/complex decision of [`resolve_pairs`] for close pairs of `q` (the deflated cubic's
+/// rounded coefficients cannot decide a near-double pair), then the simultaneous polish of the
+/// real roots ([`aberth`]); sorted.
+fn resolve_and_polish<T: Real>(cs: &[Dd<T>; 5], q: Quartic<T>) -> Quartic<T> {
+    let mut zs: Zs<T> = [(T::ZERO, T::ZERO); 4];
+    let mut real = [false; 4];
+    let mut nz = 0usize;
+    for x in q.real.iter().take(q.nr) {
+        push_z(&mut zs, &mut real, &mut nz, (*x, T::ZERO), true);
+    }
+    for z in q.cplx.iter().take(q.nc) {
+        push_z(&mut zs, &mut real, &mut nz, (z.0, z.1), false);
+        push_z(&mut zs, &mut real, &mut nz, (z.0, -z.1), false);
+    }
+    let mut fixed = [false; 4];
+    resolve_pairs(cs, &mut zs, &mut real, &mut fixed, nz);
+    aberth(cs, &mut zs, &real, &fixed, nz);
+    let mut out = Quartic::empty();
+    for (k, z) in zs.iter().enumerate().take(nz) {
+        if real.get(k).copied().unwrap_or(false) {
+            out.push_real(z.0);
+        } else if z.1 > T::ZERO {
+            out.push_cplx(z.0, z.1);
+        }
+    }
+    out.sort();
+    out
 }
 
 /// Each real root of `q` polished by Newton on p inside a quarter of its distance to the other
