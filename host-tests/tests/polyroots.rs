@@ -1091,8 +1091,9 @@ fn quartic_pairs_apart_f32() {
 /// x0(1 ± δ) or x0 ± iδx0 (every third polynomial), |x0| in [1/2, 2], δ log-uniform in
 /// [eps, 16√eps] (after rounding the coefficients the pair may be real or complex), the simple
 /// root −x0/2 (odd polynomials: the symmetric functions of the three small roots cancel in c1,
-/// as in the finding) or x0·k, k log-uniform in ±[1/4, 4], and the extreme root ±2^u, u uniform
-/// in [e/16, e/4 − 8] (e = 1024 f64, 128 f32). The factor refinement can settle on a spurious
+/// as in the finding) or x0·k, k log-uniform in ±[1/4, 4], and the extreme root ±2^u (or the
+/// tiny root ±2^-u, every fourth polynomial), u uniform in [e/16, e/4 − 8] (e = 1024 f64, 128
+/// f32). The factor refinement can settle on a spurious
 /// factorization there (the terms of b = α1α2 + β1 + β2 cancel), the extreme root is split
 /// off, and the cubic left by deflation holds the near-double pair.
 fn isolated_near_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
@@ -1114,7 +1115,8 @@ fn isolated_near_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
             } else {
                 x0 * s1 * rng.log_uniform(0.25, 4.0)
             };
-            let far = s2 * rng.uniform(e / 16.0, e / 4.0 - 8.0).exp2();
+            let u = rng.uniform(e / 16.0, e / 4.0 - 8.0);
+            let far = s2 * if i % 4 == 3 { -u } else { u }.exp2();
             let (real, pairs) = if i % 3 == 2 {
                 (vec![x1, far], vec![(x0, d * x0.abs())])
             } else {
