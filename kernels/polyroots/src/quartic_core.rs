@@ -446,16 +446,7 @@ fn resolve_and_polish<T: Real>(cs: &[Dd<T>; 5], q: Quartic<T>) -> Quartic<T> {
     let mut fixed = [false; 4];
     resolve_pairs(cs, &mut zs, &mut real, &mut fixed, nz);
     aberth(cs, &mut zs, &real, &fixed, nz);
-    let mut out = Quartic::empty();
-    for (k, z) in zs.iter().enumerate().take(nz) {
-        if real.get(k).copied().unwrap_or(false) {
-            out.push_real(z.0);
-        } else if z.1 > T::ZERO {
-            out.push_cplx(z.0, z.1);
-        }
-    }
-    out.sort();
-    out
+    from_zs(&zs, &real, nz)
 }
 
 /// Each real root of `q` polished by Newton on p inside a quarter of its distance to the other
@@ -565,16 +556,7 @@ fn solve_factored<T: Real>(cs: &[Dd<T>; 5], clusters: bool) -> Quartic<T> {
     resolve_pairs(cs, &mut zs, &mut real_mask, &mut fixed, nz);
     // Polish the real roots that are not fixed multiple roots, all at once.
     aberth(cs, &mut zs, &real_mask, &fixed, nz);
-    let mut out = Quartic::empty();
-    for (k, z) in zs.iter().enumerate().take(nz) {
-        if real_mask.get(k).copied().unwrap_or(false) {
-            out.push_real(z.0);
-        } else if z.1 > T::ZERO {
-            out.push_cplx(z.0, z.1);
-        }
-    }
-    out.sort();
-    out
+    from_zs(&zs, &real_mask, nz)
 }
 
 /// For each close pair (spread below a quarter of the distance to the other roots): x* = the
@@ -815,6 +797,22 @@ fn push_z<T: Real>(zs: &mut Zs<T>, mask: &mut [bool; 4], n: &mut usize, z: (T, T
     }
 }
 
+/// The roots `zs` (real where `real`; a complex pair from its member with im > 0) as a sorted
+/// [`Quartic`].
+#[inline(always)]
+fn from_zs<T: Real>(zs: &Zs<T>, real: &[bool; 4], nz: usize) -> Quartic<T> {
+    let mut out = Quartic::empty();
+    for (k, z) in zs.iter().enumerate().take(nz) {
+        if real.get(k).copied().unwrap_or(false) {
+            out.push_real(z.0);
+        } else if z.1 > T::ZERO {
+            out.push_cplx(z.0, z.1);
+        }
+    }
+    out.sort();
+    out
+}
+
 /// Derivative coefficients (double-word) of a degree-4 polynomial.
 type Derivs<T> = ([Dd<T>; 4], [Dd<T>; 3], [Dd<T>; 2]);
 
@@ -1026,14 +1024,5 @@ fn shifted<T: Real>(cs: &[Dd<T>; 5], x0: T) -> Option<Quartic<T>> {
         push_z(&mut zs, &mut real, &mut nz, (x0 + z.0, -z.1), false);
     }
     aberth(cs, &mut zs, &real, &[false; 4], nz);
-    let mut out = Quartic::empty();
-    for (k, z) in zs.iter().enumerate().take(nz) {
-        if real.get(k).copied().unwrap_or(false) {
-            out.push_real(z.0);
-        } else if z.1 > T::ZERO {
-            out.push_cplx(z.0, z.1);
-        }
-    }
-    out.sort();
-    Some(out)
+    Some(from_zs(&zs, &real, nz))
 }
