@@ -21,7 +21,9 @@
 //! noise ≤ 2^-26 |f|, well below ε32 |f|); a side that leaves the domain is not used, a variable
 //! with no usable side skips the comparison. For sn, cn, dn the unit is absolute (B·ε32 + …).
 //! The Jacobi functions (sn, cn, dn, am, ε) depend on u through the phase u/K: their u-term is
-//! the analytic |u ∂/∂u| (∂am = dn, ∂ε = dn²; a secant across many periods saturates), and
+//! the analytic |u ∂/∂u| (∂am = dn, ∂ε = dn²; a secant across many periods saturates) plus
+//! the second-order Taylor term of the perturbation, |u|·2 L2 ε32|u| with L2 = 2 max(1,
+//! |m|)^(3/2) ≥ sup |f″| (a steep stretch within the rounding of u, as for m ≪ −1), and
 //! where ε32|u| ≥ K (the quarter period: K(m), or K(1/m)/√m for m > 1) the rounding of u spans
 //! a quarter period and they are not compared (f32 am(−1 | 5.96e28) is then 0, f64 4e−15). An
 //! input in f32's subnormal range is rounded absolutely (u_min = 2^-149), not relatively: its term is
@@ -252,7 +254,13 @@ pub fn agree(case: &EllipticCase) -> Result<(), String> {
         if let (Some(m), 0) = (jac_m, i) {
             // periodic in u: a secant across many periods saturates at 2/δ, so the u-term is
             // the analytic |u ∂/∂u| (∂sn = cn dn, ∂cn = −sn dn, ∂dn = −m sn cn, ∂am = dn,
-            // ∂ε = dn²)
+            // ∂ε = dn²) plus the second-order Taylor term of the perturbation C ε32 |u|:
+            // |Δf| ≤ |f′| δ + ½ L2 δ² with L2 = 2 max(1, |m|)^(3/2) ≥ sup |f″| (for m < 0,
+            // 1 ≤ dn ≤ √(1 − m): |sn″|, |cn″| ≤ 1 + 2|m|, |dn″| ≤ |m|√(1 − m), |ε″| ≤
+            // 2|m|√(1 − m); m > 1 and m ∈ [0, 1] lower), i.e. |u|·(|f′| + 2 L2 ε32 |u|) for C = 4.
+            // Where the rounding of u moves the phase across a steep stretch (dn up to √(1 − m)
+            // for m ≪ −1) the first-order term alone is not a bound: sn(−3.97 | −5.5e14) has
+            // |f′| = 9.9 at the f64 point and up to 2.4e7 within ε32|u| of it
             let Ok(j) = el::jacobi_sncndn(xi, m) else {
                 return Ok(());
             };
@@ -265,8 +273,10 @@ pub fn agree(case: &EllipticCase) -> Result<(), String> {
                     (m * j.sn * j.cn).abs(),
                 ],
             };
+            let l2 = 2.0 * m.abs().max(1.0).powf(1.5);
+            let second = 2.0 * l2 * f64::from(f32::EPSILON) * xi.abs();
             for k in 0..3 {
-                b[k] = b[k].max(xi.abs() * an[k]);
+                b[k] = b[k].max(xi.abs() * (an[k] + second));
             }
         }
         // the rounding of an input is ε relative in the normal range, u_min absolute below it
