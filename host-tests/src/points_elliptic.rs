@@ -865,6 +865,23 @@ pub fn carlson_rj<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
             [11603544.0, 31.327535629272461, 290.06631469726562, p].map(rt::<T>)
         })
         .collect();
+    // Principal values with one tiny argument (down to the smallest subnormal) against two
+    // large ones and a small p < 0: spreads where the scaling cannot keep both the smallest
+    // argument and the result normal (the f32 fuzz finding R_J(2.8e-45, 6.4e19, 7.5e20,
+    // −0.032) at 145 ulp).
+    let (xlo, xhi, ylo, yhi) = if is_f32::<T>() {
+        (1.5e-45, 1e-36, 1e15, 1e25)
+    } else {
+        (5e-324, 1e-300, 1e15, 1e25)
+    };
+    let mut r = Rng::new(0x820b);
+    let pv_tiny = (0..n)
+        .map(|_| {
+            let x = rt::<T>(r.log_uniform(xlo, xhi));
+            let (y, z) = (r.log_uniform(ylo, yhi), r.log_uniform(ylo, yhi));
+            [x, rt::<T>(y), rt::<T>(z), rt::<T>(-r.log_uniform(1e-3, 1e2))]
+        })
+        .collect();
     vec![
         set("uniform", uniform),
         set("wide", widev),
@@ -873,6 +890,7 @@ pub fn carlson_rj<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
         set("peer:p_tiny", ptiny),
         pv_set("pv:p<0", pv),
         pv_set("pv:wide", pv_wide),
+        pv_set("pv:tiny_x", pv_tiny),
         set("p/max:1e9..1e14", pbig),
         set("p/max:1e1..1e9", pmid),
         set("spread>=1e30", spread),

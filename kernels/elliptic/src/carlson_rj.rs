@@ -2,7 +2,7 @@
 //! series of DLMF 19.36.2 extended to degree 11 / 9 (`carlson_series`, `T::RJ_SERIES_DEGREE`);
 //! Cauchy principal value for p < 0 by Carlson 1995 eq. 2.22 (DLMF 19.20.14).
 use crate::carlson_common::{div_small_dw, lambda_dw, rsqrt3_mul1p};
-use crate::carlson_common::{nz_min, range3, scale_exp};
+use crate::carlson_common::{nz_min, range3, scale_exp, scale_exp_flush};
 use crate::carlson_rc::{rc, rc1};
 use crate::carlson_rd::series_j_t;
 use crate::carlson_rf::rf;
@@ -102,6 +102,7 @@ fn rj_pv<T: Real>(x: T, y: T, z: T, p: T) -> T {
     // power-of-4 scaling (R_J is homogeneous of degree −3/2)
     let (lo, hi) = range3(x, y, z);
     let (l, h) = (nz_min(lo, -p), hi.max(-p));
+    let j = scale_exp(l, h, 1, 2);
     if spread(l, h) > T::RJ_PV_WIDE_SPREAD {
         // no scaling holds every argument (it would flush the smallest to zero): the
         // transformation below is formed from ratios and stays finite unscaled, with R_F and
@@ -114,15 +115,22 @@ fn rj_pv<T: Real>(x: T, y: T, z: T, p: T) -> T {
         let (x, y, z, p) = (x.scalbn(-2), y.scalbn(-2), z.scalbn(-2), p.scalbn(-2));
         return rj_pv_best(x, y, z, p).scalbn(-3);
     }
-    let j = scale_exp(l, h, 1, 2);
     if j != 0 {
-        let (x, y, z, p) = (
+        let (xs, ys, zs, ps) = (
             x.scalbn(2 * j),
             y.scalbn(2 * j),
             z.scalbn(2 * j),
             p.scalbn(2 * j),
         );
-        return rj_pv_best(x, y, z, p).scalbn(3 * j);
+        let v = rj_pv_best(xs, ys, zs, ps);
+        // the scaling keeps the smallest argument normal; where the spread is too wide for
+        // that and the cap at once (the scaling that may flush it differs), the scaled value
+        // may leave the normal range instead (f32 R_J(2.8e-45, 6.4e19, 7.5e20, −0.032): 2.7e-41
+        // after the scaling, 145 ulp): then the unscaled ratio forms, as beyond the wide spread
+        if v.abs() < T::MIN_POSITIVE && j != scale_exp_flush(l, h, 1, 2) && (hi - p).is_finite() {
+            return rj_pv_best(x, y, z, p);
+        }
+        return v.scalbn(3 * j);
     }
     rj_pv_best(x, y, z, p)
 }
