@@ -879,7 +879,12 @@ pub fn carlson_rj<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
         .map(|_| {
             let x = rt::<T>(r.log_uniform(xlo, xhi));
             let (y, z) = (r.log_uniform(ylo, yhi), r.log_uniform(ylo, yhi));
-            [x, rt::<T>(y), rt::<T>(z), rt::<T>(-r.log_uniform(1e-3, 1e2))]
+            [
+                x,
+                rt::<T>(y),
+                rt::<T>(z),
+                rt::<T>(-r.log_uniform(1e-3, 1e2)),
+            ]
         })
         .collect();
     vec![

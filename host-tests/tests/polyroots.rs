@@ -1197,6 +1197,33 @@ const ISOLATED_NEAR_DOUBLE_F64: [[f64; 5]; 9] = [
     ],
 ];
 
+/// An extreme root beside an exact double root x0 and the simple root −2x0 (the fuzz finding
+/// −4x⁴ − 4.2e42x³ + 12x² + 1.26e43x + 8.4e42: the extreme root −1.05e42 and
+/// −4.2e42·(x − 2)(x + 1)², whose rounded coefficients make the pair −1 ± 7.5e-9i). The
+/// three small roots sum to zero, so c2 is tiny against its neighbours; the cubic left by the
+/// split has a deflated quadratic with an exact double root. |x0| in [1/2, 2], the extreme root
+/// as in [`isolated_near_double`]; the finding is appended in f64.
+fn isolated_exact_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
+    let mut rng = Rng::new(seed);
+    let e = if T::MANTISSA_DIGITS > 24 {
+        1024.0
+    } else {
+        128.0
+    };
+    (0..n)
+        .map(|i| {
+            let mut sgn = || if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let (s0, s2) = (sgn(), sgn());
+            let x0 = s0 * rng.log_uniform(0.5, 2.0);
+            let u = rng.uniform(e / 16.0, e / 4.0 - 8.0);
+            let far = s2 * if i % 4 == 3 { -u } else { u }.exp2();
+            let lead = rng.log_uniform(1e-2, 1e2);
+            let real = vec![x0, x0, -2.0 * x0, far];
+            round_coeffs::<T>(&poly_from_factors(lead, &real, &[]))
+        })
+        .collect()
+}
+
 #[test]
 fn quartic_isolated_near_double_f64() {
     let mut polys = isolated_near_double::<f64>(31, 4000);
@@ -1209,5 +1236,26 @@ fn quartic_isolated_near_double_f32() {
     assert_backward_set(
         "quartic isolated near-double f32",
         &isolated_near_double::<f32>(32, 4000),
+    );
+}
+
+#[test]
+fn quartic_isolated_exact_double_f64() {
+    let mut polys = isolated_exact_double::<f64>(33, 2000);
+    polys.push(vec![
+        -4.0,
+        -4.2000812356514227e42,
+        12.0,
+        1.2600243706954267e43,
+        8.400162471302845e42,
+    ]);
+    assert_backward_set("quartic isolated exact double f64", &polys);
+}
+
+#[test]
+fn quartic_isolated_exact_double_f32() {
+    assert_backward_set(
+        "quartic isolated exact double f32",
+        &isolated_exact_double::<f32>(34, 2000),
     );
 }

@@ -636,10 +636,15 @@ fn resolve_pairs<T: Real>(
             let is_real = b.1 == T::ZERO;
             let was_real = ri && rj;
             let double = a.0 == b.0 && a.1 == T::ZERO;
-            if !is_real && !was_real && !double {
+            if !is_real && !was_real && !double && zi.1 != T::ZERO {
                 // A complex pair that stays complex: the factor's values are the accurate ones
                 // (the local quadratic model only decides the nature). A real pair takes the
-                // model's x* ± h, accurate for a close pair, and is polished below.
+                // model's x* ± h, accurate for a close pair, and is polished below; so does a
+                // pair the factor gave with im = 0 (a deflated quadratic's exact double root,
+                // `cubic_with_pair`), which would otherwise be dropped as neither real nor
+                // complex (fuzz finding quartic-isolated-double-pair-f64-1: the pair −1 ±
+                // 7.5e-9i of −4x⁴ − 4.2e42x³ + 12x² + 1.26e43x + 8.4e42 lost, the middle
+                // split's −2/3 taken instead, backward error 3e14 eps)
                 continue;
             }
             if let Some(z) = zs.get_mut(i) {
