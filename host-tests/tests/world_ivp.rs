@@ -7,14 +7,16 @@
 //! several periods (σ up to ±clamp(3 s_per, 4, 20) μ̃). Errors, with eps of the precision under test
 //! and the issue's scale g(σ) = max(1, |σ|/μ̃):
 //! - position |Δr| / (eps · g(σ) · μ̃), the issue-9 budget ≤ 64 in f64 and f32;
-//! - frame max_i |Δd_i| / (eps · g(σ)) and moment |ΔM| / (eps · g(σ) · (|M|max + |F| μ̃)), with
-//!   the same figure 64 asserted as this test's budget (the issue sets none for them).
+//! - frame max_i |Δd_i| / (eps · g(σ)), tangent (`WorldRod::tangent`, against the reference's d3)
+//!   |Δt| / (eps · g(σ)) and moment |ΔM| / (eps · g(σ) · (|M|max + |F| μ̃)), with the same figure
+//!   64 asserted as this test's budget (the issue sets none for them).
 //!
 //! Sets: random states (random rotation and position, K0/K3 ∈ [0.5, 2], μ̃ from 1e-2 to 1e2, |F|
 //! over decades, dimensionless moment |M| μ̃/K0 ∈ [0.1, 3]); the singular neighbourhoods at distance
 //! ε ∈ {1e-2, …, 1e-12, 0}: force along the tangent, moment along the force (the point on the
 //! force's axis, m⊥ = 0), zero twist (M·t = 0), straight twisted rod (t ∥ F ∥ M; also with
-//! |M| = 3√(K0|F|), where the straight rod is stable); nearly force-free
+//! |M| = 3√(K0|F|), where the straight rod is stable; and nearly force-free,
+//! |F| = ε|M|²/K0 down to ε = 2^-63); nearly force-free
 //! states (|F| = ε |M|²/K0, where μ̃ = K0/(|M| √ε) makes the issue's scale lenient, so the
 //! informational line `…/L` also reports the errors with L = min(μ̃, K0/|M|) for μ̃); exactly
 //! force-free states (F = 0, no μ̃: scale L = K0/|M|, or 1 m for M = 0). On the aligned and
@@ -54,13 +56,25 @@ const BUDGET: f64 = 64.0;
 ///   with the frame's θ ≈ 0 constants (δ⁻, δ⁻', λ − tP, ψ(0)) made from the state.
 /// - "t, F, M aligned, stable" (|M| = 3√(K0|F|), the sleeping top, floor ≤ 1.5): within budget
 ///   since the same change (f64 position 1.26e7 → 3.7, frame 1.21e8 → 6.6; entries removed).
-/// - "nearly force-free" (|F| = ε|M|²/K0): positions within budget (f64 9.26 / f32 25.0). The
-///   frames (were f64 1.59e8, f32 2806: ρφ̇ = q/(2ρ) + λρ/2 and δ⁻' = 2 − a + u2 cancelled
-///   O(|m|²) terms) are now f64 74.8 / f32 144: the f64 worst points are at ε = 1e-14 (|m| = 1e7),
-///   where the frame turns 20–30 rad within σ ≤ 2e-6 μ̃ and the rounding of angles that size
-///   (ε·|ψ| ≈ 28 ε per angle, an estimate) is not covered by the scale max(1, |σ|/μ̃) = 1; f32 at
-///   ε ≤ 1e-6 is past `param_limit` (|m|² > 16384) and takes the force-free form, whose neglect
-///   of F is the error (elastic f32 points ≤ 35).
+/// - "nearly force-free" (|F| = ε|M|²/K0): positions within budget. The frames (were f64
+///   1.59e8, f32 2806: ρφ̇ = q/(2ρ) + λρ/2 and δ⁻' = 2 − a + u2 cancelled O(|m|²) terms) are
+///   within budget in f64; f32 at ε ≤ 1e-6 is past `param_limit` (|m|² > 16384) and takes the
+///   force-free form, whose neglect of F is the error (frame and tangent alike).
+/// - The tangent (`WorldRod::tangent`, the canonical r'(s) rotated) has the frame's shortfalls:
+///   on the sets above it is as far from the reference as the frame's d3.
+///
+/// Measured on 2026-12-24:
+/// - "t, F, M aligned, nearly force-free" (one direction for t, F, M, |m| = 1/√ε up to 3e9):
+///   within budget since the state's roots are used next to the axis at any |m| where
+///   |t − e_k|² ≤ ε (was f64 position 1.5e7, frame 8.9e7, tangent 9.0e7: the rounded a = 2 + O(ε)
+///   fixed the close pair of roots only to √ε and tilted the canonical rod by ~√ε/|λ|).
+/// - "t, F, M tilted, nearly force-free" (F̂, M̂ within τ = 1e-9 … 1e-3 of t, |m| = 10 … 1e7):
+///   not diagnosed. With |t − e_k|² > ε the rod is built on the rounded (λ, tP, a), which have
+///   the same √ε problem, and the state's roots there (tried with |t − e_k|² ≤ √ε and ≤ ε^(1/4))
+///   leave the tangent's norm off by 114 ε at the fuzz regression
+///   past-param-limit-continuity-f32-1 (|m| = 512, |t − e_k|² = 1.9e-6) and frames 2e3 ε off:
+///   the state's roots and the rounded (λ, tP, a) disagree by an absolute ε in u3. Was f64
+///   frame 8.4e7 (the τ = 1e-9 cases now on the state's roots); f32 unchanged.
 type Shortfall = (&'static str, &'static str, &'static str, f64);
 const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f64", "position", 1.5e6), // measured 1.497e6 (floor 2.739e6)
@@ -69,8 +83,26 @@ const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f32", "position", 1.07e6), // measured 1.065e6 (floor 9.232e5)
     ("t, F, M aligned", "f32", "frame", 8.3e5),    // measured 8.204e5
     ("t, F, M aligned", "f32", "moment", 3.8e5),   // measured 3.718e5
-    ("nearly force-free", "f64", "frame", 76.0),   // measured 74.757
+    ("t, F, M aligned", "f64", "tangent", 1.5e6),  // measured 1.497e6
+    ("t, F, M aligned", "f32", "tangent", 7.8e5),  // measured 7.759e5
     ("nearly force-free", "f32", "frame", 144.0),  // measured 143.625
+    ("nearly force-free", "f32", "tangent", 144.0), // measured 143.625
+    (
+        "t, F, M tilted, nearly force-free",
+        "f64",
+        "position",
+        1.64e4,
+    ), // measured 1.639e4
+    ("t, F, M tilted, nearly force-free", "f64", "frame", 8.2e5), // measured 8.195e5
+    ("t, F, M tilted, nearly force-free", "f64", "tangent", 8.2e5), // measured 8.195e5
+    ("t, F, M tilted, nearly force-free", "f64", "moment", 163.0), // measured 162.175
+    ("t, F, M tilted, nearly force-free", "f32", "frame", 1170.0), // measured 1167.515
+    (
+        "t, F, M tilted, nearly force-free",
+        "f32",
+        "tangent",
+        1170.0,
+    ), // measured 1167.486
 ];
 
 /// The justification of the aligned shortfalls, asserted: in these sets every case over
@@ -258,6 +290,48 @@ fn nearly_force_free(seed: u64) -> Vec<Case> {
     })
 }
 
+/// t ∥ F ∥ M (one direction, so aligned to the rounding of the inputs) and nearly force-free,
+/// |F| = ε|M|²/K0 (|m|² = 1/ε, the sleeping top spun fast): the point next to the canonical axis,
+/// a = 2 to rounding, and |λ|, |tP| = 1/√ε large (ε = 2^-63: the fuzz finding
+/// nearly-force-free-tangent-norm-115eps-f64-1, |m| = 3e9).
+fn aligned_nearly_force_free(seed: u64) -> Vec<Case> {
+    let eps = [1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-14, (-63f64).exp2()];
+    tilted(seed, &eps, |_, c, e| {
+        let mmag = norm(c.m);
+        c.f = scale(e * mmag * mmag / c.k0, c.t0);
+        c.m = scale(mmag, c.t0);
+        c.note = format!("t∥F∥M |F|=ε|M|²/K0 ε={e:e}");
+    })
+}
+
+/// (ε, τ) of the set "t, F, M tilted, nearly force-free": F̂, M̂ tilted by τ off t at
+/// |m| = 1/√ε ≥ 10.
+const TILTS: [(f64, f64); 7] = [
+    (1e-8, 1e-9),
+    (1e-14, 1e-9),
+    (1e-8, 1e-5),
+    (1e-4, 1e-6),
+    (1e-4, 1e-3),
+    (1e-8, 1e-3),
+    (1e-2, 1e-3),
+];
+
+/// F̂, M̂ within τ of t (random directions), |F| = ε|M|²/K0, for each (ε, τ).
+fn tilted_nearly_force_free(seed: u64, et: &[(f64, f64)]) -> Vec<Case> {
+    let mut k = 0;
+    tilted(seed, &vec![0.0; et.len()], |rng, c, _| {
+        let (e, tau) = et[k];
+        k += 1;
+        let mmag = norm(c.m);
+        let p = random_perp(rng, c.t0);
+        let q = random_perp(rng, c.t0);
+        let fd = add(scale(tau.cos(), c.t0), scale(tau.sin(), p));
+        c.f = scale(e * mmag * mmag / c.k0, fd);
+        c.m = scale(mmag, add(scale(tau.cos(), c.t0), scale(tau.sin(), q)));
+        c.note = format!("t∥F∥M |F|=ε|M|²/K0 ε={e:e} tilt {tau:e}");
+    })
+}
+
 /// Exactly force-free: a generic helix, a circle (M ⟂ t), a twisted straight rod (M ∥ t), a
 /// straight untwisted rod (M = 0).
 fn force_free(seed: u64) -> Vec<Case> {
@@ -300,6 +374,9 @@ struct Errors {
     /// units, the inputs perturbed by relative ±eps (what any working-precision method faces).
     cond: Vec<f64>,
     frame: Vec<f64>,
+    /// `WorldRod::tangent` against the reference's d3, in eps · g (its own evaluation path:
+    /// the canonical r'(s) rotated, not the frame's d3).
+    tangent: Vec<f64>,
     moment: Vec<f64>,
     failures: Vec<String>,
     /// Per case: (label, max position error, max conditioning floor), for cases over budget.
@@ -465,6 +542,10 @@ fn measure<T: Real>(cases: &[Case], rng: &mut Rng, cond: bool) -> Errors {
                 .map(|i| dist_f64(&y.d[i], f3(st.frame[i])))
                 .fold(0.0, f64::max);
             e.frame.push(df / (eps * g));
+            match rod.tangent(T::c(s)) {
+                Ok(t) => e.tangent.push(dist_f64(&y.d[2], f3(t)) / (eps * g)),
+                Err(err) => e.failures.push(format!("{}: tangent({s}) {err:?}", c.note)),
+            }
             let dm = dist_f64(&y.m, f3(st.moment));
             e.moment.push(if m_scale > 0.0 {
                 dm / (eps * g * m_scale)
@@ -510,6 +591,7 @@ fn run_set<T: Real>(set: &str, cases: &[Case], seed: u64, cond: bool) {
         );
     }
     let sf = report("world frame", p, set, "eps*max(1,|s|/mu)", &e.frame);
+    let st = report("world tangent", p, set, "eps*max(1,|s|/mu)", &e.tangent);
     let sm = report(
         "world moment",
         p,
@@ -566,7 +648,12 @@ fn run_set<T: Real>(set: &str, cases: &[Case], seed: u64, cond: bool) {
         e.ref_check
     );
     let mut over = Vec::new();
-    for (q, s) in [("position", &sp), ("frame", &sf), ("moment", &sm)] {
+    for (q, s) in [
+        ("position", &sp),
+        ("frame", &sf),
+        ("tangent", &st),
+        ("moment", &sm),
+    ] {
         check(set, p, q, s, &mut over);
     }
     assert!(over.is_empty(), "over budget:\n{}", over.join("\n"));
@@ -621,6 +708,8 @@ sets! {
     straight, "t, F, M aligned", straight_twisted(95), 9, true;
     straight_stable, "t, F, M aligned, stable", straight_stable(98), 15, true;
     nearly_ff, "nearly force-free", nearly_force_free(96), 11, true;
+    aligned_nearly_ff, "t, F, M aligned, nearly force-free", aligned_nearly_force_free(99), 17, true;
+    tilted_nearly_ff, "t, F, M tilted, nearly force-free", tilted_nearly_force_free(101, &TILTS), 19, true;
     ff, "force-free", force_free(97), 13, false;
 }
 

@@ -215,13 +215,26 @@ fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
 /// the state too ([`theta_zero_constants`]; the frame constants of [`Rod::with_frame`] come from
 /// (λ, tP, a), whose 2 − a + u2 and λ − tP carry an absolute ε against their size u3;
 /// host-tests world_ivp, "t, F, M aligned, stable").
+///
+/// For large parameters (λ² + |tP| + u0 > 64) only where the tilt is below √ε,
+/// |t − e_k|² ≤ ε (t ∥ F ∥ M and nearly force-free, the sleeping top spun fast; host-tests
+/// world_ivp, "t, F, M aligned, nearly force-free"): there the rounded a = 2 + O(ε) cannot
+/// resolve 1 − cos θ = (2 − a + u)/2 at all; it puts the parameters' close pair at u ~ ε with
+/// a gap fixed only to √ε, or clamps a to a_Min's helix at u ~ |λ − tP| |λ|, and the canonical
+/// tangent r'(s) tilts by ~√u/|λ| off the state's, its norm off 1 (ż = (a − u)/2 does not
+/// follow the tilt). The state's small roots, those of c2 v² − 2ü v − u̇² ≈ 0 with
+/// c2 = u0 + λ² − 4t_z > 0 and the discriminant 4ü² + 4c2 u̇² a sum of positive terms, have
+/// full relative accuracy; the tangent's in-plane part (≤ √ε) then carries the rod's relative
+/// inconsistency between those roots and the rounded (λ, tP, a) only as an ε-sized term. At
+/// larger tilts that inconsistency (an absolute ε in u3) shows in the tangent's norm, and the
+/// parameters' roots are kept.
 fn near_straight<T: Real>(rp: &RootData<T>, rs: &RootData<T>, dl: &Dimless<T>) -> bool {
     let q4 = T::EPS.sqrt().sqrt().max(T::c(1.0 / 64.0));
     !prefer_state_roots(rs, dl)
         && rp.u3 <= q4 * rp.d31
         && rs.u3 <= q4 * rs.d31
         && rs.u3 > T::ZERO
-        && dl.lambda * dl.lambda + dl.tp.abs() + dl.u0 <= T::c(64.0)
+        && (dl.lambda * dl.lambda + dl.tp.abs() + dl.u0 <= T::c(64.0) || dl.w2 <= T::EPS)
 }
 
 /// Refine the small root δ⁻' of δ (δ + g1)(g2 − δ) = c4 from a direct estimate (the same two
