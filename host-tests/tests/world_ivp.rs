@@ -60,8 +60,12 @@ const BUDGET: f64 = 64.0;
 ///   1.59e8, f32 2806: ρφ̇ = q/(2ρ) + λρ/2 and δ⁻' = 2 − a + u2 cancelled O(|m|²) terms) are
 ///   within budget in f64; f32 at ε ≤ 1e-6 is past `param_limit` (|m|² > 16384) and takes the
 ///   force-free form, whose neglect of F is the error (frame and tangent alike).
-/// - The tangent (`WorldRod::tangent`, the canonical r'(s) rotated) has the frame's shortfalls:
-///   on the sets above it is as far from the reference as the frame's d3.
+/// - The tangent (`WorldRod::tangent`, the frame's d3) has the frame's shortfalls.
+/// - "fuzz states": the tangents within budget since `WorldRod::tangent` is the frame's d3
+///   (was f64 770, f32 230: the canonical r'(s) on the state's roots, off |t| = 1). The
+///   positions of the |m| = 27 state (far from the axis, u0 = 752: the state's roots and the
+///   direct displacement) are 288 eps f64 / 86.6 f32 against a floor of 0.71 / 0.35; not
+///   diagnosed.
 ///
 /// Measured on 2026-12-24:
 /// - "t, F, M aligned, nearly force-free" (one direction for t, F, M, |m| = 1/√ε up to 3e9):
@@ -87,23 +91,18 @@ const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f32", "tangent", 7.8e5),  // measured 7.759e5
     ("nearly force-free", "f32", "frame", 144.0),  // measured 143.625
     ("nearly force-free", "f32", "tangent", 144.0), // measured 143.625
-    (
-        "t, F, M tilted, nearly force-free",
-        "f64",
-        "position",
-        1.64e4,
-    ), // measured 1.639e4
-    ("t, F, M tilted, nearly force-free", "f64", "frame", 8.2e5), // measured 8.195e5
-    ("t, F, M tilted, nearly force-free", "f64", "tangent", 8.2e5), // measured 8.195e5
-    ("t, F, M tilted, nearly force-free", "f64", "moment", 163.0), // measured 162.175
-    ("t, F, M tilted, nearly force-free", "f32", "frame", 1170.0), // measured 1167.515
-    (
-        "t, F, M tilted, nearly force-free",
-        "f32",
-        "tangent",
-        1170.0,
-    ), // measured 1167.486
+    (TILTED, "f64", "position", 1.64e4),           // measured 1.639e4
+    (TILTED, "f64", "frame", 8.2e5),               // measured 8.195e5
+    (TILTED, "f64", "tangent", 8.2e5),             // measured 8.195e5
+    (TILTED, "f64", "moment", 163.0),              // measured 162.175
+    (TILTED, "f32", "frame", 1170.0),              // measured 1167.515
+    (TILTED, "f32", "tangent", 1170.0),            // measured 1167.515
+    ("fuzz states", "f64", "position", 290.0),     // measured 288.107
+    ("fuzz states", "f32", "position", 87.0),      // measured 86.550
 ];
+
+/// The set of F̂, M̂ tilted off t at large |m| ([`TILTS`]).
+const TILTED: &str = "t, F, M tilted, nearly force-free";
 
 /// The justification of the aligned shortfalls, asserted: in these sets every case over
 /// [`BUDGET`] has its position error within this factor of its own conditioning floor
@@ -332,6 +331,80 @@ fn tilted_nearly_force_free(seed: u64, et: &[(f64, f64)]) -> Vec<Case> {
     })
 }
 
+/// The states of fuzz findings (fuzz/regressions/world/, decoded as fuzz/props/src/world.rs
+/// does): a generic state with |m| = 27 far from the canonical axis (random-tangent-norm-442eps),
+/// and a nearly force-free one (ε = 2^-63) with F̂, M̂ 1e-7 apart (…-tilted-tangent-norm-1.6e6eps).
+/// Both are built on the state's roots, where the canonical r'(s) missed |t| = 1.
+fn fuzz_states() -> Vec<Case> {
+    let unit = |u: u32| f64::from(u) / 4294967296.0;
+    let dir = |a: u32, b: u32| {
+        let z = -1.0 + 2.0 * unit(a);
+        let phi = std::f64::consts::TAU * unit(b);
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        [r * phi.cos(), r * phi.sin(), z]
+    };
+    // (dirs, |F| exponent, |M| exponent, K0 and K3 exponents, ε or 0 for |F| from its exponent)
+    type FuzzCase = ([u32; 7], i8, i8, [i8; 2], f64, &'static str);
+    let cases: [FuzzCase; 2] = [
+        (
+            [
+                3959488255, 20941341, 0, 2147483648, 2151710848, 2155874944, 3011543552,
+            ],
+            -128,
+            -42,
+            [-65, 0],
+            0.0,
+            "fuzz random |m|=27",
+        ),
+        (
+            [
+                1956600573, 1828899016, 3368601727, 3368601800, 3368601800, 3368601800, 3368601800,
+            ],
+            -56,
+            -56,
+            [-56, 1],
+            (-63f64).exp2(),
+            "fuzz nearly force-free tilted",
+        ),
+    ];
+    cases
+        .iter()
+        .map(|&(d, ef, em, st, e, note)| {
+            let t = dir(d[0], d[1]);
+            let k0 = (f64::from(st[0]) / 16.0).exp2();
+            let k3 = (f64::from(st[1]) / 16.0).exp2();
+            let mm = (f64::from(em) / 8.0).exp2();
+            let fm = if e > 0.0 {
+                e * mm * mm / k0
+            } else {
+                (f64::from(ef) / 8.0).exp2()
+            };
+            let p = if t[0].abs() < 0.9 {
+                [1.0, 0.0, 0.0]
+            } else {
+                [0.0, 1.0, 0.0]
+            };
+            let e1 = unit3(cross(t, p));
+            let e2 = cross(t, e1);
+            let ang = std::f64::consts::TAU * unit(d[6]);
+            Case {
+                k0,
+                k3,
+                r0: [0.25 * unit(d[6]) - 0.1, 0.5, -0.75],
+                t0: t,
+                d1: Some(add(scale(ang.cos(), e1), scale(ang.sin(), e2))),
+                f: scale(fm, dir(d[2], d[3])),
+                m: scale(mm, dir(d[4], d[5])),
+                note: note.to_string(),
+            }
+        })
+        .collect()
+}
+
+fn unit3(v: [f64; 3]) -> [f64; 3] {
+    scale(1.0 / norm(v), v)
+}
+
 /// Exactly force-free: a generic helix, a circle (M ⟂ t), a twisted straight rod (M ∥ t), a
 /// straight untwisted rod (M = 0).
 fn force_free(seed: u64) -> Vec<Case> {
@@ -375,7 +448,7 @@ struct Errors {
     cond: Vec<f64>,
     frame: Vec<f64>,
     /// `WorldRod::tangent` against the reference's d3, in eps · g (its own evaluation path:
-    /// the canonical r'(s) rotated, not the frame's d3).
+    /// the frame's d3 without the turn of d1, d2 by φE(0)).
     tangent: Vec<f64>,
     moment: Vec<f64>,
     failures: Vec<String>,
@@ -709,7 +782,8 @@ sets! {
     straight_stable, "t, F, M aligned, stable", straight_stable(98), 15, true;
     nearly_ff, "nearly force-free", nearly_force_free(96), 11, true;
     aligned_nearly_ff, "t, F, M aligned, nearly force-free", aligned_nearly_force_free(99), 17, true;
-    tilted_nearly_ff, "t, F, M tilted, nearly force-free", tilted_nearly_force_free(101, &TILTS), 19, true;
+    tilted_nearly_ff, TILTED, tilted_nearly_force_free(101, &TILTS), 19, true;
+    fuzz, "fuzz states", fuzz_states(), 21, true;
     ff, "force-free", force_free(97), 13, false;
 }
 

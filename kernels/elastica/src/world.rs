@@ -21,7 +21,9 @@
 //!   ones (2D Kabsch, angle = atan2(Σ cross, Σ dot)), 0 where both vanish.
 //! - Translation: r(σ) = r0 + μ̃ R (r_c(s* + σ/μ̃) − r_c(s*)), so r(0) = r0 exactly.
 //! - Frame: the canonical frame at s* with φE(0) = 0, turned by R, then about t by the angle δ
-//!   from its d1 to the given d1 (φE(0) = δ, eq. 2.3).
+//!   from its d1 to the given d1 (φE(0) = δ, eq. 2.3). The tangent is its d3 (unit by
+//!   construction): on the state's roots the canonical r'(s) mixes those roots with the rounded
+//!   (λ, tP, a) and misses |t| = 1 by their disagreement.
 //! - Loads: F is constant; M(σ) = M0 + F × (r(σ) − r0) (eq. 2.9b–2.10).
 //!
 //! At the singular places:
@@ -437,7 +439,12 @@ impl<T: Real> WorldRod<T> {
         Self::finite_or(p, finite(p))
     }
 
-    /// Unit tangent d3 at σ (R t_c(s* + σ/μ̃), or t(σ) of the force-free helix).
+    /// Unit tangent d3 at σ: the frame's d3, R d3_c(s* + σ/μ̃) with d3_c from the canonical
+    /// frame's normalised Cayley–Klein quaternion (eq. 2.3; the same row as [`WorldRod::frame`]),
+    /// or t(σ) of the force-free helix. Not the canonical r'(s) = (ξ′, (a − u)/2): where the rod
+    /// is placed on the state's roots of p3, those and the rounded (λ, tP, a) agree only to an
+    /// absolute ε in u, and r'(s) then misses |t| = 1 by that ε over the in-plane part's size;
+    /// the quaternion form is unit by construction.
     ///
     /// ```
     /// use elastica::{Stiffness, WorldRod};

@@ -709,8 +709,12 @@ impl<T: Real> Elastic<T> {
         if let Some([_, _, t]) = self.near_frame(sigma) {
             return Ok(t);
         }
+        // the frame's d3 (unit by construction), not the canonical r'(s): on the state's roots
+        // (far from the axis, near a straight rod) r'(s) mixes those roots with the rounded
+        // (λ, tP, a), and its norm is off 1 by their disagreement (module docs of `world`)
         let s = self.s_of(sigma)?;
-        Ok(self.rotate(self.frame.rod().tangent(s)?))
+        let [_, _, t] = self.frame.frame(s)?;
+        Ok(self.rotate(t))
     }
 
     /// The closed-form frame only (no near-σ switch).
