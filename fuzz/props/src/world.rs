@@ -13,7 +13,7 @@
 //! frame budget of issue 9 (host-tests `world_ivp`), L = μ̃ = √(K0/|F|) (K0/|M| when F = 0);
 //! continuity |r(σ + h) − r(σ)| ≤ h + 2·64 eps·max(L, |σ|) + eps·(|r(σ)| + |r(σ + h)|) for
 //! h = L/1024 (two positions each within the position budget, each rounded to the output format;
-//! for t ∥ F ∥ M with |M|² ≤ 4K0|F| the budget is world_ivp's
+//! for t ∥ F ∥ M (any kind whose F and M lie along t to 4 eps) with |M|² ≤ 4K0|F| the budget is world_ivp's
 //! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor). These hold at any
 //! conditioning: an orthonormal frame and a unit tangent are what the kernel forms, whatever
 //! the rod. The frame's d3 is not compared with the tangent: near t ∥ F ∥ M both are at the
@@ -218,6 +218,12 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
     let eps = Real::to_f64(T::EPS);
     let mm2 = m.iter().map(|x| x * x).sum::<f64>();
     let fm = f.iter().map(|x| x * x).sum::<f64>().sqrt();
+    // t ∥ F ∥ M: the aligned kind, or F and M along t to rounding (|t × F̂|, |t × M̂| ≤ 4 eps64)
+    let along = |v: [f64; 3]| {
+        let n = norm(v);
+        n > 0.0 && norm(cross(t, scale(1.0 / n, v))) <= 4.0 * f64::EPSILON
+    };
+    let aligned = c.kind == Kind::Aligned || (along(f) && along(m));
     let mu = rod.unit_length().map(|x| Real::to_f64(x));
     let mlen = {
         let mn = dot(mt, mt).sqrt();
@@ -304,16 +310,18 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
         // that set (1.5e6 f64, 1.07e6 f32: the state's conditioning floor)
         // (the boundary |M|² = 4 K0 |F| included, to the rounding of the two sides: the
         // critical twist of the straight rod, where the conditioning is at its worst)
-        let pos_budget =
-            if c.kind == Kind::Aligned && mm2 <= 4.0 * k0 * fm * (1.0 + 8.0 * f64::EPSILON) {
-                if T::MANTISSA_DIGITS == 24 {
-                    1.07e6
-                } else {
-                    1.5e6
-                }
+        // Aligned by the state itself, not by the generator's kind: a nearly force-free state
+        // whose three directions coincide is the same straight twisted rod (fuzz finding
+        // aligned-critical-twist-nearly-force-free-continuity-f64-1)
+        let pos_budget = if aligned && mm2 <= 4.0 * k0 * fm * (1.0 + 8.0 * f64::EPSILON) {
+            if T::MANTISSA_DIGITS == 24 {
+                1.07e6
             } else {
-                64.0
-            };
+                1.5e6
+            }
+        } else {
+            64.0
+        };
         // plus the rounding of each coordinate to the output format, up to eps·|r| per point:
         // with σ, L ≪ |r0| (the base at distance ~1, a stiff rod with L ~ 1e-4) that rounding is
         // larger than the position budget's absolute size
