@@ -28,6 +28,8 @@
 //! a quarter period and they are not compared (f32 am(−1 | 5.96e28) is then 0, f64 4e−15). An
 //! input in f32's subnormal range is rounded absolutely (u_min = 2^-149), not relatively: its term is
 //! |x_i ∂f/∂x_i|·(1 + u_min/(ε32 |x_i|)).
+//! For Π(n; φ|m) the φ-term is at least the analytic |φ|/(|1 − n sin²φ| √|1 − m sin²φ|) (a
+//! secant across δ misses the pole's 1/(1 − n sin²φ)).
 //! Not compared either: Π(n; φ|m) beyond the first half-period where the complete Π(n|m) is
 //! below f32's normal range (|n| ≳ 2^84): the 2kΠ(n|m) term then carries Π's subnormal
 //! rounding times 2|k| (the kernel's documented range).
@@ -251,6 +253,15 @@ pub fn agree(case: &EllipticCase) -> Result<(), String> {
         let Some(mut b) = best else {
             return Ok(()); // no usable side: the conditioning is unknown here
         };
+        if f == 8 && i == 1 {
+            // Π(n; φ|m) next to its pole n sin²φ = 1: the secant across δ = 2^-26 leaves the
+            // region where the integrand's 1/(1 − n sin²φ) is linear (f32 Π(2^90; 2^-45 | m),
+            // 1 − n sin²φ = 2.7e-28: secant 8.7e-5, analytic 1e26), so the analytic
+            // |φ ∂Π/∂φ| = |φ|/(|1 − n sin²φ| √|1 − m sin²φ|) (∞ where f64 rounds onto the pole)
+            let s2 = xi.sin().powi(2);
+            let d = (1.0 - x[0] * s2).abs() * (1.0 - x[2] * s2).abs().sqrt();
+            b[0] = b[0].max(xi.abs() / d);
+        }
         if let (Some(m), 0) = (jac_m, i) {
             // periodic in u: a secant across many periods saturates at 2/δ, so the u-term is
             // the analytic |u ∂/∂u| (∂sn = cn dn, ∂cn = −sn dn, ∂dn = −m sn cn, ∂am = dn,

@@ -209,12 +209,15 @@ fn f_and_rj<T: Real>(s: T, c: T, d2: T, m: T, p: T) -> Option<(T, T, T)> {
 /// near the pole).
 #[inline]
 fn one_minus_n_s2<T: Real>(n: T, nc: T, s: T, sl: T, c: T, cl: T) -> T {
+    // the low-word terms as n·l + (n·x)·(2 x_l): 2 x x_l alone underflows where x is tiny
+    // (f32 Π(2^90; 2^-45 | m): x x_l = 9e-56 flushed, 1 − n sin²φ = 2.7e-28 came out 0 and the
+    // value +∞)
     if c < s.abs() {
         let (h, l) = c.two_prod(c);
-        n.mul_add(h, nc) + n * (l + T::TWO * c * cl)
+        n.mul_add(h, nc) + (n * l + (n * c) * (T::TWO * cl))
     } else {
         let (h, l) = s.two_prod(s);
-        (-n).mul_add(h, T::ONE) - n * (l + T::TWO * s * sl)
+        (-n).mul_add(h, T::ONE) - (n * l + (n * s) * (T::TWO * sl))
     }
 }
 

@@ -439,3 +439,18 @@ fn legendre_identities() {
         8.0,
     );
 }
+
+/// Π(n; φ|m) next to its pole with a tiny φ: 1 − n sin²φ = nφ⁴/3 (n φ² = 1 exactly) is formed
+/// from the sine's low word, whose product with sin φ alone underflows (f32: 9e-56): the value
+/// stays finite and agrees with f64 (the fuzz finding Π(2^90; 2^-45 | 1.07e-14), which was +∞
+/// in f32).
+#[test]
+fn piinc_pole_tiny_phi() {
+    for j in [45i32, 40, 30] {
+        let (n, phi) = (2f64.powi(2 * j), 2f64.powi(-j));
+        let v64 = ellip_piinc(n, phi, 1.07e-14).unwrap();
+        let v32 = ellip_piinc(n as f32, phi as f32, 1.07e-14).unwrap();
+        assert!(v32.is_finite() && v64.is_finite(), "{j}: {v32} {v64}");
+        assert!(rel(f64::from(v32), v64) < 1e-4, "{j}: {v32} {v64}");
+    }
+}
