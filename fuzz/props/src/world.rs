@@ -13,8 +13,10 @@
 //! frame budget of issue 9 (host-tests `world_ivp`), L = μ̃ = √(K0/|F|) (K0/|M| when F = 0);
 //! continuity |r(σ + h) − r(σ)| ≤ h + 2·64 eps·max(L, |σ|) + eps·(|r(σ)| + |r(σ + h)|) for
 //! h = L/1024 (two positions each within the position budget, each rounded to the output format;
-//! for t ∥ F ∥ M (any kind whose F and M lie along t to 4 eps) with |M|² ≤ 4K0|F| the budget is world_ivp's
-//! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor). These hold at any
+//! for t ∥ F ∥ M (any kind whose F and M lie along ±t within 1e-3) with |M|² ≤ 4K0|F| the budget is world_ivp's
+//! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor; above the critical
+//! twist, F̂ and M̂ within 1e-3 of t, the SHORTFALL of its set "t, F, M tilted, nearly
+//! force-free", 1.64e4 eps in f64). These hold at any
 //! conditioning: an orthonormal frame and a unit tangent are what the kernel forms, whatever
 //! the rod. The frame's d3 is not compared with the tangent: near t ∥ F ∥ M both are at the
 //! state's conditioning floor (world_ivp's aligned shortfall, 8.2e5 eps f32), not at 64 eps.
@@ -218,12 +220,16 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
     let eps = Real::to_f64(T::EPS);
     let mm2 = m.iter().map(|x| x * x).sum::<f64>();
     let fm = f.iter().map(|x| x * x).sum::<f64>().sqrt();
-    // t ∥ F ∥ M: the aligned kind, or F and M along t to rounding (|t × F̂|, |t × M̂| ≤ 4 eps64)
-    let along = |v: [f64; 3]| {
+    // t ∥ F ∥ M: the aligned kind, or F and M along ±t within τ (|t × F̂|, |t × M̂| ≤ τ):
+    // τ = 4 eps64 (aligned to rounding) and τ = 1e-3 (world_ivp's set "t, F, M tilted, nearly
+    // force-free", F̂, M̂ within 1e-9 … 1e-3 of t)
+    let along = |v: [f64; 3], tau: f64| {
         let n = norm(v);
-        n > 0.0 && norm(cross(t, scale(1.0 / n, v))) <= 4.0 * f64::EPSILON
+        n > 0.0 && norm(cross(t, scale(1.0 / n, v))) <= tau
     };
-    let aligned = c.kind == Kind::Aligned || (along(f) && along(m));
+    let e4 = 4.0 * f64::EPSILON;
+    let aligned = c.kind == Kind::Aligned || (along(f, e4) && along(m, e4));
+    let tilted = aligned || (along(f, 1e-3) && along(m, 1e-3));
     let mu = rod.unit_length().map(|x| Real::to_f64(x));
     let mlen = {
         let mn = dot(mt, mt).sqrt();
@@ -312,13 +318,19 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
         // critical twist of the straight rod, where the conditioning is at its worst)
         // Aligned by the state itself, not by the generator's kind: a nearly force-free state
         // whose three directions coincide is the same straight twisted rod (fuzz finding
-        // aligned-critical-twist-nearly-force-free-continuity-f64-1)
-        let pos_budget = if aligned && mm2 <= 4.0 * k0 * fm * (1.0 + 8.0 * f64::EPSILON) {
+        // aligned-critical-twist-nearly-force-free-continuity-f64-1), and one whose F̂, M̂ lie
+        // within 1e-3 of t is the tilted one next to it (tilted-critical-twist-continuity-
+        // f64-1, 6e-6 off t at |M|² = 4 K0|F|): up to the critical twist the aligned floor,
+        // above it world_ivp's SHORTFALL of the tilted set (f64 1.64e4; f32 within 64)
+        let critical = mm2 <= 4.0 * k0 * fm * (1.0 + 8.0 * f64::EPSILON);
+        let pos_budget = if tilted && critical {
             if T::MANTISSA_DIGITS == 24 {
                 1.07e6
             } else {
                 1.5e6
             }
+        } else if tilted && T::MANTISSA_DIGITS > 24 {
+            1.64e4
         } else {
             64.0
         };
