@@ -74,11 +74,18 @@ pub fn rd<T: Real>(x: T, y: T, z: T) -> T {
 #[inline]
 pub(crate) fn rd_n<T: Real>(x: T, y: T, z: T) -> (T, u32) {
     let (lo, hi) = range3(x, y, z);
-    let j = scale_exp_flush(nz_min(lo, z), hi, 2, 3);
+    let small = nz_min(lo, z);
+    // the limiting forms wherever the arguments leave the safe range, also where the scaling
+    // comes out 0 (the largest argument at the scaling's cap, so that it cannot grow the small
+    // ones into range: R_D(6.7e-313, 1.4e193, 5e-324) went to the duplication unscaled, NaN)
+    if !(hi <= T::CARLSON_HI_SAFE && small >= T::CARLSON_LO_SAFE) {
+        if let Some(r) = rd_limit(x, y, z) {
+            return (r, 0);
+        }
+    }
+    let j = scale_exp_flush(small, hi, 2, 3);
     if j == 0 {
         rd_core(x, y, z)
-    } else if let Some(r) = rd_limit(x, y, z) {
-        (r, 0)
     } else {
         let (r, n) = rd_core(x.scalbn(2 * j), y.scalbn(2 * j), z.scalbn(2 * j));
         // R_D(x) = 8^j R_D(4^j x)

@@ -454,3 +454,33 @@ fn piinc_pole_tiny_phi() {
         assert!(rel(f64::from(v32), v64) < 1e-4, "{j}: {v32} {v64}");
     }
 }
+
+/// R_D with two tiny arguments against one at the top of the scaling's range, where the scaling
+/// exponent comes out 0 (the largest argument at its cap): the limit 3/(√l √z (√s + √z)),
+/// relative error O(√(max(s, z)/l)) < ε^1.5 (the fuzz finding R_D(6.7e-313, 1.4e193, 5e-324),
+/// which was NaN).
+fn rd_two_tiny<T: Real>(ls: &[f64], smalls: &[f64]) {
+    for &l in ls {
+        for &s in smalls {
+            for &z in smalls.iter().filter(|&&z| z > 0.0) {
+                let (lt, st, zt) = (T::c(l), T::c(s), T::c(z));
+                let v = carlson_rd(st, lt, zt).unwrap();
+                let lim = ((T::THREE / lt.sqrt()) / zt.sqrt()) / (st.sqrt() + zt.sqrt());
+                assert!(v.is_finite() && v > T::ZERO, "{s:e} {l:e} {z:e}: {v:?}");
+                assert!(rel(v, lim) < 8.0 * T::EPS.to_f64(), "{s:e} {l:e} {z:e}: {v:?} {lim:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn rd_two_tiny_at_the_cap() {
+    rd_two_tiny::<f64>(
+        &[1.434189034522293e193, 2f64.powi(641), 2f64.powi(643), 1e250],
+        &[0.0, 5e-324, 1e-320, 6.74659157834e-313, 1e-300],
+    );
+    rd_two_tiny::<f32>(
+        &[2f32.powi(70) as f64, 2f32.powi(75) as f64, 1e30],
+        &[0.0, 1.4e-45, 1e-42, 1e-39],
+    );
+}
