@@ -467,7 +467,10 @@ fn rd_two_tiny<T: Real>(ls: &[f64], smalls: &[f64]) {
                 let v = carlson_rd(st, lt, zt).unwrap();
                 let lim = ((T::THREE / lt.sqrt()) / zt.sqrt()) / (st.sqrt() + zt.sqrt());
                 assert!(v.is_finite() && v > T::ZERO, "{s:e} {l:e} {z:e}: {v:?}");
-                assert!(rel(v, lim) < 8.0 * T::EPS.to_f64(), "{s:e} {l:e} {z:e}: {v:?} {lim:?}");
+                assert!(
+                    rel(v, lim) < 8.0 * T::EPS.to_f64(),
+                    "{s:e} {l:e} {z:e}: {v:?} {lim:?}"
+                );
             }
         }
     }
