@@ -112,7 +112,18 @@ fn rj_pv<T: Real>(x: T, y: T, z: T, p: T) -> T {
         if (hi - p).is_finite() {
             return rj_pv_best(x, y, z, p);
         }
-        let (x, y, z, p) = (x.scalbn(-2), y.scalbn(-2), z.scalbn(-2), p.scalbn(-2));
+        // a subnormal that the 1/4 flushes is kept at the smallest subnormal: a second zero
+        // would be the pole R_J(0, 0, z, p) = −∞ (f32 R_J(3e-45, 0, 2.6e38, −2.5e38) came out
+        // NaN), while the value is finite (its ln(1/x) growth; it underflows here anyway)
+        let keep = |v: T| {
+            let w = v.scalbn(-2);
+            if v != T::ZERO && w == T::ZERO {
+                T::MIN_POSITIVE * T::EPS
+            } else {
+                w
+            }
+        };
+        let (x, y, z, p) = (keep(x), keep(y), keep(z), p.scalbn(-2));
         return rj_pv_best(x, y, z, p).scalbn(-3);
     }
     if j != 0 {

@@ -487,3 +487,26 @@ fn rd_two_tiny_at_the_cap() {
         &[0.0, 1.4e-45, 1e-42, 1e-39],
     );
 }
+
+/// R_J principal values whose z + q overflows, with one argument zero and one subnormal: the
+/// 1/4 scaling must not flush the subnormal into a second zero (the pole), which gave NaN (the
+/// fuzz finding f32 R_J(3e-45, 0, 2.6e38, −2.5e38)); the true value underflows to −0 there.
+#[test]
+fn rj_pv_overflow_with_zero_and_subnormal() {
+    let f32s = [
+        (3e-45f32, 0.0f32, 2.561_139_6e38f32, -2.542_178_6e38f32),
+        (0.0, 1.4e-45, 3.0e38, -3.0e38),
+        (1.4e-45, 0.0, 3.0e38, -1.0e38),
+    ];
+    for (x, y, z, p) in f32s {
+        let v = carlson_rj(x, y, z, p).unwrap();
+        assert!(!v.is_nan() && v <= 0.0, "{x:e} {y:e} {z:e} {p:e}: {v}");
+    }
+    for (x, y, z, p) in [
+        (5e-324f64, 0.0, 1.7e308, -1.7e308),
+        (0.0, 1e-320, 1.0e308, -1.5e308),
+    ] {
+        let v = carlson_rj(x, y, z, p).unwrap();
+        assert!(!v.is_nan() && v <= 0.0, "{x:e} {y:e} {z:e} {p:e}: {v}");
+    }
+}
