@@ -107,6 +107,12 @@ pub fn ellip_piinc_c<T: Real>(n: T, nc: T, phi: T, mc: T) -> Result<T> {
 /// Π(n; φ|m) with m_c = mcd.hi + mcd.lo (the low part matters only for m > 1).
 #[inline]
 fn piinc_c<T: Real>(n: T, nc: T, phi: T, m: T, mcd: Dd<T>) -> Result<T> {
+    // Π(n; ±0|m) = ±0 for every n and m (an empty interval): the transformations below form
+    // quotients of n and m that overflow for |n|, |m| near the largest finite values, where
+    // 0·∞ gave NaN (f32 Π(−2.6e38; −0 | 2.6e38))
+    if phi == T::ZERO {
+        return Ok(phi);
+    }
     let mc = mcd.hi;
     // n > 1: sin r, cos r as double words (1 − n sin²φ cancels near the pole)
     let (k, s, sl, c, cl) = if nc < T::ZERO {

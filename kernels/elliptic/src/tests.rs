@@ -510,3 +510,27 @@ fn rj_pv_overflow_with_zero_and_subnormal() {
         assert!(!v.is_nan() && v <= 0.0, "{x:e} {y:e} {z:e} {p:e}: {v}");
     }
 }
+
+/// Π(n; ±0|m) = ±0 for any n and m, also where n and m are near the largest finite values and
+/// the transformations' quotients overflow (the fuzz finding f32 Π(−2.6e38; −0 | 2.6e38),
+/// which was NaN).
+#[test]
+fn piinc_zero_amplitude() {
+    for (n, m) in [
+        (-2.559_791_2e38f32, 2.562_126_1e38f32),
+        (3e38, -3e38),
+        (0.5, 0.5),
+    ] {
+        for phi in [0.0f32, -0.0] {
+            let v = ellip_piinc(n, phi, m).unwrap();
+            assert!(
+                v == 0.0 && v.is_sign_negative() == phi.is_sign_negative(),
+                "{n} {m} {v}"
+            );
+        }
+    }
+    for (n, m) in [(-1e308f64, 1e308), (1e308, -1e308)] {
+        let v = ellip_piinc(n, -0.0, m).unwrap();
+        assert!(v == 0.0 && v.is_sign_negative(), "{n} {m} {v}");
+    }
+}
