@@ -1099,11 +1099,6 @@ fn quartic_pairs_apart_f32() {
 fn isolated_near_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
     let mut rng = Rng::new(seed);
     let eps = T::EPS.to_f64();
-    let e = if T::MANTISSA_DIGITS > 24 {
-        1024.0
-    } else {
-        128.0
-    };
     (0..n)
         .map(|i| {
             let mut sgn = || if rng.unit() < 0.5 { -1.0 } else { 1.0 };
@@ -1115,8 +1110,7 @@ fn isolated_near_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
             } else {
                 x0 * s1 * rng.log_uniform(0.25, 4.0)
             };
-            let u = rng.uniform(e / 16.0, e / 4.0 - 8.0);
-            let far = s2 * if i % 4 == 3 { -u } else { u }.exp2();
+            let far = extreme_root::<T>(&mut rng, s2, i % 4 == 3);
             let (real, pairs) = if i % 3 == 2 {
                 (vec![x1, far], vec![(x0, d * x0.abs())])
             } else {
@@ -1126,6 +1120,18 @@ fn isolated_near_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
             round_coeffs::<T>(&poly_from_factors(lead, &real, &pairs))
         })
         .collect()
+}
+
+/// The extreme root of the isolated families: sign·2^u, or sign·2^-u where `tiny`, with u
+/// uniform in [e/16, e/4 − 8] (e = 1024 f64, 128 f32).
+fn extreme_root<T: Real>(rng: &mut Rng, sign: f64, tiny: bool) -> f64 {
+    let e = if T::MANTISSA_DIGITS > 24 {
+        1024.0
+    } else {
+        128.0
+    };
+    let u = rng.uniform(e / 16.0, e / 4.0 - 8.0);
+    sign * if tiny { -u } else { u }.exp2()
 }
 
 /// Members of [`isolated_near_double`]'s family where the factorization fails and the split of
@@ -1205,18 +1211,12 @@ const ISOLATED_NEAR_DOUBLE_F64: [[f64; 5]; 9] = [
 /// as in [`isolated_near_double`]; the finding is appended in f64.
 fn isolated_exact_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
     let mut rng = Rng::new(seed);
-    let e = if T::MANTISSA_DIGITS > 24 {
-        1024.0
-    } else {
-        128.0
-    };
     (0..n)
         .map(|i| {
             let mut sgn = || if rng.unit() < 0.5 { -1.0 } else { 1.0 };
             let (s0, s2) = (sgn(), sgn());
             let x0 = s0 * rng.log_uniform(0.5, 2.0);
-            let u = rng.uniform(e / 16.0, e / 4.0 - 8.0);
-            let far = s2 * if i % 4 == 3 { -u } else { u }.exp2();
+            let far = extreme_root::<T>(&mut rng, s2, i % 4 == 3);
             let lead = rng.log_uniform(1e-2, 1e2);
             let real = vec![x0, x0, -2.0 * x0, far];
             round_coeffs::<T>(&poly_from_factors(lead, &real, &[]))

@@ -220,16 +220,14 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
     let eps = Real::to_f64(T::EPS);
     let mm2 = m.iter().map(|x| x * x).sum::<f64>();
     let fm = f.iter().map(|x| x * x).sum::<f64>().sqrt();
-    // t ∥ F ∥ M: the aligned kind, or F and M along ±t within τ (|t × F̂|, |t × M̂| ≤ τ):
-    // τ = 4 eps64 (aligned to rounding) and τ = 1e-3 (world_ivp's set "t, F, M tilted, nearly
+    // t ∥ F ∥ M or nearly: the aligned kind, or F and M along ±t within 1e-3 (|t × F̂|,
+    // |t × M̂| ≤ 1e-3: aligned to rounding, and world_ivp's set "t, F, M tilted, nearly
     // force-free", F̂, M̂ within 1e-9 … 1e-3 of t)
-    let along = |v: [f64; 3], tau: f64| {
+    let along = |v: [f64; 3]| {
         let n = norm(v);
-        n > 0.0 && norm(cross(t, scale(1.0 / n, v))) <= tau
+        n > 0.0 && norm(cross(t, scale(1.0 / n, v))) <= 1e-3
     };
-    let e4 = 4.0 * f64::EPSILON;
-    let aligned = c.kind == Kind::Aligned || (along(f, e4) && along(m, e4));
-    let tilted = aligned || (along(f, 1e-3) && along(m, 1e-3));
+    let tilted = c.kind == Kind::Aligned || (along(f) && along(m));
     let mu = rod.unit_length().map(|x| Real::to_f64(x));
     let mlen = {
         let mn = dot(mt, mt).sqrt();
