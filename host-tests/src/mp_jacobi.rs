@@ -187,7 +187,8 @@ pub fn epsilon_general(u: f64, m: f64) -> Float {
     }
     let big = Float::with_val(4096, m);
     let muc0 = Float::with_val(4096, &big - 1u32) / &big;
-    let p = work_prec(&muc0) + 64;
+    // ε(v|μ) − μ_c v is of order μ v: the difference cancels log2(m) bits, added here.
+    let p = work_prec(&muc0) + 64 + big.get_exp().unwrap_or(0).max(0) as u32;
     let muc = Float::with_val(p, &muc0);
     let mu = Float::with_val(p, 1u32 - &muc0);
     let s = Float::with_val(p, Float::with_val(p, m).sqrt());

@@ -392,6 +392,23 @@ fn references_outside_unit() {
     assert!(worst < 1e-40, "{worst:e}");
 }
 
+/// |m| ≫ 1: m = ±10^3 … ±`hi` (log-uniform, both signs; `hi` near the precision's largest), u = ±√(t/|m|) with t = |m|u²
+/// log-uniform in [1e−9, 30], so the scaled argument v = √|m| u runs from far below the
+/// small-u branch's cut (|m|u² ≤ ε) to several quarter periods, at nomes of the mapped
+/// parameter μ ≈ 1/m below ε² (the theta series keeps only the first term there).
+fn huge_m(n: usize, seed: u64, hi: f64) -> Vec<(f64, Par)> {
+    let mut g = Rng::new(seed);
+    (0..n)
+        .map(|i| {
+            let am = g.log_uniform(1e3, hi);
+            let m = if i % 2 == 0 { am } else { -am };
+            let t = g.log_uniform(1e-9, 30.0);
+            let u = (t / am).sqrt() * if i % 4 < 2 { 1.0 } else { -1.0 };
+            (u, Par::M(m))
+        })
+        .collect()
+}
+
 /// Small arguments: |u| log-uniform from `lo` to 1e−1, m uniform in [0, 1] and (every third
 /// point) outside, in (1, 5] and [−4, 0).
 fn tiny_u(n: usize, seed: u64, lo: f64) -> Vec<(f64, Par)> {
@@ -424,6 +441,10 @@ fn all_sets<T: Real>() -> Vec<(&'static str, Vec<(f64, Par)>)> {
         ("m = -1e-1..-1e-16", seams(20, 8, false)),
         ("m in (1, 21]", outside(600, 9, true, 20.0, false)),
         ("m in [-20, 0)", outside(600, 10, false, 20.0, false)),
+        (
+            "|m| >= 1e3, |m|u^2 in [1e-9, 30]",
+            huge_m(600, 14, if f32p { 3e38 } else { 1.7e308 }),
+        ),
         ("m outside, u to 1e3 periods", {
             let mut v = outside(150, 11, true, 3.0, true);
             v.extend(outside(150, 12, false, 3.0, true));

@@ -227,7 +227,8 @@ pub fn jacobi_am<T: Real>(u: T, m: T) -> Result<T> {
 /// m > 1/2: ε(r) = r(1 − E′/K′) + dn sc + iZ(ir | m_c) (Jacobi's imaginary transformation,
 /// DLMF 22.16.31), so the large cancelling terms of r − (m/3) sn³ R_D near m = 1 never appear.
 /// m = 1: tanh u. m ∉ [0, 1] with |m| u² ≤ ε: u(1 − m u²/3). m > 1: ε(u|m) = ∫₀ᵘ cn²(√m t | 1/m) dt = √m (ε(v|μ) − μ_c v) with
-/// v = √m u, the difference formed from the AGM sums without cancellation (for m > 1 the
+/// v = √m u, the difference formed from the AGM sums without cancellation, and to first order in
+/// μ = 1/m, (v/2 + sin 2v/4)/√m, where μ's nome is below ε² (for m > 1 the
 /// integral, not E(am u | m), which stops growing with u once am turns back); m < 0: DLMF
 /// 19.7.5 in Jacobi's variables for −1 ≤ m < 0, E(am u | m) by [`crate::ellip_einc`] below
 /// (`jacobi/ext.rs`). Domain and errors as [`jacobi_sncndn`].

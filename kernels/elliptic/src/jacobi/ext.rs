@@ -162,6 +162,18 @@ pub(crate) fn epsilon<T: Real>(mp: &Mapped<T>, m: T) -> T {
     let f = from_mu(mp, m, j);
     let slope = f.dn * f.dn * mp.du;
     if mp.recip {
+        if mp.p.q[0] == T::ZERO {
+            // Nome below ε² (μ < 16ε², the theta series keeps no term): first order in μ,
+            // ε(v|μ) − μ_c v = μ ∫₀ᵛ cos² t dt + O(μ²) = μ (v/2 + sin(2v)/4) + O(μ²), so
+            // ε(u|m) = (v/2 + sin(2v)/4)/k to a relative O(μ) (DLMF 22.10.4: sn = sin + O(μ)).
+            // Both terms have the sign of v for every v (|sin 2v|/4 ≤ |v|/2, equal only at
+            // 0): no cancellation. The series with its q dropped would give only the μ v/2
+            // part, and μ = 1/m can be subnormal here.
+            // sin(2v)/4 as sin v cos v/2: 2v overflows at the clamped v = MAX (`map`).
+            let v = mp.vh;
+            let (s, c) = v.sin_cos();
+            return (v * T::HALF + s * c * T::HALF) / mp.k + slope;
+        }
         let g = eval::eval::<T, false, true, true>(&mp.p, mp.vh).eps;
         return mp.k * g + slope;
     }
