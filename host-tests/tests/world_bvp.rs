@@ -1213,3 +1213,118 @@ fn stability_resolution_limit() {
         );
     }
 }
+
+/// The rod's scales: K0, K3, K0/L and K0/L² must be normal numbers of T. Beyond (a subnormal
+/// K0 or K3, loads of the rod's scale K0/L or K0/L² subnormal, or K0/L² overflowing) both
+/// problems refuse with `Scale` before any iteration; the fuzz finding (f64 pinned cold solve,
+/// K0 = 4.49e-309, K3 = 0.0388, L = 0.331: its rod could not evaluate its base state) is one
+/// of these. Just inside (K0 = 16 MIN_POSITIVE and K0 = MAX/2^32 at L = 1) the solutions are
+/// the K0 = 1 ones scaled by K0 (the solver works in x = (F L²/K0, M L/K0), so both runs solve
+/// one problem up to the loads' rounding): loads within 100 tol of them, rods that evaluate at
+/// both ends, and base loads that read back.
+fn scale_bounds<T: Real>() {
+    let name = prec_name::<T>();
+    let c = |v: f64| T::c(v);
+    let base = Pose {
+        position: [T::ZERO; 3],
+        tangent: [T::ZERO, T::ZERO, T::ONE],
+        d1: [T::ONE, T::ZERO, T::ZERO],
+    };
+    let tip = Pose {
+        position: [c(0.4), T::ZERO, c(0.5)],
+        tangent: [T::ONE, T::ZERO, T::ZERO],
+        d1: [T::ZERO, T::ZERO, -T::ONE],
+    };
+    let pin = [c(0.3), c(0.2), c(0.8)];
+    let opts = BvpOptions::<T> {
+        stability: false,
+        ..BvpOptions::default()
+    };
+    let solve = |k0: T, k3: T, len: T, pinned: bool| {
+        if pinned {
+            let p = pin.map(|v| v * len);
+            WorldRod::pinned_with(Stiffness { k0, k3 }, len, base, p, Guess::None, &opts)
+        } else {
+            let mut t = tip;
+            t.position = t.position.map(|v| v * len);
+            WorldRod::clamped_with(Stiffness { k0, k3 }, len, base, t, Guess::None, &opts)
+        }
+    };
+    let (min, max) = (T::MIN_POSITIVE, T::MAX);
+    let q = c(0.25);
+    // (K0, K3, L, what): each off the scales
+    let mut off = vec![
+        (min * q, T::ONE, T::ONE, "K0 subnormal"),
+        (T::ONE, min * q, T::ONE, "K3 subnormal"),
+        (min * c(2.0), T::ONE, c(4.0), "K0/L subnormal"),
+        (min * c(8.0), T::ONE, c(4.0), "K0/L² subnormal"),
+        (max * q, T::ONE, q, "K0/L² overflows"),
+    ];
+    if T::EPS < c(1e-10) {
+        off.push((
+            c(4.488323003802515e-309),
+            c(0.038808056627296375),
+            c(0.33130916078993533),
+            "fuzz finding",
+        ));
+    }
+    for (k0, k3, len, what) in off {
+        for pinned in [false, true] {
+            let r = solve(k0, k3, len, pinned);
+            assert!(
+                matches!(r, Err(BvpError::Scale)),
+                "{name} {what} pinned {pinned}: {r:?}"
+            );
+        }
+    }
+    // just inside: the K0 = 1 solutions scaled
+    let tol = opts.tol.to_f64();
+    for k0 in [min * c(16.0), max * c(2f64.powi(-32))] {
+        for pinned in [false, true] {
+            let r1 = solve(T::ONE, c(0.8), T::ONE, pinned).unwrap();
+            let s = solve(k0, k0 * c(0.8), T::ONE, pinned)
+                .unwrap_or_else(|e| panic!("{name} K0 = {:e} pinned {pinned}: {e:?}", k0.to_f64()));
+            let k = k0.to_f64();
+            let dev = (0..3)
+                .map(|i| {
+                    let df = s.base.force[i].to_f64() / k - r1.base.force[i].to_f64();
+                    let dm = s.base.moment[i].to_f64() / k - r1.base.moment[i].to_f64();
+                    df.abs().max(dm.abs())
+                })
+                .fold(0.0f64, f64::max);
+            println!(
+                "{name} K0 = {k:e} pinned {pinned}: residual {:e}, |Δx| {dev:e} (bound {:e})",
+                s.residual.to_f64(),
+                100.0 * tol
+            );
+            // pinned: the tip moment is allowed tol · max(1, |F| L²/K0) (BvpOptions::tol)
+            let fl = norm(s.base.force.map(|v| v.to_f64() / k));
+            let allowed = if pinned { tol * fl.max(1.0) } else { tol };
+            assert!(
+                s.residual.to_f64() <= allowed,
+                "{name} {k:e}: {:e}",
+                s.residual.to_f64()
+            );
+            assert!(
+                dev <= 100.0 * tol,
+                "{name} K0 = {k:e} pinned {pinned}: |Δx| {dev:e}"
+            );
+            let b = s.rod.state(T::ZERO).unwrap();
+            s.rod.state(T::ONE).unwrap();
+            for i in 0..3 {
+                let ef = (b.force[i] - s.base.force[i]).abs().to_f64();
+                let em = (b.moment[i] - s.base.moment[i]).abs().to_f64();
+                assert!(
+                    ef <= 64.0 * T::EPS.to_f64() * k && em <= 64.0 * T::EPS.to_f64() * k,
+                    "{name} K0 = {k:e}: base loads do not read back ({ef:e}, {em:e})"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn scale_bounds_f64_f32() {
+    scale_bounds::<f64>();
+    scale_bounds::<f32>();
+}

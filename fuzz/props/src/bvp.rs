@@ -10,8 +10,10 @@
 //! and the residual measured here in f64 from the returned rod (`rod.state(L)` against the
 //! target, the tip rotation angle from the frames by atan2, the pinned tip moment) is ≤ the
 //! claimed one plus 64 ε (the metric's rounding in T): the solver never reports a better
-//! residual than it has; its base loads read back from the rod; `NoConvergence` carries a
-//! residual that is not ≤ the tolerance (a converged solve is never reported as a failure).
+//! residual than it has; its base loads read back from the rod (its base state evaluates);
+//! `NoConvergence` carries a residual that is not ≤ the tolerance (a converged solve is never
+//! reported as a failure); `Scale` exactly where K0, K3, K0/L or K0/L² is not a normal number of
+//! the precision (computed in f64; either outcome within 8 ε of the bounds).
 //! Convergence itself is not required (the cold start's coverage is host-tests world_bvp's).
 
 use crate::edge::Edge;
@@ -264,6 +266,28 @@ fn solve<T: Real>(c: &BvpCase, p: &Problem, name: &str) -> Result<(), String> {
             other => Err(ctx(&format!("non-finite input gave {other:?}"))),
         };
     }
+    // the scales K0, K3, K0/L, K0/L² in f64 from the T inputs: `Scale` exactly where one is
+    // not a normal number of T (within 8 ε of MIN_POSITIVE or MAX either outcome)
+    let (k0_64, k3_64, len64) = (k.k0.to_f64(), k.k3.to_f64(), len.to_f64());
+    let (lo, hi) = (T::MIN_POSITIVE.to_f64(), T::MAX.to_f64());
+    let scales = [k0_64, k3_64, k0_64 / len64, k0_64 / len64 / len64];
+    let positive = k0_64 > 0.0 && k3_64 > 0.0 && len64 > 0.0;
+    let off_scale = positive && scales.iter().any(|&v| !(lo..=hi).contains(&v));
+    let scale_decided = scales
+        .iter()
+        .all(|&v| [lo, hi].iter().all(|&b| (v - b).abs() > 8.0 * eps * b));
+    match (&result, off_scale, scale_decided) {
+        (Err(BvpError::Scale), false, true) => {
+            return Err(ctx(&format!("Scale for normal scales {scales:?}")))
+        }
+        (Err(BvpError::Scale), ..) => return Ok(()),
+        (other, true, true) => {
+            return Err(ctx(&format!(
+                "scales {scales:?} out of range gave {other:?}, not Scale"
+            )))
+        }
+        _ => {}
+    }
     // reachability in f64 from the T inputs
     let (r0, r1, l64) = (to64(base.position), to64(target.position), len.to_f64());
     let dist = norm(sub(r1, r0));
@@ -297,6 +321,7 @@ fn solve<T: Real>(c: &BvpCase, p: &Problem, name: &str) -> Result<(), String> {
             }
         }
         Err(BvpError::NotFinite) => Err(ctx("NotFinite on finite input")),
+        Err(BvpError::Scale) => Ok(()),
         Err(BvpError::NonPositiveLength | BvpError::World(_)) => Ok(()),
     }
 }

@@ -251,6 +251,10 @@ pub type Pinned<T> = BvpSolution<T>;
 /// let base = Pose { position: [0.0; 3], tangent: [0.0, 0.0, 1.0], d1: [1.0, 0.0, 0.0] };
 /// let e = WorldRod::pinned(k, 1.0, base, [0.0, 0.0, 1.5], Guess::None).unwrap_err();
 /// assert!(matches!(e, BvpError::Unreachable { .. }));
+/// // a subnormal K0: loads of the rod's scale (K0/L) would be subnormal too
+/// let tiny = Stiffness { k0: 4.5e-309f64, k3: 1.0 };
+/// let e = WorldRod::pinned(tiny, 1.0, base, [0.0, 0.3, 0.9], Guess::None).unwrap_err();
+/// assert_eq!(e, BvpError::Scale);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum BvpError {
@@ -260,6 +264,12 @@ pub enum BvpError {
     NonPositiveLength,
     /// The stiffnesses or a pose were refused (as by [`WorldRod::from_state`]).
     World(WorldError),
+    /// K0, K3, or the load scales K0/L (moment) and K0/L² (force) are not normal numbers of the
+    /// precision (below `T::MIN_POSITIVE`, i.e. subnormal, or above `T::MAX`): loads of the
+    /// rod's own scale would lose precision to underflow (a subnormal carries fewer than the
+    /// precision's digits) or overflow, and 1/K0, 1/K3, which the Jacobian uses, overflow
+    /// for a subnormal K0 or K3. Rescale the units (e.g. mm and mN instead of m and N).
+    Scale,
     /// |r1 − r0| > L (or = L off the base tangent's line): no inextensible rod reaches it.
     Unreachable {
         /// |r1 − r0| (m).
@@ -281,6 +291,9 @@ impl core::fmt::Display for BvpError {
         match self {
             BvpError::NotFinite => f.write_str("an input is NaN or infinite"),
             BvpError::NonPositiveLength => f.write_str("the length must be > 0"),
+            BvpError::Scale => f.write_str(
+                "K0, K3, K0/L or K0/L^2 is not a normal number of the precision (rescale the units)",
+            ),
             BvpError::World(e) => write!(f, "invalid rod or pose: {e}"),
             BvpError::Unreachable { distance, length } => write!(
                 f,
@@ -326,6 +339,12 @@ fn validate<T: Real>(
     if !(length > T::ZERO) {
         return Err(BvpError::NonPositiveLength);
     }
+    // the scales as `solve::Problem::new` forms them (K0/L, then /L)
+    let msc = stiffness.k0 / length;
+    let normal = |v: T| v >= T::MIN_POSITIVE && v <= T::MAX;
+    if !(normal(stiffness.k0) && normal(stiffness.k3) && normal(msc) && normal(msc / length)) {
+        return Err(BvpError::Scale);
+    }
     Ok(unit_frame(base.tangent, Some(base.d1))?)
 }
 
@@ -355,8 +374,17 @@ impl<T: Real> WorldRod<T> {
     /// default [`BvpOptions`]. Method, budgets and accuracy: module docs above (trust-region Newton
     /// on the closed-form initial-value map, unknowns the base loads).
     ///
-    /// Errors: `NotFinite`, `NonPositiveLength`, `World(..)` (stiffness, tangents, d1),
-    /// `Unreachable` (|r1 − r0| > L), `NoConvergence` (with the best residual).
+    /// # Errors
+    ///
+    /// - `NotFinite`: an input is NaN or infinite.
+    /// - `World(NonPositiveStiffness)`, `NonPositiveLength`: K0, K3 or L is not > 0.
+    /// - `Scale`: K0, K3, K0/L or K0/L² is subnormal or overflows (below `T::MIN_POSITIVE`,
+    ///   2.2e-308 in f64, 1.2e-38 in f32, or above `T::MAX`): the loads of the rod's scale would
+    ///   not carry the precision's digits.
+    /// - `World(..)`: a tangent or d1 refused as by [`WorldRod::from_state`]; also a solution
+    ///   whose rod does not evaluate at both ends (σ = 0 and L; never returned as `Ok`).
+    /// - `Unreachable`: |r1 − r0| > L.
+    /// - `NoConvergence`: with the best residual.
     ///
     /// ```
     /// use elastica::{Guess, Pose, Stiffness, WorldRod};
@@ -427,7 +455,11 @@ impl<T: Real> WorldRod<T> {
     /// `tip_position`, free to turn (tip moment zero), default [`BvpOptions`]. The unknowns
     /// are the base force F; M0 = F × (r0 − r1) (module docs).
     ///
-    /// Errors as [`WorldRod::clamped`].
+    /// # Errors
+    ///
+    /// As [`WorldRod::clamped`] (the tip's tangent and d1 are not inputs here): `NotFinite`,
+    /// `NonPositiveLength`, `Scale` (K0, K3, K0/L or K0/L² not a normal number), `World(..)`,
+    /// `Unreachable`, `NoConvergence`.
     ///
     /// ```
     /// use elastica::{Guess, Pose, Stiffness, WorldRod};

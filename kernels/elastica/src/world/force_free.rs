@@ -50,8 +50,16 @@ impl<T: Real> ForceFree<T> {
         if !(omega.is_finite() && beta.is_finite()) {
             return Err(WorldError::NotFinite);
         }
+        // M̂ by divisions, not by the reciprocal 1/|M|: that overflows for a subnormal |M|
+        // (below 1/T::MAX), and M̂ was then infinite. First by the largest component (exact
+        // quotients of the stored M, in [−1, 1]), then by that vector's norm: |M̂| = 1 to ε
+        // even where |M| itself, subnormal, carries fewer digits
         let mhat = if mn > z {
-            scale(T::ONE / mn, moment)
+            let [a, b, cc] = moment;
+            let big = a.abs().max(b.abs()).max(cc.abs());
+            let v = moment.map(|x| x / big);
+            let vn = norm(v);
+            v.map(|x| x / vn)
         } else {
             [z; 3]
         };
@@ -114,5 +122,55 @@ impl<T: Real> ForceFree<T> {
             self.about_m(e2, s, c),
             self.tangent(sigma),
         ]
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::indexing_slicing, clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// A subnormal moment (|M| below 1/T::MAX, so that 1/|M| overflows) still gives a unit M̂
+    /// and a finite helix: the rod of F = 0 and that M is straight to rounding.
+    fn subnormal_moment<T: Real>(m: T) {
+        let (z, o) = (T::ZERO, T::ONE);
+        assert!(m > z && m < T::MIN_POSITIVE && !(o / m).is_finite());
+        let frame0 = [[o, z, z], [z, o, z], [z, z, o]];
+        let f = ForceFree::new(o, T::HALF, frame0, [m, m, z]).unwrap();
+        let n = norm(f.mhat);
+        assert!((n - o).abs() <= T::c(4.0) * T::EPS, "|M̂| = {}", n.to_f64());
+        for sigma in [z, T::HALF, T::c(-3.0)] {
+            let d = f.displacement(sigma);
+            let [_, _, t] = f.frame(sigma);
+            assert!(d.iter().chain(t.iter()).all(|v| v.is_finite()));
+            assert!((d[2] - sigma).abs() <= T::c(4.0) * T::EPS * sigma.abs());
+            assert!((t[2] - o).abs() <= T::c(4.0) * T::EPS);
+        }
+    }
+
+    /// The world rods of that moment, force-free and with a force, evaluate at σ = 0 and away
+    /// from it, and read their base state back.
+    fn subnormal_moment_world<T: Real>(m: T) {
+        use crate::world::{Stiffness, WorldRod};
+        let (z, o) = (T::ZERO, T::ONE);
+        let k = Stiffness { k0: o, k3: T::HALF };
+        for f in [[z; 3], [T::c(0.3), z, -o]] {
+            let m0 = [m, z, m];
+            let r = WorldRod::from_state(k, [z; 3], [z, z, o], None, f, m0).unwrap();
+            assert_eq!(r.state(z).unwrap().moment, m0);
+            r.state(T::c(0.7)).unwrap();
+        }
+    }
+
+    #[test]
+    fn subnormal_moment_f64() {
+        subnormal_moment(1e-310f64);
+        subnormal_moment_world(1e-310f64);
+    }
+
+    #[test]
+    fn subnormal_moment_f32() {
+        subnormal_moment(1e-40f32);
+        subnormal_moment_world(1e-40f32);
     }
 }

@@ -969,6 +969,9 @@ impl<T: Real> Problem<T> {
         let rod = run.pt.rod;
         let base = self.loads(&run.pt.x);
         let tip = rod.state(self.len)?;
+        // the rod returned must evaluate where the caller starts: its base state (the
+        // iteration only evaluated the tip); a rod that cannot is an error, never `Ok`
+        rod.state(T::ZERO)?;
         let pos_res = norm(sub(tip.position, self.target.position())) / self.len;
         let residual = match self.target {
             Target::Clamped { .. } => {
