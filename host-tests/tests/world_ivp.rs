@@ -334,7 +334,10 @@ fn tilted_nearly_force_free(seed: u64, et: &[(f64, f64)]) -> Vec<Case> {
 /// The states of fuzz findings (fuzz/regressions/world/, decoded as fuzz/props/src/world.rs
 /// does): a generic state with |m| = 27 far from the canonical axis (random-tangent-norm-442eps),
 /// and a nearly force-free one (ε = 2^-63) with F̂, M̂ 1e-7 apart (…-tilted-tangent-norm-1.6e6eps).
-/// Both are built on the state's roots, where the canonical r'(s) missed |t| = 1.
+/// Both are built on the state's roots, where the canonical r'(s) missed |t| = 1. And the state
+/// of moment-along-force-continuity-f32-1 (M ∥ F, u0 = |m⊥|² = 1e-41 in f32: the state's shifted
+/// cubic has the constant term −u̇² subnormal; before the deflation of that term the f32 rod was
+/// a helix, position 2.3e6 eps off).
 fn fuzz_states() -> Vec<Case> {
     let unit = |u: u32| f64::from(u) / 4294967296.0;
     let dir = |a: u32, b: u32| {
@@ -345,7 +348,7 @@ fn fuzz_states() -> Vec<Case> {
     };
     // (dirs, |F| exponent, |M| exponent, K0 and K3 exponents, ε or 0 for |F| from its exponent)
     type FuzzCase = ([u32; 7], i8, i8, [i8; 2], f64, &'static str);
-    let cases: [FuzzCase; 2] = [
+    let cases: [FuzzCase; 3] = [
         (
             [
                 3959488255, 20941341, 0, 2147483648, 2151710848, 2155874944, 3011543552,
@@ -365,6 +368,17 @@ fn fuzz_states() -> Vec<Case> {
             [-56, 1],
             (-63f64).exp2(),
             "fuzz nearly force-free tilted",
+        ),
+        (
+            // M ∥ F (the moment's direction is the force's), the state on the helix axis
+            [
+                708853824, 1077953088, 4294967295, 4294967295, 4294967295, 4294967295, 4294180863,
+            ],
+            -1,
+            -1,
+            [-10, 0],
+            0.0,
+            "fuzz moment along force",
         ),
     ];
     cases

@@ -33,6 +33,9 @@
 //!   (4t_z − u0 − λ²) v² − v³ with ü = 2(|t⊥|² + r⊥·(m × t)) (the exact Taylor form of the
 //!   cubic), and near θ = 0 the frame constants too, with d = e_k − t: δ⁻ = |d|² + (u3 − u0),
 //!   δ⁻' = |d|² + (u2 − u0) (ERRATA B14), λ − tP = (m − tP t)·d − tP|d|²/2.
+//! - Where the state's cubic has a negligible constant term, −u̇² with u̇² ≤ ε m³ (m its other
+//!   roots' smaller gap; the state at a turning point, or on the force's axis with u̇²
+//!   subnormal), it is solved with the exact root 0, moved to −u̇²/p3'(u0) by one Newton step.
 //! - A computed a a few ulps below a_Min (helices, straight rods) is clamped to a_Min when
 //!   a ≥ a_Min − 64 ε (4 + u0 + λ² + tP²); below that `Domain(BelowMinimum)`.
 //! - At a = 2, tP = λ, |λ| < 2 the straight rod coexists with the homoclinic (ERRATA C5): a

@@ -119,15 +119,20 @@ fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<(RootData<T>, StateGaps<T>)> 
     let c2 = dl.u0 + dl.lambda * dl.lambda - T::c(4.0) * dl.tz;
     let c1 = -T::TWO * dl.uddot;
     let c0 = -(dl.udot * dl.udot);
-    let w = cubic_roots_with_gaps(T::ONE, c2, c1, c0).ok()?;
-    let (v1, v2, v3, g21, g32) = match (w.roots.as_slice(), w.gaps()) {
-        (&[v1, v2, v3], &[g21, g32]) => (v1, v2, v3, g21, g32),
-        (&[v1], _) => {
-            // complex pair: centre (−c2 − v1)/2
-            let c = (-c2 - v1) * T::HALF;
-            (v1, c, c, c - v1, z)
+    let (v1, v2, v3, g21, g32) = match deflated_roots(c2, c1, c0) {
+        Some(d) => d,
+        None => {
+            let w = cubic_roots_with_gaps(T::ONE, c2, c1, c0).ok()?;
+            match (w.roots.as_slice(), w.gaps()) {
+                (&[v1, v2, v3], &[g21, g32]) => (v1, v2, v3, g21, g32),
+                (&[v1], _) => {
+                    // complex pair: centre (−c2 − v1)/2
+                    let c = (-c2 - v1) * T::HALF;
+                    (v1, c, c, c - v1, z)
+                }
+                _ => return None,
+            }
         }
-        _ => return None,
     };
     let u0 = dl.u0;
     let tol = T::c(16.0) * T::EPS * (T::ONE + u0 + v3.abs() + v1.abs());
@@ -171,6 +176,45 @@ fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<(RootData<T>, StateGaps<T>)> 
         },
         gaps,
     ))
+}
+
+/// The roots v1 ≤ v2 ≤ v3 and gaps of v³ + c2 v² + c1 v + c0 when c0 is negligible (the state
+/// next to a turning point, c0 = −u̇² → 0): v(v² + c2 v + c1) solved with the exact root 0 (the
+/// solver's c0 = 0 path), that root then moved to v_s = −c0/c1 (one Newton step from 0).
+/// Dropping c0 moves each root w of the quadratic by |c0/(w (w − w'))| ≤ |c0|/m², m = the
+/// smaller gap of {w, 0, w'}, and v_s is off by |c0 c2|/c1² ≤ 2|c0|/m³ relative (c1 = w w',
+/// c2 = −(w + w')); so with |c0| ≤ ε m³, the condition of this form, the roots move by at most
+/// ε m and v_s is within 2ε. The full solve is not accurate there: a constant coefficient
+/// spread far below the others (u̇² subnormal, the state on the force's axis) makes the solver's
+/// balancing scale the roots to their geometric mean, where 2b³ − 9abc underflows, and a pair
+/// (0, u3) can come out as a double root at its midpoint (a helix at u = u3/2 instead of the rod
+/// through the axis). `None` where the condition fails (then the full solve).
+fn deflated_roots<T: Real>(c2: T, c1: T, c0: T) -> Option<(T, T, T, T, T)> {
+    let z = T::ZERO;
+    // m ≤ max(|w|, |w'|) ≤ 2 max(|c2|, √|c1|) (Fujiwara's bound): most states skip the solve
+    let bound = T::TWO * c2.abs().max(c1.abs().sqrt());
+    if c0 == z || !(c0.abs() <= T::EPS * bound * bound * bound) {
+        return None;
+    }
+    let w = cubic_roots_with_gaps(T::ONE, c2, c1, z).ok()?;
+    let (&[r1, r2, r3], &[g1, g2]) = (w.roots.as_slice(), w.gaps()) else {
+        return None;
+    };
+    let m = g1.min(g2);
+    if !(m > z && c0.abs() <= T::EPS * m * m * m) {
+        return None;
+    }
+    let vs = -c0 / c1;
+    // the exact 0 among the sorted roots, moved to v_s (|v_s| ≤ ε m: the order is kept)
+    if r1 == z {
+        Some((vs, r2, r3, g1 - vs, g2))
+    } else if r2 == z {
+        Some((r1, vs, r3, g1 + vs, g2 - vs))
+    } else if r3 == z {
+        Some((r1, r2, vs, g1, g2 + vs))
+    } else {
+        None
+    }
 }
 
 /// u2 − u0 = v2 ≤ 0, u3 − u0 = v3 ≥ 0 and u3 − u2 from the state's shifted cubic
