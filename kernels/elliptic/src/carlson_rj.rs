@@ -397,7 +397,15 @@ fn rj_big_p<T: Real>(x: T, y: T, z: T, p: T) -> T {
     let dq = ((c - a) / pc) * (c - b);
     let q = c + dq;
     let f = crate::carlson_rf::rf(a, b, c);
-    let r = rc(a * (b / c), p * (q / c));
+    // p q/c overflows for p next to the largest finite value (q/c ≥ 1): R_C(x, y) =
+    // R_C(x/4, y/4)/2 (DLMF 19.2.18, exact powers of 2; x/4 may lose a subnormal bit, where
+    // R_C ≈ π/(2√y) does not depend on it)
+    let pq = p * (q / c);
+    let r = if pq.is_finite() {
+        rc(a * (b / c), pq)
+    } else {
+        rc(a * (b / c) * T::c(0.25), (p * T::c(0.25)) * (q / c)) * T::HALF
+    };
     let j = rj_pos_near(a, b, c, q).0;
     // subnormal arguments: dq may underflow to 0 while R_J(q) ~ c^(−3/2) overflows; the
     // product (of order c/p of the rest) is then dropped rather than made NaN by 0·∞, and R_J

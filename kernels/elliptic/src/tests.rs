@@ -511,6 +511,34 @@ fn rj_pv_overflow_with_zero_and_subnormal() {
     }
 }
 
+/// R_J with p next to the largest finite value and p/max(x, y, z) above the far-p pivot's
+/// threshold: the pivot's R_C(ab/c, pq/c) has pq/c > p, which overflowed and made NaN (the
+/// fuzz finding f32 R_J(1, −0, 7.07e36, 3.39e38)). 0 ≤ R_J ≤ 3R_F(x, y, z)/p, as
+/// 1/(t + p) ≤ 1/p under the integral (DLMF 19.16.2); the values underflow to 0 here.
+fn rj_huge_p<T: Real>() {
+    for pf in [1.0, 0.999, 0.5] {
+        let p = T::MAX * T::c(pf);
+        for ratio in [17.0, 47.9, 1e3, 1e6] {
+            let c = p / T::c(ratio);
+            for (x, y) in [(1.0, 0.0), (0.0, 0.0), (1.0, 1.0), (0.5, 1e-3)] {
+                let (x, y) = (c * T::c(x), T::c(y));
+                let v = carlson_rj(x, y, c, p).unwrap();
+                let f = carlson_rf(x, y, c).unwrap();
+                let bound = T::THREE * (f / p) * (T::ONE + T::c(4.0) * T::EPS);
+                assert!(v >= T::ZERO && v <= bound, "{x:e} {y:e} {c:e} {p:e}: {v:e}");
+                let v = carlson_rj(T::ONE, -T::ZERO, c, p).unwrap();
+                assert!(v >= T::ZERO && !v.is_nan(), "1 -0 {c:e} {p:e}: {v:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn rj_huge_p_f32_f64() {
+    rj_huge_p::<f32>();
+    rj_huge_p::<f64>();
+}
+
 /// Π(n; ±0|m) = ±0 for any n and m, also where n and m are near the largest finite values and
 /// the transformations' quotients overflow (the fuzz finding f32 Π(−2.6e38; −0 | 2.6e38),
 /// which was NaN).
