@@ -14,7 +14,9 @@
 //! continuity |r(σ + h) − r(σ)| ≤ h + 2·64 eps·max(L, |σ|) + eps·(|r(σ)| + |r(σ + h)|) for
 //! h = L/1024 (two positions each within the position budget, each rounded to the output format;
 //! for t ∥ F ∥ M (any kind whose F and M lie along ±t within 1e-3) with |M|² ≤ 4K0|F| the budget is world_ivp's
-//! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor; above the critical
+//! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor, or 1/√max(dc, ε)
+//! eps at a distance dc = ||M|²/(4K0|F|) − 1| from the critical twist (a double root that a
+//! change δ splits by √δ), if larger; above the critical
 //! twist, F̂ and M̂ within 1e-3 of t, the SHORTFALL of its set "t, F, M tilted, nearly
 //! force-free", 1.64e4 eps in f64). These hold at any
 //! conditioning: an orthonormal frame and a unit tangent are what the kernel forms, whatever
@@ -321,12 +323,22 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
         // f64-1, 6e-6 off t at |M|² = 4 K0|F|): up to the critical twist the aligned floor,
         // above it world_ivp's SHORTFALL of the tilted set (f64 1.64e4; f32 within 64)
         let critical = mm2 <= 4.0 * k0 * fm * (1.0 + 8.0 * f64::EPSILON);
+        // Next to the critical twist itself the floor is larger: there the straight rod's
+        // linearization has a double root, which a relative change δ of the state splits by
+        // √δ, moving the positions by about √δ·max(L, |σ|). At a distance dc = ||M|²/(4K0|F|)
+        // − 1| from it a change of ε moves them by ε/(2√dc), up to √ε at dc ≤ ε: the floor
+        // is 1/√max(dc, ε) eps. Measured at |M|² = 4K0|F| to the rounding (fuzz finding
+        // aligned-exact-critical-continuity-f64-1): ε changes of |F|, |M| or K0 move
+        // r(σ) by 2^26 eps·max(L, |σ|) = √ε·max(L, |σ|) in f64 for σ from L to 1024 L,
+        // and r(σ + h) − r(σ) exceeded h by 4e6 eps there.
+        let dc = (mm2 / (4.0 * k0 * fm) - 1.0).abs().max(eps);
         let pos_budget = if tilted && critical {
-            if T::MANTISSA_DIGITS == 24 {
+            let table = if T::MANTISSA_DIGITS == 24 {
                 1.07e6
             } else {
                 1.5e6
-            }
+            };
+            f64::max(table, 1.0 / dc.sqrt())
         } else if tilted && T::MANTISSA_DIGITS > 24 {
             1.64e4
         } else {
