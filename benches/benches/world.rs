@@ -51,35 +51,23 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
         .collect();
     let s_can: Vec<T> = sig.iter().map(|&x| s_star + x / mu).collect();
     let mut g = c.benchmark_group(format!("world/{prec}"));
-    g.bench_function("from_state", |b| {
-        b.iter(|| {
-            black_box(
-                WorldRod::from_state(
-                    black_box(k),
-                    r0,
-                    black_box(c3(t)),
-                    Some(c3(d1)),
-                    black_box(c3(f)),
-                    black_box(c3(m)),
-                )
-                .ok(),
+    // The constructor on the state, with the force `force` (black-boxed or not).
+    let from_state = |force: [T; 3]| {
+        black_box(
+            WorldRod::from_state(
+                black_box(k),
+                r0,
+                black_box(c3(t)),
+                Some(c3(d1)),
+                force,
+                black_box(c3(m)),
             )
-        })
-    });
+            .ok(),
+        )
+    };
+    g.bench_function("from_state", |b| b.iter(|| from_state(black_box(c3(f)))));
     g.bench_function("from_state_force_free", |b| {
-        b.iter(|| {
-            black_box(
-                WorldRod::from_state(
-                    black_box(k),
-                    r0,
-                    black_box(c3(t)),
-                    Some(c3(d1)),
-                    [T::ZERO; 3],
-                    black_box(c3(m)),
-                )
-                .ok(),
-            )
-        })
+        b.iter(|| from_state([T::ZERO; 3]))
     });
     g.bench_function(BenchmarkId::new("world_position", 256), |b| {
         per_point(b, &sig, |x| rod.position(x).ok())
