@@ -74,18 +74,20 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
     };
     let mut tip2 = tip;
     tip2.position[0] = tip2.position[0] + T::c(0.003);
+    // One clamped solve of the README rod towards `tip` (black-boxed).
+    let clamped = |tip: Pose<T>, guess: Guess<'_, T>, opts: &BvpOptions<T>| {
+        black_box(WorldRod::clamped_with(
+            k,
+            len,
+            base,
+            black_box(tip),
+            guess,
+            opts,
+        ))
+    };
     let mut g = c.benchmark_group(format!("bvp/{prec}"));
     g.bench_function("clamped_cold_readme", |b| {
-        b.iter(|| {
-            black_box(WorldRod::clamped_with(
-                k,
-                len,
-                base,
-                black_box(tip),
-                Guess::None,
-                &off,
-            ))
-        })
+        b.iter(|| clamped(tip, Guess::None, &off))
     });
     g.bench_function(format!("clamped_cold_set_per_solve_{}", set.len()), |b| {
         b.iter_custom(|n| {
@@ -106,16 +108,7 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
         })
     });
     g.bench_function("clamped_warm_1pct", |b| {
-        b.iter(|| {
-            black_box(WorldRod::clamped_with(
-                k,
-                len,
-                base,
-                black_box(tip2),
-                Guess::Warm(&first),
-                &off,
-            ))
-        })
+        b.iter(|| clamped(tip2, Guess::Warm(&first), &off))
     });
     g.bench_function("pinned_cold", |b| {
         b.iter(|| {
@@ -130,16 +123,7 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
         })
     });
     g.bench_function("clamped_cold_readme_with_stability", |b| {
-        b.iter(|| {
-            black_box(WorldRod::clamped_with(
-                k,
-                len,
-                base,
-                black_box(tip),
-                Guess::None,
-                &on,
-            ))
-        })
+        b.iter(|| clamped(tip, Guess::None, &on))
     });
     g.finish();
 }
