@@ -75,78 +75,77 @@ fn cast<T: Real, const K: usize>(set: &[Vec<f64>]) -> Vec<[T; K]> {
         .collect()
 }
 
+/// Our kernel and the `roots` crate's on every point of each named set (one criterion group a
+/// set: `{family}/{set}/{prec}`).
+fn bench_family<P: Copy, A, B>(
+    c: &mut Criterion,
+    family: &str,
+    prec: &str,
+    sets: &[(&str, Vec<P>)],
+    ours: impl Fn(P) -> A,
+    peer: impl Fn(P) -> B,
+) {
+    for (name, pts) in sets {
+        let mut g = c.benchmark_group(format!("{family}/{name}/{prec}"));
+        g.throughput(Throughput::Elements(pts.len() as u64));
+        g.bench_function("elastica", |b| {
+            b.iter(|| {
+                for &p in pts {
+                    black_box(ours(black_box(p)));
+                }
+            })
+        });
+        g.bench_function("roots", |b| {
+            b.iter(|| {
+                for &p in pts {
+                    black_box(peer(black_box(p)));
+                }
+            })
+        });
+        g.finish();
+    }
+}
+
+/// One root family in precision `$t`: the random and the hard set (coefficient arrays of
+/// length `$k`), each through our kernel and the `roots` crate's, the arguments `$x`.
+macro_rules! family {
+    ($c:ident, $fam:literal, $t:ty, $k:literal, $random:expr, $hard:expr, $ours:path, $peer:path, [$($x:ident),*]) => {
+        bench_family(
+            $c,
+            $fam,
+            stringify!($t),
+            &[("random", cast::<$t, $k>(&$random)), ("hard", cast::<$t, $k>(&$hard))],
+            |[$($x),*]| $ours($($x),*),
+            |[$($x),*]| $peer($($x),*),
+        )
+    };
+}
+
 macro_rules! bench_prec {
     ($fname:ident, $t:ty) => {
         fn $fname(c: &mut Criterion) {
-            let prec = stringify!($t);
-            let sets3 = [
-                ("random", cast::<$t, 4>(&random_set(3, 31))),
-                ("hard", cast::<$t, 4>(&hard_cubics())),
-            ];
-            for (name, pts) in &sets3 {
-                let mut g = c.benchmark_group(format!("cubic/{name}/{prec}"));
-                g.throughput(Throughput::Elements(pts.len() as u64));
-                g.bench_function("elastica", |b| {
-                    b.iter(|| {
-                        for &[a, b3, cc, d] in pts {
-                            let _ = black_box(cubic_roots(
-                                black_box(a),
-                                black_box(b3),
-                                black_box(cc),
-                                black_box(d),
-                            ));
-                        }
-                    })
-                });
-                g.bench_function("roots", |b| {
-                    b.iter(|| {
-                        for &[a, b3, cc, d] in pts {
-                            black_box(roots::find_roots_cubic(
-                                black_box(a),
-                                black_box(b3),
-                                black_box(cc),
-                                black_box(d),
-                            ));
-                        }
-                    })
-                });
-                g.finish();
-            }
-            let sets4 = [
-                ("random", cast::<$t, 5>(&random_set(4, 41))),
-                ("hard", cast::<$t, 5>(&hard_quartics())),
-            ];
-            for (name, pts) in &sets4 {
-                let mut g = c.benchmark_group(format!("quartic/{name}/{prec}"));
-                g.throughput(Throughput::Elements(pts.len() as u64));
-                g.bench_function("elastica", |b| {
-                    b.iter(|| {
-                        for &[a, b3, cc, d, e] in pts {
-                            let _ = black_box(quartic_roots(
-                                black_box(a),
-                                black_box(b3),
-                                black_box(cc),
-                                black_box(d),
-                                black_box(e),
-                            ));
-                        }
-                    })
-                });
-                g.bench_function("roots", |b| {
-                    b.iter(|| {
-                        for &[a, b3, cc, d, e] in pts {
-                            black_box(roots::find_roots_quartic(
-                                black_box(a),
-                                black_box(b3),
-                                black_box(cc),
-                                black_box(d),
-                                black_box(e),
-                            ));
-                        }
-                    })
-                });
-                g.finish();
-            }
+            family!(
+                c,
+                "cubic",
+                $t,
+                4,
+                random_set(3, 31),
+                hard_cubics(),
+                cubic_roots,
+                roots::find_roots_cubic,
+                [a, b3, cc, d]
+            );
+            family!(
+                c,
+                "quartic",
+                $t,
+                5,
+                random_set(4, 41),
+                hard_quartics(),
+                quartic_roots,
+                roots::find_roots_quartic,
+                [a, b3, cc, d, e]
+            );
         }
     };
 }
