@@ -12,9 +12,7 @@ mod common;
 
 /// `elastica ellip ARGS` with `stdin`.
 fn run(args: &[&str], stdin: &str) -> Output {
-    let mut all = vec!["ellip"];
-    all.extend_from_slice(args);
-    common::run(&all, stdin)
+    common::run(&[&["ellip"], args].concat(), stdin)
 }
 
 fn lines(out: &Output) -> Vec<String> {

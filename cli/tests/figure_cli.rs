@@ -2,14 +2,11 @@
 //! writes nothing.
 #![allow(clippy::expect_used)]
 
-use std::process::Command;
+mod common;
 
+/// `elastica figure ARGS` (nothing on stdin).
 fn figure(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_elastica"))
-        .arg("figure")
-        .args(args)
-        .output()
-        .expect("run elastica")
+    common::run(&[&["figure"], args].concat(), "")
 }
 
 #[test]

@@ -2,14 +2,11 @@
 //! exit status 2 with a one-line reason for invalid input.
 #![allow(clippy::expect_used, clippy::unwrap_used, clippy::indexing_slicing)]
 
-use std::process::Command;
+mod common;
 
+/// `elastica ivp ARGS` (nothing on stdin).
 fn ivp(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_elastica"))
-        .arg("ivp")
-        .args(args)
-        .output()
-        .expect("run elastica")
+    common::run(&[&["ivp"], args].concat(), "")
 }
 
 const BASE: [&str; 10] = [
