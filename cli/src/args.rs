@@ -7,7 +7,7 @@
 //! or an array of objects (`":"` before any other value), and every float in Rust's round-trip form
 //! (`{:?}`: the shortest decimal that reads back as the same `f64`, or the same `f32` for f32
 //! output). Non-finite floats and `None` are `null` (serde_json writes `null` for NaN and ±∞).
-use std::io;
+use std::io::{self, Write};
 
 use elastica_real::Real;
 use serde::Serialize;
@@ -106,7 +106,7 @@ struct Compat {
 
 impl Compat {
     /// Called as a value begins (`object`: it is an object): writes what was held back.
-    fn lead<W: ?Sized + io::Write>(&mut self, w: &mut W, object: bool) -> io::Result<()> {
+    fn lead<W: ?Sized + Write>(&mut self, w: &mut W, object: bool) -> io::Result<()> {
         let held: &[u8] = match (self.pending, object) {
             (Pending::Colon, true) => b" ",
             (Pending::First, true) => b" [",
@@ -122,12 +122,21 @@ impl Compat {
 macro_rules! scalars {
     ($($name:ident: $t:ty),* $(,)?) => {
         $(
-            fn $name<W: ?Sized + io::Write>(&mut self, w: &mut W, value: $t) -> io::Result<()> {
+            fn $name<W: ?Sized + Write>(&mut self, w: &mut W, value: $t) -> io::Result<()> {
                 self.lead(w, false)?;
                 CompactFormatter.$name(w, value)
             }
         )*
     };
+}
+
+/// The ", " before every element of an array or object but its first.
+fn separator<W: ?Sized + Write>(w: &mut W, first: bool) -> io::Result<()> {
+    if first {
+        Ok(())
+    } else {
+        w.write_all(b", ")
+    }
 }
 
 impl Formatter for Compat {
@@ -148,27 +157,27 @@ impl Formatter for Compat {
         write_raw_fragment: &str,
     );
 
-    fn write_null<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+    fn write_null<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
         self.lead(w, false)?;
         w.write_all(b"null")
     }
 
-    fn write_f64<W: ?Sized + io::Write>(&mut self, w: &mut W, value: f64) -> io::Result<()> {
+    fn write_f64<W: ?Sized + Write>(&mut self, w: &mut W, value: f64) -> io::Result<()> {
         self.lead(w, false)?;
         write!(w, "{value:?}")
     }
 
-    fn write_f32<W: ?Sized + io::Write>(&mut self, w: &mut W, value: f32) -> io::Result<()> {
+    fn write_f32<W: ?Sized + Write>(&mut self, w: &mut W, value: f32) -> io::Result<()> {
         self.lead(w, false)?;
         write!(w, "{value:?}")
     }
 
-    fn begin_string<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+    fn begin_string<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
         self.lead(w, false)?;
         w.write_all(b"\"")
     }
 
-    fn begin_array<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+    fn begin_array<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
         if self.pending == Pending::Colon {
             self.pending = Pending::Array;
             return Ok(());
@@ -177,7 +186,7 @@ impl Formatter for Compat {
         w.write_all(b"[")
     }
 
-    fn end_array<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+    fn end_array<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
         let open: &[u8] = if self.pending == Pending::Array {
             b"["
         } else {
@@ -188,40 +197,24 @@ impl Formatter for Compat {
         w.write_all(b"]")
     }
 
-    fn begin_array_value<W: ?Sized + io::Write>(
-        &mut self,
-        w: &mut W,
-        first: bool,
-    ) -> io::Result<()> {
+    fn begin_array_value<W: ?Sized + Write>(&mut self, w: &mut W, first: bool) -> io::Result<()> {
         if self.pending == Pending::Array {
             self.pending = Pending::First;
             return Ok(());
         }
-        if first {
-            Ok(())
-        } else {
-            w.write_all(b", ")
-        }
+        separator(w, first)
     }
 
-    fn begin_object<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+    fn begin_object<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
         self.lead(w, true)?;
         w.write_all(b"{")
     }
 
-    fn begin_object_key<W: ?Sized + io::Write>(
-        &mut self,
-        w: &mut W,
-        first: bool,
-    ) -> io::Result<()> {
-        if first {
-            Ok(())
-        } else {
-            w.write_all(b", ")
-        }
+    fn begin_object_key<W: ?Sized + Write>(&mut self, w: &mut W, first: bool) -> io::Result<()> {
+        separator(w, first)
     }
 
-    fn begin_object_value<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
+    fn begin_object_value<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
         self.pending = Pending::Colon;
         w.write_all(b":")
     }
