@@ -96,6 +96,15 @@ fn baseline<T: Real>() -> Baseline {
     }
 }
 
+/// The note of a row whose kernel rejected `rejected` of `total` points ("" for none).
+pub fn rejected_note(rejected: usize, total: usize) -> String {
+    if rejected == 0 {
+        String::new()
+    } else {
+        format!("{rejected}/{total} rejected")
+    }
+}
+
 /// One line of the report.
 #[derive(Clone, Debug)]
 pub struct Row {
@@ -118,17 +127,13 @@ pub struct Row {
 }
 
 impl Row {
-    /// A row.
-    #[allow(clippy::too_many_arguments)]
+    /// A time-only row of implementation `imp` (`ours`: this workspace's kernel).
     pub fn new(
         kernel: &'static str,
         prec: &'static str,
         imp: &'static str,
         ours: bool,
         time: Timing,
-        err: Option<Stats>,
-        unit: &'static str,
-        note: String,
     ) -> Row {
         Row {
             kernel,
@@ -136,10 +141,29 @@ impl Row {
             imp,
             ours,
             time,
-            err,
-            unit,
-            note,
+            err: None,
+            unit: "",
+            note: String::new(),
         }
+    }
+
+    /// A time-only row of our kernel ("elastica").
+    pub fn ours(kernel: &'static str, prec: &'static str, time: Timing) -> Row {
+        Row::new(kernel, prec, "elastica", true, time)
+    }
+
+    /// The row with its error statistics, in `unit`.
+    pub fn with_err(self, err: Stats, unit: &'static str) -> Row {
+        Row {
+            err: Some(err),
+            unit,
+            ..self
+        }
+    }
+
+    /// The row with a note (rejections, wrong root counts, integrator settings).
+    pub fn with_note(self, note: String) -> Row {
+        Row { note, ..self }
     }
 }
 

@@ -551,20 +551,13 @@ fn row(
     } else {
         format!(", {failed}/{} did not converge", errs.len())
     };
-    Row::new(
-        kernel,
-        "f64",
-        imp,
-        ours,
-        timing,
-        Some(Stats::of(&scaled)),
-        "ε (tip: |Δr|/L, rad)",
-        format!(
+    Row::new(kernel, "f64", imp, ours, timing)
+        .with_err(Stats::of(&scaled), "ε (tip: |Δr|/L, rad)")
+        .with_note(format!(
             "{setting}max tip error {worst:.1e}{fail}; timed on the {} of {} both solve",
             cases.len(),
             errs.len()
-        ),
-    )
+        ))
 }
 
 /// Implementation name of the peer rows.

@@ -11,7 +11,7 @@ use elastica_polyroots::{cubic_roots, quartic_roots};
 use elastica_real::Real;
 
 use super::vectors::{prec_name, ulp_err, Ref, Stats, Table};
-use super::{Ctx, Row};
+use super::{rejected_note, Ctx, Row};
 
 /// The peers at precision T: the `ellip` crate (Boost-derived Carlson/Legendre) and the
 /// `roots` crate (closed-form cubic/quartic), called through one trait so the measurement code
@@ -145,14 +145,6 @@ fn ulp_errors<T: Real>(
     (Stats::of(&errs), rejected)
 }
 
-fn note(rejected: usize, total: usize) -> String {
-    if rejected == 0 {
-        String::new()
-    } else {
-        format!("{rejected}/{total} rejected")
-    }
-}
-
 /// A row label and the predicate on a point's set name that puts the point into that row.
 type Group = (&'static str, fn(&str) -> bool);
 
@@ -212,32 +204,22 @@ fn scalar_sets<T: Peer>(
                 black_box(ours(black_box(p)));
             }
         });
-        rows.push(Row::new(
-            lab,
-            prec,
-            "elastica",
-            true,
-            timing,
-            Some(err),
-            "ulp",
-            note(rej, pts.len()),
-        ));
+        rows.push(
+            Row::ours(lab, prec, timing)
+                .with_err(err, "ulp")
+                .with_note(rejected_note(rej, pts.len())),
+        );
         let (err, rej) = ulp_errors(&pts, &refs, &peer);
         let timing = ctx.time::<T>(pts.len(), || {
             for p in &pts {
                 black_box(peer(black_box(p)));
             }
         });
-        rows.push(Row::new(
-            lab,
-            prec,
-            "ellip",
-            false,
-            timing,
-            Some(err),
-            "ulp",
-            note(rej, pts.len()),
-        ));
+        rows.push(
+            Row::new(lab, prec, "ellip", false, timing)
+                .with_err(err, "ulp")
+                .with_note(rejected_note(rej, pts.len())),
+        );
     }
     Ok(())
 }
@@ -477,16 +459,11 @@ fn jacobi_t<T: Real>(ctx: &Ctx, rows: &mut Vec<Row>) -> Result<(), String> {
             let _ = black_box(jacobi_sncndn(black_box(p[0]), black_box(p[1])));
         }
     });
-    rows.push(Row::new(
-        "sn,cn,dn",
-        prec,
-        "elastica",
-        true,
-        timing,
-        Some(Stats::of(&errs)),
-        "eps abs",
-        note(rej, pts.len()),
-    ));
+    rows.push(
+        Row::ours("sn,cn,dn", prec, timing)
+            .with_err(Stats::of(&errs), "eps abs")
+            .with_note(rejected_note(rej, pts.len())),
+    );
     Ok(())
 }
 
@@ -545,16 +522,11 @@ fn jacobi_gsl(ctx: &Ctx, rows: &mut Vec<Row>) -> Result<(), String> {
                 black_box((v.sn, v.cn, v.dn, v.status));
             }
         });
-        rows.push(Row::new(
-            "sn,cn,dn",
-            "f64",
-            "GSL gsl_sf_elljac_e",
-            false,
-            timing,
-            Some(Stats::of(&errs)),
-            "eps abs",
-            note(rej, pts.len()),
-        ));
+        rows.push(
+            Row::new("sn,cn,dn", "f64", "GSL gsl_sf_elljac_e", false, timing)
+                .with_err(Stats::of(&errs), "eps abs")
+                .with_note(rejected_note(rej, pts.len())),
+        );
     }
     #[cfg(not(feature = "gsl"))]
     {
@@ -599,16 +571,7 @@ fn sincos_t<T: Real>(ctx: &Ctx, rows: &mut Vec<Row>) {
     } else {
         "libm (baseline)"
     };
-    rows.push(Row::new(
-        "sin_cos",
-        prec_name::<T>(),
-        imp,
-        false,
-        timing,
-        None,
-        "",
-        String::new(),
-    ));
+    rows.push(Row::new("sin_cos", prec_name::<T>(), imp, false, timing));
 }
 
 /// sin_cos baseline rows.
@@ -697,16 +660,11 @@ fn poly_t<T: Peer, const D: usize>(ctx: &Ctx, rows: &mut Vec<Row>) -> Result<(),
             format!("{w}/{n} wrong root count")
         }
     };
-    rows.push(Row::new(
-        label,
-        prec,
-        "elastica",
-        true,
-        timing,
-        Some(e),
-        "ulp rel/root",
-        nt(w),
-    ));
+    rows.push(
+        Row::ours(label, prec, timing)
+            .with_err(e, "ulp rel/root")
+            .with_note(nt(w)),
+    );
     let (e, w) = root_errors::<T, D>(&coeffs, &nref, &refs, &peer);
     let timing = ctx.time::<T>(n, || {
         for c in &coeffs {
@@ -715,16 +673,11 @@ fn poly_t<T: Peer, const D: usize>(ctx: &Ctx, rows: &mut Vec<Row>) -> Result<(),
             black_box(out);
         }
     });
-    rows.push(Row::new(
-        label,
-        prec,
-        "roots",
-        false,
-        timing,
-        Some(e),
-        "ulp rel/root",
-        nt(w),
-    ));
+    rows.push(
+        Row::new(label, prec, "roots", false, timing)
+            .with_err(e, "ulp rel/root")
+            .with_note(nt(w)),
+    );
     Ok(())
 }
 

@@ -16,7 +16,7 @@ use elastica_real::Real;
 use ode_solvers::{Dop853, Dopri5, Rk4, System, Vector6};
 
 use super::vectors::{diff, prec_name, Ref, Stats, Table};
-use super::{Ctx, Row};
+use super::{rejected_note, Ctx, Row};
 
 /// One reference point on a rod.
 struct Pt<T> {
@@ -164,24 +164,11 @@ fn per_point<T: Real>(
     } else {
         "eps·max(1,|s|,√u3)"
     };
-    rows.push(Row::new(
-        label,
-        prec_name::<T>(),
-        "elastica",
-        true,
-        timing,
-        Some(Stats::of(&errs)),
-        unit,
-        rej_note(rej, set.pts.len()),
-    ));
-}
-
-fn rej_note(rej: usize, n: usize) -> String {
-    if rej == 0 {
-        String::new()
-    } else {
-        format!("{rej}/{n} rejected")
-    }
+    rows.push(
+        Row::ours(label, prec_name::<T>(), timing)
+            .with_err(Stats::of(&errs), unit)
+            .with_note(rejected_note(rej, set.pts.len())),
+    );
 }
 
 /// Rod construction from (λ, tP, a) (time only; its accuracy shows in the position rows).
@@ -191,16 +178,7 @@ fn construction<T: Real>(ctx: &Ctx, rows: &mut Vec<Row>, set: &RodSet<T>) {
             let _ = black_box(Rod::new(black_box(l), black_box(t), black_box(a)));
         }
     });
-    rows.push(Row::new(
-        "rod construction",
-        prec_name::<T>(),
-        "elastica",
-        true,
-        timing,
-        None,
-        "",
-        String::new(),
-    ));
+    rows.push(Row::ours("rod construction", prec_name::<T>(), timing));
 }
 
 /// Uniform grid s = k·h via `positions_grid`, time per point.
@@ -237,16 +215,11 @@ fn grid<T: Real>(ctx: &Ctx, rows: &mut Vec<Row>, set: &RodSet<T>) {
             black_box(&buf);
         }
     });
-    rows.push(Row::new(
-        "rod grid (per point)",
-        prec_name::<T>(),
-        "elastica",
-        true,
-        timing,
-        Some(Stats::of(&errs)),
-        "eps·max(1,|s|,√u3)",
-        rej_note(rej, set.pts.len()),
-    ));
+    rows.push(
+        Row::ours("rod grid (per point)", prec_name::<T>(), timing)
+            .with_err(Stats::of(&errs), "eps·max(1,|s|,√u3)")
+            .with_note(rejected_note(rej, set.pts.len())),
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -308,16 +281,17 @@ fn naive_row(ctx: &Ctx, rows: &mut Vec<Row>, set: &RodSet<f64>) {
             black_box(naive(black_box(rod), black_box(p.s)));
         }
     });
-    rows.push(Row::new(
-        "rod position",
-        "f64",
-        "naive eq. 2.34 with ellip",
-        false,
-        timing,
-        Some(Stats::of(&errs)),
-        "eps·max(1,|s|,√u3)",
-        rej_note(rej, set.pts.len()),
-    ));
+    rows.push(
+        Row::new(
+            "rod position",
+            "f64",
+            "naive eq. 2.34 with ellip",
+            false,
+            timing,
+        )
+        .with_err(Stats::of(&errs), "eps·max(1,|s|,√u3)")
+        .with_note(rejected_note(rej, set.pts.len())),
+    );
 }
 
 /// The rod's equilibrium ODE r'' = M × r', M = e_k × r + λ e_k = (−y, x, λ) (eq. 2.22), as the
@@ -507,16 +481,11 @@ fn ode_rows(ctx: &Ctx, rows: &mut Vec<Row>, set: &RodSet<f64>) {
         } else {
             " (target 1e-10 not reached)"
         };
-        rows.push(Row::new(
-            "rod grid (per point)",
-            "f64",
-            imp,
-            false,
-            timing,
-            Some(Stats::of(&errs)),
-            "eps·max(1,|s|,√u3)",
-            format!("{setting}, max abs err {worst:.1e}{reached}"),
-        ));
+        rows.push(
+            Row::new("rod grid (per point)", "f64", imp, false, timing)
+                .with_err(Stats::of(&errs), "eps·max(1,|s|,√u3)")
+                .with_note(format!("{setting}, max abs err {worst:.1e}{reached}")),
+        );
     }
 }
 
@@ -621,16 +590,11 @@ fn frame_rows<T: Real>(ctx: &Ctx, rows: &mut Vec<Row>) -> Result<(), String> {
                 let _ = black_box(eval(black_box(*fr), black_box(p.s)));
             }
         });
-        rows.push(Row::new(
-            label,
-            p,
-            "elastica",
-            true,
-            timing,
-            Some(Stats::of(&errs)),
-            "eps·scale (pos, frame)",
-            rej_note(rej, pts.len()),
-        ));
+        rows.push(
+            Row::ours(label, p, timing)
+                .with_err(Stats::of(&errs), "eps·scale (pos, frame)")
+                .with_note(rejected_note(rej, pts.len())),
+        );
     }
     Ok(())
 }
