@@ -383,55 +383,63 @@ fn count(n: u32) -> usize {
     (n as usize).min(1 << 20)
 }
 
+/// r(s) of the rod (λ, tP, a) in precision `T` into the result buffer (3 values; the status of
+/// [`call`]).
+fn position_out<T: Real>(lambda: f64, tp: f64, a: f64, s: f64) -> i32 {
+    call(|st| {
+        let p = position::<T>(lambda, tp, a, s)?;
+        set_out(st, p.to_vec());
+        Ok(String::new())
+    })
+}
+
 /// The entry points of the WebAssembly module (names prefixed `web_` so that the host build of
 /// the cdylib cannot collide with C library symbols).
 #[allow(unsafe_code)] // `#[no_mangle]` only: no unsafe block in this module
 pub mod exports {
     use super::*;
 
-    /// Address of the `f64` result buffer.
-    #[no_mangle]
-    pub extern "C" fn web_out_ptr() -> usize {
-        STATE.with(|c| c.borrow().out.as_ptr() as usize)
+    /// The exports `$ptr` and `$len`: the address and the length of the state's buffer `$field`.
+    macro_rules! buffer_exports {
+        ($(#[$ptr_doc:meta])* $ptr:ident, $(#[$len_doc:meta])* $len:ident: $field:ident) => {
+            $(#[$ptr_doc])*
+            #[no_mangle]
+            pub extern "C" fn $ptr() -> usize {
+                STATE.with(|c| c.borrow().$field.as_ptr() as usize)
+            }
+
+            $(#[$len_doc])*
+            #[no_mangle]
+            pub extern "C" fn $len() -> usize {
+                STATE.with(|c| c.borrow().$field.len())
+            }
+        };
     }
 
-    /// Length of the `f64` result buffer (in `f64`s).
-    #[no_mangle]
-    pub extern "C" fn web_out_len() -> usize {
-        STATE.with(|c| c.borrow().out.len())
-    }
-
-    /// Address of the UTF-8 text buffer.
-    #[no_mangle]
-    pub extern "C" fn web_text_ptr() -> usize {
-        STATE.with(|c| c.borrow().text.as_ptr() as usize)
-    }
-
-    /// Length of the text buffer (bytes).
-    #[no_mangle]
-    pub extern "C" fn web_text_len() -> usize {
-        STATE.with(|c| c.borrow().text.len())
-    }
+    buffer_exports!(
+        /// Address of the `f64` result buffer.
+        web_out_ptr,
+        /// Length of the `f64` result buffer (in `f64`s).
+        web_out_len: out
+    );
+    buffer_exports!(
+        /// Address of the UTF-8 text buffer.
+        web_text_ptr,
+        /// Length of the text buffer (bytes).
+        web_text_len: text
+    );
 
     /// r(s) of the rod (λ, tP, a) into the result buffer (3 values); the stored rods are not
     /// touched.
     #[no_mangle]
     pub extern "C" fn web_position(lambda: f64, tp: f64, a: f64, s: f64) -> i32 {
-        call(|st| {
-            let p = position::<f64>(lambda, tp, a, s)?;
-            set_out(st, p.to_vec());
-            Ok(String::new())
-        })
+        position_out::<f64>(lambda, tp, a, s)
     }
 
     /// [`web_position`] with the `f32` kernels (inputs rounded to `f32`, results widened).
     #[no_mangle]
     pub extern "C" fn web_position_f32(lambda: f64, tp: f64, a: f64, s: f64) -> i32 {
-        call(|st| {
-            let p = position::<f32>(lambda, tp, a, s)?;
-            set_out(st, p.to_vec());
-            Ok(String::new())
-        })
+        position_out::<f32>(lambda, tp, a, s)
     }
 
     /// a_Min(λ, tP), NaN where the kernel refuses (λ, tP).
