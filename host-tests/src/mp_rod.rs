@@ -40,6 +40,32 @@ use rug::Float;
 /// period reduction and the half-period integrals keep ~1e-100 even where 1/u reaches 1e30.
 pub const RP: u32 = crate::PREC + 64;
 
+/// Exact helices from the z-parametrisation (App. C) with z1 = z2: for each (p, q) with
+/// q² − p² = 4, z3 = 1 + p²/2, so (λ − tP)² = p²(1 − z1)², (λ + tP)² = q²(1 + z1)² (C6, C7),
+/// on z1 ∈ {−3/4, −1/2, 0, 1/4, 1/2, 7/8} and three sign pairs. Returns (λ, tP, a, u23, u1)
+/// where u23 = u2 = u3 ≥ 0, all dyadic and exact in binary64 for dyadic p, q.
+pub fn exact_helices(pq: &[(f64, f64)]) -> Vec<(f64, f64, f64, f64, f64)> {
+    let mut out = Vec::new();
+    for &(p, q) in pq {
+        let z3: f64 = 1.0 + p * p / 2.0;
+        for &z1 in &[-0.75, -0.5, 0.0, 0.25, 0.5, 0.875] {
+            for &(s1, s2) in &[(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0)] {
+                let lp: f64 = s1 * q * (1.0 + z1);
+                let lm: f64 = s2 * p * (1.0 - z1);
+                let l = (lp + lm) / 2.0;
+                let t = (lp - lm) / 2.0;
+                let a = 2.0 * (2.0 * z1 + z3) - l * l;
+                let u23 = a - 2.0 * z1;
+                let u1 = a - 2.0 * z3;
+                if u23 >= 0.0 {
+                    out.push((l, t, a, u23, u1));
+                }
+            }
+        }
+    }
+    out
+}
+
 /// `x` exactly, at `prec` bits (f64 has 53 bits, so exact for prec ≥ 53).
 pub fn fp(prec: u32, x: f64) -> Float {
     Float::with_val(prec, x)

@@ -34,29 +34,9 @@ fn dist3(a: &[Float; 3], b: &[Float; 3]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Exact helices from the z-parametrisation (App. C) with z1 = z2: with p, q such that
-/// q² − p² = 4, z3 = 1 + p²/2, so (λ − tP)² = p²(1 − z1)², (λ + tP)² = q²(1 + z1)² (C6, C7).
-/// Returns (λ, tP, a, u23, u1), all dyadic and exact in binary64.
-fn exact_helices() -> Vec<(f64, f64, f64, f64, f64)> {
-    let mut out = Vec::new();
-    for &(p, q) in &[(0.0, 2.0), (1.5, 2.5), (3.75, 4.25), (7.875, 8.125)] {
-        let z3: f64 = 1.0 + p * p / 2.0;
-        for &z1 in &[-0.75, -0.5, 0.0, 0.25, 0.5, 0.875] {
-            for &(s1, s2) in &[(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0)] {
-                let lp: f64 = s1 * q * (1.0 + z1);
-                let lm: f64 = s2 * p * (1.0 - z1);
-                let l = (lp + lm) / 2.0;
-                let t = (lp - lm) / 2.0;
-                let a = 2.0 * (2.0 * z1 + z3) - l * l;
-                let u23 = a - 2.0 * z1;
-                let u1 = a - 2.0 * z3;
-                if u23 >= 0.0 {
-                    out.push((l, t, a, u23, u1));
-                }
-            }
-        }
-    }
-    out
+/// The exact helices of [`exact_helices`] for (p, q) up to (7.875, 8.125).
+fn exact_helix_set() -> Vec<(f64, f64, f64, f64, f64)> {
+    exact_helices(&[(0.0, 2.0), (1.5, 2.5), (3.75, 4.25), (7.875, 8.125)])
 }
 
 #[test]
@@ -224,7 +204,7 @@ fn roots_table_ii_and_vieta() {
 #[test]
 fn a_min_helices_and_domain_boundary() {
     // Exact helices: Δ = 0 and u2 = u3 exactly, and a = a_Min(λ, tP).
-    let hel = exact_helices();
+    let hel = exact_helix_set();
     assert!(hel.len() > 30);
     let mut worst: f64 = 0.0;
     let mut n = 0;

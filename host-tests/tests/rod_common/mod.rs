@@ -340,25 +340,13 @@ pub fn u3zero_cases() -> Vec<Case> {
     v
 }
 
-/// Exact helices (u2 = u3, a = a_Min) from the z-parametrisation: dyadic (λ, tP, a).
+/// Exact helices (u2 = u3 > 0, a = a_Min) from the z-parametrisation: dyadic (λ, tP, a).
 pub fn exact_helices() -> Vec<(f64, f64, f64)> {
-    let mut out = Vec::new();
-    for &(p, q) in &[(0.0, 2.0), (1.5, 2.5), (3.75, 4.25)] {
-        let z3: f64 = 1.0 + p * p / 2.0;
-        for &z1 in &[-0.75, -0.5, 0.0, 0.25, 0.5, 0.875] {
-            for &(s1, s2) in &[(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0)] {
-                let lp: f64 = s1 * q * (1.0 + z1);
-                let lm: f64 = s2 * p * (1.0 - z1);
-                let l = (lp + lm) / 2.0;
-                let t = (lp - lm) / 2.0;
-                let a = 2.0 * (2.0 * z1 + z3) - l * l;
-                if a - 2.0 * z1 > 0.0 {
-                    out.push((l, t, a));
-                }
-            }
-        }
-    }
-    out
+    host_tests::mp_rod::exact_helices(&[(0.0, 2.0), (1.5, 2.5), (3.75, 4.25)])
+        .into_iter()
+        .filter(|h| h.3 > 0.0)
+        .map(|(l, t, a, _, _)| (l, t, a))
+        .collect()
 }
 
 /// u2 = u3 (helices, a → a_Min): exact helices and a = a_Min + ε·(1 + |a|) above (below is out
