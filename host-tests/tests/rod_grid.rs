@@ -213,23 +213,17 @@ fn long_grids(rng: &mut Rng, count: usize) -> impl FnMut(Option<f64>) -> Vec<Gri
 }
 
 fn generic<T: Real>() {
-    let mut rng = Rng::new(808);
-    let r = run::<T>(
-        "generic",
-        &generic_cases(81, 10),
-        true,
-        long_grids(&mut rng, 1),
-    );
-    check("generic", &r, true);
-    // many more rods against the per-point path only (cheap)
-    let mut rng = Rng::new(809);
-    let r = run::<T>(
-        "generic (vs exact)",
-        &generic_cases(82, 40),
-        false,
-        long_grids(&mut rng, 2),
-    );
-    check("generic (vs exact)", &r, false);
+    // (set, grid seed, rod seed, rods, against the reference, grids per rod): then many more
+    // rods against the per-point path only (cheap)
+    for (set, grid_seed, rod_seed, rods, with_ref, grids) in [
+        ("generic", 808, 81, 10, true, 1),
+        ("generic (vs exact)", 809, 82, 40, false, 2),
+    ] {
+        let mut rng = Rng::new(grid_seed);
+        let cases = generic_cases(rod_seed, rods);
+        let r = run::<T>(set, &cases, with_ref, long_grids(&mut rng, grids));
+        check(set, &r, with_ref);
+    }
 }
 
 /// Near-singular rods: n → 1 (u2 → 0), m → 1 (u1 → u2), u2 → u3, and the 2D elastica; against
