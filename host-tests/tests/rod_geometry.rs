@@ -14,6 +14,20 @@ use host_tests::stats::report;
 use host_tests::ulp::{eps_error, ulp_error};
 use rug::Float;
 
+/// The f64 and the f32 test `$f64`, `$f32` of `$run::<T>(precision name)`.
+macro_rules! in_both_precisions {
+    ($f64:ident, $f32:ident, $run:ident) => {
+        #[test]
+        fn $f64() {
+            $run::<f64>("f64");
+        }
+        #[test]
+        fn $f32() {
+            $run::<f32>("f32");
+        }
+    };
+}
+
 const P: u32 = host_tests::PREC;
 
 fn fl(x: f64) -> Float {
@@ -723,14 +737,7 @@ fn round_trips<T: Real>(name: &str) {
     assert!(b.n >= 20 && b.max <= 8.0, "{b}");
 }
 
-#[test]
-fn round_trips_f64() {
-    round_trips::<f64>("f64");
-}
-#[test]
-fn round_trips_f32() {
-    round_trips::<f32>("f32");
-}
+in_both_precisions!(round_trips_f64, round_trips_f32, round_trips);
 
 // ---------------------------------------------------------------- p_G, s_H⊥, φ_F (eq. 5.10–5.12)
 //
@@ -1095,14 +1102,7 @@ fn run_p_g<T: Real>(name: &str) {
     assert!(pe.max <= 4.0, "{pe}");
 }
 
-#[test]
-fn p_g_f64() {
-    run_p_g::<f64>("f64");
-}
-#[test]
-fn p_g_f32() {
-    run_p_g::<f32>("f32");
-}
+in_both_precisions!(p_g_f64, p_g_f32, run_p_g);
 
 // ---------------------------------------------------------------- a_Low near tP = −2, λ = −0.5
 
