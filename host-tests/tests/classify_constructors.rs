@@ -214,6 +214,16 @@ fn z<T: Real>() {
     tl.assert(&format!("z_params {}", T::MANTISSA_DIGITS));
 }
 
+/// The classes expected of the rod (λ, tP, ·) with roots of class `want`: the 2D elastica
+/// (λ = tP = 0) has its own classes where the roots are those of a general rod.
+fn planar_if_2d<T: Real>(l: T, tp: T, want: &'static [Class]) -> &'static [Class] {
+    if l == T::ZERO && tp == T::ZERO && want == [Class::General] {
+        &[Class::PlanarInflexional, Class::PlanarNoninflexional]
+    } else {
+        want
+    }
+}
+
 fn roots<T: Real>() {
     let mut r = Rng::new(0x7007);
     let mut tl = Tally::default();
@@ -229,27 +239,16 @@ fn roots<T: Real>() {
             continue;
         };
         for p in list {
-            // the 2D elastica (λ = tP = 0) has its own classes
-            let want: &[Class] = if p.0 == T::ZERO && p.1 == T::ZERO && want == [Class::General] {
-                &[Class::PlanarInflexional, Class::PlanarNoninflexional]
-            } else {
-                want
-            };
+            let want = planar_if_2d(p.0, p.1, want);
             tl.check(&format!("roots_params({u1:?}, {u2:?}, {u3:?})"), p, want);
         }
         for b in 0..8 {
             match Rod::from_roots(u1, u2, u3, b) {
                 Err(elastica::DomainError::InvalidRoots) => break,
                 rod => {
-                    let w: &[Class] = match &rod {
-                        Ok(x)
-                            if x.params().0 == T::ZERO
-                                && x.params().1 == T::ZERO
-                                && want == [Class::General] =>
-                        {
-                            &[Class::PlanarInflexional, Class::PlanarNoninflexional]
-                        }
-                        _ => want,
+                    let w = match &rod {
+                        Ok(x) => planar_if_2d(x.params().0, x.params().1, want),
+                        Err(_) => want,
                     };
                     tl.check_rod(
                         &format!("Rod::from_roots({u1:?}, {u2:?}, {u3:?}, {b})"),
