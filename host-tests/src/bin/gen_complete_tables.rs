@@ -28,13 +28,6 @@
 //! Function values are MPFR at `host_tests::PREC` = 320 bits by the AGM (`mp_elliptic::k_agm_mp`,
 //! `e_agm_mp`). The output is Rust source: one `match` on the piece index per function and
 //! precision, fixed-size coefficient arrays, no indexing (no panic path).
-#![allow(
-    clippy::indexing_slicing,
-    clippy::unwrap_used,
-    clippy::expect_used,
-    missing_docs
-)]
-
 use host_tests::mp_elliptic::{e_agm_mp, k_agm_mp};
 use host_tests::PREC;
 use rug::float::Constant;

@@ -16,13 +16,6 @@
 //! mp_poly, mp_rod}` (quadrature / AGM / Landen / bracketed Newton / the MPFR closed form with
 //! its own root finding); this binary only picks points and writes files. The consumer is
 //! `elastica report` (cli/src/report.rs), which needs no rug.
-#![allow(
-    clippy::indexing_slicing,
-    clippy::unwrap_used,
-    clippy::expect_used,
-    missing_docs
-)]
-
 use elastica_real::Real;
 use host_tests::mp_elliptic as me;
 use host_tests::mp_frame;
@@ -369,24 +362,9 @@ fn polys<T: Real>(out: &mut Out, deg: usize) {
     let mut rows = Vec::new();
     for i in 0..240 {
         let (set, c) = if i % 2 == 0 {
-            let mut real = vec![];
-            let mut pairs = vec![];
-            let mut left = deg;
-            while left > 0 {
-                let mag = g.log_uniform(1e-3, 1e3);
-                let sgn = if g.unit() < 0.5 { -1.0 } else { 1.0 };
-                if left >= 2 && g.unit() < 0.3 {
-                    pairs.push((sgn * mag, g.log_uniform(1e-3, 1e3)));
-                    left -= 2;
-                } else {
-                    real.push(sgn * mag);
-                    left -= 1;
-                }
-            }
-            let lead = g.log_uniform(1e-3, 1e3);
             (
                 "from_roots",
-                round_coeffs::<T>(&mp_poly::poly_from_factors(lead, &real, &pairs)),
+                round_coeffs::<T>(&mp_poly::random_from_roots(&mut g, deg)),
             )
         } else {
             (
