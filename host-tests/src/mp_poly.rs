@@ -8,6 +8,7 @@
 // Host-side reference code: indexing into vectors it has just built is clearer than `get`.
 #![allow(clippy::indexing_slicing, clippy::unwrap_used)]
 
+use crate::rng::Rng;
 use crate::PREC;
 use rug::Float;
 
@@ -169,6 +170,29 @@ pub fn elastica_eps(lambda: f64, tp: f64, a: f64) -> [Float; 4] {
     let q = Float::with_val(PREC, &l * &a) - Float::with_val(PREC, &t * 2u32);
     let e0 = Float::with_val(PREC, &q * &q);
     [f(1.0), e2, e1, e0]
+}
+
+/// A random polynomial of degree `deg` from chosen roots, exact in MPFR: real roots of random
+/// sign and log-uniform magnitude in [1e-3, 1e3], and (with probability 0.3 while two degrees
+/// are left) complex pairs re ± i·im of such a re and a log-uniform im; the leading coefficient
+/// log-uniform in [1e-3, 1e3] too. Draws from `rng` in that order.
+pub fn random_from_roots(rng: &mut Rng, deg: usize) -> Vec<Float> {
+    let mut real = vec![];
+    let mut pairs = vec![];
+    let mut left = deg;
+    while left > 0 {
+        let mag = rng.log_uniform(1e-3, 1e3);
+        let sgn = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+        if left >= 2 && rng.unit() < 0.3 {
+            pairs.push((sgn * mag, rng.log_uniform(1e-3, 1e3)));
+            left -= 2;
+        } else {
+            real.push(sgn * mag);
+            left -= 1;
+        }
+    }
+    let lead = rng.log_uniform(1e-3, 1e3);
+    poly_from_factors(lead, &real, &pairs)
 }
 
 /// Coefficients of `lead · Π(x − rᵢ) · Π((x − re)² + im²)`, exact in MPFR.

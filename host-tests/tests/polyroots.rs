@@ -16,7 +16,9 @@ use elastica_polyroots::{
     quartic_roots_complex, Dd, Error,
 };
 use elastica_real::Real;
-use host_tests::mp_poly::{elastica_delta_in_a, elastica_eps, eval, poly_from_factors, real_roots};
+use host_tests::mp_poly::{
+    elastica_delta_in_a, elastica_eps, eval, poly_from_factors, random_from_roots, real_roots,
+};
 use host_tests::rng::Rng;
 use host_tests::stats::Stats;
 use host_tests::ulp::{ulp_error, ulp_of};
@@ -205,22 +207,7 @@ fn random_polys<T: Real>(deg: usize, seed: u64, n: usize) -> Outcome {
     let mut out = Outcome::new();
     for i in 0..n {
         let c: Vec<T> = if i % 2 == 0 {
-            let mut real = vec![];
-            let mut pairs = vec![];
-            let mut left = deg;
-            while left > 0 {
-                let mag = rng.log_uniform(1e-3, 1e3);
-                let sgn = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
-                if left >= 2 && rng.unit() < 0.3 {
-                    pairs.push((sgn * mag, rng.log_uniform(1e-3, 1e3)));
-                    left -= 2;
-                } else {
-                    real.push(sgn * mag);
-                    left -= 1;
-                }
-            }
-            let lead = rng.log_uniform(1e-3, 1e3);
-            round_coeffs::<T>(&poly_from_factors(lead, &real, &pairs))
+            round_coeffs::<T>(&random_from_roots(&mut rng, deg))
         } else {
             (0..=deg).map(|_| T::c(rng.uniform(-1.0, 1.0))).collect()
         };
