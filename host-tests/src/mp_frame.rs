@@ -16,6 +16,7 @@
 //! Frenet frame n = r''/κ, b = t × n, ζ = atan2(d1·b, d1·n), t_G = (r' × r'')·r'''/κ² with
 //! r''' = M' × t + M × r'', M' = e_k × t, and the Euler angles θ = acos(t_z),
 //! ψ = atan2(t_y, t_x), φE = atan2(d2_z, −d1_z).
+use crate::mp_rod::ode::{norm_inf, taylor_step};
 use crate::mp_rod::RefRod;
 use rug::Float;
 
@@ -53,17 +54,6 @@ pub fn dot(a: &[Float; 3], b: &[Float; 3]) -> Float {
 
 fn norm(a: &[Float; 3]) -> Float {
     dot(a, a).sqrt()
-}
-
-fn norm_inf(v: &[Float; 3]) -> Float {
-    let mut m = z();
-    for x in v {
-        let a = Float::with_val(P, x.abs_ref());
-        if a > m {
-            m = a;
-        }
-    }
-    m
 }
 
 /// Position, tangent and the first two directors at some s (d3 = t).
@@ -233,17 +223,8 @@ impl FrameRef {
                 hmax = hmax.min(((ln_tol - lc) / k as f64).exp());
             }
         }
-        let hlim = Float::with_val(P, h_max.abs_ref());
-        let h = if Float::with_val(P, hmax * 0.8) < hlim {
-            let hh = Float::with_val(P, hmax * 0.8);
-            if h_max.is_sign_negative() {
-                -hh
-            } else {
-                hh
-            }
-        } else {
-            fl(h_max)
-        };
+        // (h_max is at P, so its clone is fl(h_max))
+        let h = taylor_step(h_max, hmax, 0.8);
         let horner = |c: &Vec<[Float; 3]>| -> [Float; 3] {
             let mut acc = [z(), z(), z()];
             for k in (0..=n).rev() {

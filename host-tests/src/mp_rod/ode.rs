@@ -29,7 +29,8 @@ fn z() -> Float {
     Float::with_val(P, 0)
 }
 
-fn norm_inf(v: &[Float; 3]) -> Float {
+/// max |vᵢ| of a 3-vector (at [`crate::PREC`]).
+pub fn norm_inf(v: &[Float; 3]) -> Float {
     let mut m = z();
     for x in v {
         let a = Float::with_val(P, x.abs_ref());
@@ -38,6 +39,22 @@ fn norm_inf(v: &[Float; 3]) -> Float {
         }
     }
     m
+}
+
+/// The step of a Taylor method: `safety · hmax` (`hmax` the radius its last coefficients
+/// allow) in the sign of `h_max` where that is below |h_max|, else `h_max` itself.
+pub fn taylor_step(h_max: &Float, hmax: f64, safety: f64) -> Float {
+    let hlim = Float::with_val(P, h_max.abs_ref());
+    if Float::with_val(P, hmax * safety) < hlim {
+        let hh = Float::with_val(P, hmax * safety);
+        if h_max.is_sign_negative() {
+            -hh
+        } else {
+            hh
+        }
+    } else {
+        h_max.clone()
+    }
 }
 
 /// One Taylor step of size h (signed) if it is admissible; returns the new state and the step
@@ -92,17 +109,7 @@ fn step(lambda: &Float, st: &OdeState, h_max: &Float) -> (OdeState, Float) {
             hmax = hmax.min(hk);
         }
     }
-    let hlim = Float::with_val(P, h_max.abs_ref());
-    let h = if Float::with_val(P, hmax * 0.9) < hlim {
-        let hh = Float::with_val(P, hmax * 0.9);
-        if h_max.is_sign_negative() {
-            -hh
-        } else {
-            hh
-        }
-    } else {
-        h_max.clone()
-    };
+    let h = taylor_step(h_max, hmax, 0.9);
     // Horner.
     let mut nr: [Float; 3] = std::array::from_fn(|_| z());
     let mut nt: [Float; 3] = std::array::from_fn(|_| z());
