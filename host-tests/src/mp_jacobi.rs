@@ -263,6 +263,22 @@ pub fn theta(u: f64, m: &Float, mc: &Float) -> (Float, Float, Float) {
     (sn, cn, dn)
 }
 
+/// max |t − a| over t ∈ {x, y, z}: the duplication's distance from convergence.
+fn max_dev(xyz: [&Float; 3], a: &Float, p: u32) -> Float {
+    xyz.iter()
+        .map(|t| Float::with_val(p, *t - a).abs())
+        .fold(Float::with_val(p, 0), |m, d| if d > m { d } else { m })
+}
+
+/// One duplication step's λ = √x√y + √y√z + √z√x (DLMF 19.36.1–2), with √z.
+fn dup_lambda(x: &Float, y: &Float, z: &Float, p: u32) -> (Float, Float) {
+    let (sx, sy, sz) = (x.clone().sqrt(), y.clone().sqrt(), z.clone().sqrt());
+    let lam = Float::with_val(p, &sx * &sy)
+        + Float::with_val(p, &sy * &sz)
+        + Float::with_val(p, &sz * &sx);
+    (lam, sz)
+}
+
 /// Carlson R_F by duplication (DLMF 19.36.1 series) in MPFR.
 pub fn rf(x: &Float, y: &Float, z: &Float) -> Float {
     let p = x.prec();
@@ -270,11 +286,7 @@ pub fn rf(x: &Float, y: &Float, z: &Float) -> Float {
     let tol = Float::with_val(p, 1) >> (p as i32 / 4 + 6);
     for _ in 0..4000 {
         let a = (Float::with_val(p, &x + &y) + &z) / 3u32;
-        let dev = [&x, &y, &z]
-            .iter()
-            .map(|t| Float::with_val(p, *t - &a).abs())
-            .fold(Float::with_val(p, 0), |m, d| if d > m { d } else { m });
-        if dev <= Float::with_val(p, &a * &tol) {
+        if max_dev([&x, &y, &z], &a, p) <= Float::with_val(p, &a * &tol) {
             let xx = Float::with_val(p, &a - &x) / &a;
             let yy = Float::with_val(p, &a - &y) / &a;
             let zz = Float::with_val(p, -Float::with_val(p, &xx + &yy));
@@ -286,10 +298,7 @@ pub fn rf(x: &Float, y: &Float, z: &Float) -> Float {
                 - Float::with_val(p, &e2 * &e3) * 3u32 / 44u32;
             return s / a.sqrt();
         }
-        let (sx, sy, sz) = (x.clone().sqrt(), y.clone().sqrt(), z.clone().sqrt());
-        let lam = Float::with_val(p, &sx * &sy)
-            + Float::with_val(p, &sy * &sz)
-            + Float::with_val(p, &sz * &sx);
+        let (lam, _) = dup_lambda(&x, &y, &z, p);
         x = (x + &lam) / 4u32;
         y = (y + &lam) / 4u32;
         z = (z + &lam) / 4u32;
@@ -306,11 +315,7 @@ pub fn rd(x: &Float, y: &Float, z: &Float) -> Float {
     let tol = Float::with_val(p, 1) >> (p as i32 / 4 + 6);
     for _ in 0..4000 {
         let a = (Float::with_val(p, &x + &y) + Float::with_val(p, &z * 3u32)) / 5u32;
-        let dev = [&x, &y, &z]
-            .iter()
-            .map(|t| Float::with_val(p, *t - &a).abs())
-            .fold(Float::with_val(p, 0), |m, d| if d > m { d } else { m });
-        if dev <= Float::with_val(p, &a * &tol) {
+        if max_dev([&x, &y, &z], &a, p) <= Float::with_val(p, &a * &tol) {
             let xx = Float::with_val(p, &a - &x) / &a;
             let yy = Float::with_val(p, &a - &y) / &a;
             let zz = Float::with_val(p, -Float::with_val(p, &xx + &yy)) / 3u32;
@@ -332,10 +337,7 @@ pub fn rd(x: &Float, y: &Float, z: &Float) -> Float {
             let a32 = Float::with_val(p, &a * Float::with_val(p, a.sqrt_ref()));
             return sum * 3u32 + fac * s / a32;
         }
-        let (sx, sy, sz) = (x.clone().sqrt(), y.clone().sqrt(), z.clone().sqrt());
-        let lam = Float::with_val(p, &sx * &sy)
-            + Float::with_val(p, &sy * &sz)
-            + Float::with_val(p, &sz * &sx);
+        let (lam, sz) = dup_lambda(&x, &y, &z, p);
         sum += Float::with_val(
             p,
             &fac / Float::with_val(p, &sz * Float::with_val(p, &z + &lam)),
