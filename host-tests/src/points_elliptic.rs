@@ -18,6 +18,12 @@ use rug::Float;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt::Debug;
 
+/// Points per set in f64 in the elliptic precision tests (`elliptic_carlson`,
+/// `elliptic_complete`, `elliptic_legendre`); their long sweeps take 20× as many.
+pub const N64: usize = 300;
+/// Points per set in f32 in the same tests (see [`N64`]).
+pub const N32: usize = 150;
+
 /// A named point set. `pv` marks sets whose budget is the principal-value one (n > 1).
 #[derive(Clone, Debug)]
 pub struct Set<P> {
@@ -1130,19 +1136,44 @@ pub fn assert_budgets(outcomes: &[(Outcome, f64)]) {
 
 /// The f64 and f32 tests of one budget check, from one generic runner: `#[test] fn $f64()`
 /// asserts [`assert_budgets_with`]`(&$run::<f64>(N64, args…), SHORTFALLS)` and `fn $f32()` the
-/// same with `f32` and `N32` (`N64`, `N32`, `SHORTFALLS` are the calling test file's).
+/// same with `f32` and `N32` (`N64`, `N32`, `SHORTFALLS` are the calling test file's). An entry
+/// ending in `+ BOUNDS` asserts [`assert_kappa_bounds`]`(…, BOUNDS)` on the same outcomes too.
 #[macro_export]
 macro_rules! elliptic_budget_tests {
-    ($($f64:ident, $f32:ident: $run:ident($($arg:expr),*);)*) => {$(
+    ($($f64:ident, $f32:ident: $run:ident($($arg:expr),*) $(+ $kappa:ident)?;)*) => {$(
         #[test]
         fn $f64() {
-            $crate::points_elliptic::assert_budgets_with(&$run::<f64>(N64 $(, $arg)*), SHORTFALLS);
+            let o = $run::<f64>(N64 $(, $arg)*);
+            $crate::points_elliptic::assert_budgets_with(&o, SHORTFALLS);
+            $($crate::points_elliptic::assert_kappa_bounds(&o, $kappa);)?
         }
         #[test]
         fn $f32() {
-            $crate::points_elliptic::assert_budgets_with(&$run::<f32>(N32 $(, $arg)*), SHORTFALLS);
+            let o = $run::<f32>(N32 $(, $arg)*);
+            $crate::points_elliptic::assert_budgets_with(&o, SHORTFALLS);
+            $($crate::points_elliptic::assert_kappa_bounds(&o, $kappa);)?
         }
     )*};
+}
+
+/// The ignored long sweep `$name` of a test file: every runner on 20× the points, all in f64
+/// then all in f32, then [`assert_budgets_with`]`(…, SHORTFALLS)` on them all (and
+/// [`assert_kappa_bounds`]`(…, BOUNDS)` after `+ BOUNDS`), with the calling file's `N64`, `N32`
+/// and `SHORTFALLS`.
+#[macro_export]
+macro_rules! elliptic_long_sweep {
+    ($(#[$doc:meta])* $name:ident: $($run:ident($($arg:expr),*)),* $(+ $kappa:ident)?) => {
+        $(#[$doc])*
+        #[test]
+        #[ignore]
+        fn $name() {
+            let mut all = Vec::new();
+            $(all.extend($run::<f64>(20 * N64 $(, $arg)*));)*
+            $(all.extend($run::<f32>(20 * N32 $(, $arg)*));)*
+            $crate::points_elliptic::assert_budgets_with(&all, SHORTFALLS);
+            $($crate::points_elliptic::assert_kappa_bounds(&all, $kappa);)?
+        }
+    };
 }
 
 /// [`assert_budgets`] where the listed sets assert their measured shortfall instead of the

@@ -10,12 +10,8 @@
 use elastica_elliptic as ell;
 use elastica_real::Real;
 use host_tests::mp_elliptic as mp;
-use host_tests::points_elliptic::{
-    self as pts, assert_budgets_with, assert_kappa_bounds, measure, KappaBound, Outcome, Shortfall,
-};
+use host_tests::points_elliptic::{self as pts, measure, KappaBound, Outcome, Shortfall, N32, N64};
 
-const N64: usize = 300;
-const N32: usize = 150;
 const RF_BUDGET: f64 = 2.0;
 const RD_BUDGET: f64 = 3.0;
 const RJ_BUDGET: f64 = 4.0;
@@ -111,19 +107,7 @@ host_tests::elliptic_budget_tests! {
     rf_f64, rf_f32: run_rf();
     rd_f64, rd_f32: run_rd();
     rc_f64, rc_f32: run_rc();
-}
-
-#[test]
-fn rj_f64() {
-    let o = run_rj::<f64>(N64);
-    assert_budgets_with(&o, SHORTFALLS);
-    assert_kappa_bounds(&o, KAPPA_BOUNDS);
-}
-#[test]
-fn rj_f32() {
-    let o = run_rj::<f32>(N32);
-    assert_budgets_with(&o, SHORTFALLS);
-    assert_kappa_bounds(&o, KAPPA_BOUNDS);
+    rj_f64, rj_f32: run_rj() + KAPPA_BOUNDS;
 }
 
 /// Typed errors: NaN → NotFinite; a negative argument (outside the real domain) → Domain. The
@@ -172,19 +156,8 @@ fn typed_errors() {
     assert!(ell::carlson_rc(1.0, 1e-300).unwrap_or(0.0) > 300.0);
 }
 
-/// The long sweep: 20× the points of every set, both precisions. Run with
-/// `cargo test -p host-tests --test elliptic_carlson -- --ignored --nocapture`.
-#[test]
-#[ignore]
-fn sweep_long() {
-    let mut all = run_rf::<f64>(20 * N64);
-    all.extend(run_rd::<f64>(20 * N64));
-    all.extend(run_rj::<f64>(20 * N64));
-    all.extend(run_rc::<f64>(20 * N64));
-    all.extend(run_rf::<f32>(20 * N32));
-    all.extend(run_rd::<f32>(20 * N32));
-    all.extend(run_rj::<f32>(20 * N32));
-    all.extend(run_rc::<f32>(20 * N32));
-    assert_budgets_with(&all, SHORTFALLS);
-    assert_kappa_bounds(&all, KAPPA_BOUNDS);
+host_tests::elliptic_long_sweep! {
+    /// The long sweep: 20× the points of every set, both precisions. Run with
+    /// `cargo test -p host-tests --test elliptic_carlson -- --ignored --nocapture`.
+    sweep_long: run_rf(), run_rd(), run_rj(), run_rc() + KAPPA_BOUNDS
 }

@@ -10,12 +10,10 @@ use elastica_elliptic as ell;
 use elastica_real::Real;
 use host_tests::mp_elliptic as mp;
 use host_tests::points_elliptic::{
-    self as pts, assert_budgets_with, measure, rt, Outcome, Set, Shortfall,
+    self as pts, assert_budgets_with, measure, rt, Outcome, Set, Shortfall, N32, N64,
 };
 use host_tests::rng::Rng;
 
-const N64: usize = 300;
-const N32: usize = 150;
 const K_BUDGET: f64 = 2.0;
 const E_BUDGET: f64 = 2.0;
 const PI_BUDGET: f64 = 4.0;

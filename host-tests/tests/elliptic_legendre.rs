@@ -9,12 +9,8 @@
 use elastica_elliptic as ell;
 use elastica_real::Real;
 use host_tests::mp_elliptic as mp;
-use host_tests::points_elliptic::{
-    self as pts, assert_budgets_with, assert_kappa_bounds, measure, KappaBound, Outcome, Shortfall,
-};
+use host_tests::points_elliptic::{self as pts, measure, KappaBound, Outcome, Shortfall, N32, N64};
 
-const N64: usize = 300;
-const N32: usize = 150;
 const F_BUDGET: f64 = 4.0;
 const EINC_BUDGET: f64 = 4.0;
 const PIINC_BUDGET: f64 = 8.0;
@@ -177,18 +173,8 @@ host_tests::elliptic_budget_tests! {
     mc_negative_f64, mc_negative_f32: run_mc_neg();
     f_f64, f_f32: run_fe("f");
     einc_f64, einc_f32: run_fe("e");
-}
-
-#[test]
-fn piinc_f64() {
-    let o = run_pi::<f64>(N64);
-    assert_budgets_with(&o, SHORTFALLS);
-    assert_kappa_bounds(&o, KAPPA_BOUNDS);
-}
-
-#[test]
-fn piinc_f32() {
-    assert_budgets_with(&run_pi::<f32>(N32), SHORTFALLS);
+    // (KAPPA_BOUNDS lists f64 sets only: on the f32 outcomes it checks nothing)
+    piinc_f64, piinc_f32: run_pi() + KAPPA_BOUNDS;
 }
 
 /// Continuity where a peer (scipy's ellipeinc) jumps: across 1e-14 steps of φ at the
@@ -272,17 +258,8 @@ fn typed_errors() {
     assert_eq!(ell::ellip_piinc_c(1.0f32, 0.0, 2.0, 0.5), Ok(f32::INFINITY));
 }
 
-/// The long sweep: 20× the points of every set, both precisions. Run with
-/// `cargo test -p host-tests --test elliptic_legendre -- --ignored --nocapture`.
-#[test]
-#[ignore]
-fn sweep_long() {
-    let mut all = run_fe::<f64>(20 * N64, "f");
-    all.extend(run_fe::<f64>(20 * N64, "e"));
-    all.extend(run_pi::<f64>(20 * N64));
-    all.extend(run_fe::<f32>(20 * N32, "f"));
-    all.extend(run_fe::<f32>(20 * N32, "e"));
-    all.extend(run_pi::<f32>(20 * N32));
-    assert_budgets_with(&all, SHORTFALLS);
-    assert_kappa_bounds(&all, KAPPA_BOUNDS);
+host_tests::elliptic_long_sweep! {
+    /// The long sweep: 20× the points of every set, both precisions. Run with
+    /// `cargo test -p host-tests --test elliptic_legendre -- --ignored --nocapture`.
+    sweep_long: run_fe("f"), run_fe("e"), run_pi() + KAPPA_BOUNDS
 }
