@@ -250,7 +250,14 @@ fn piinc_ntrans<T: Real>(s: T, c: T, c2: T, d2: T, n: T, nc: T, m: T, mc: T) -> 
     };
     let x = s * c / d2.sqrt();
     let mmn = m - n;
-    let w = (rn * mmn.abs()).sqrt() * x.abs();
+    let kw = (rn * mmn.abs()).sqrt();
+    let w = kw * x.abs();
+    if !w.is_finite() && mmn > T::ZERO {
+        // Δ → 0 (m > 1 at m sin²φ = 1, where Δ² may round to 0) or w beyond the range: X·atan(w)/w
+        // = sgn(X) atan(w)/√((−n/(1−n))(m−n)) with atan(∞) = π/2; X·0 gave NaN (f32
+        // Π(−2; −1.14e-13 | 7.7e25))
+        return f / omn + t2 + rn * (T::FRAC_PI_2 / kw).copysign(x);
+    }
     let ratio = if w == T::ZERO {
         T::ONE
     } else if mmn > T::ZERO {

@@ -539,6 +539,37 @@ fn rj_huge_p_f32_f64() {
     rj_huge_p::<f64>();
 }
 
+/// Π(n; φ|m) for n < −1/2 at the edge m sin²φ = 1 of the m > 1 domain, where Δ² may round to
+/// 0 and X = sin φ cos φ/Δ is infinite (the fuzz finding f32 Π(−2; −1.14e-13 | 7.7e25) was
+/// NaN): finite, with φ's sign, and |Π| ≤ |F(φ|m)| (1/(1 − n sin²θ) ≤ 1 under the integral).
+fn piinc_negative_n_domain_edge<T: Real>() {
+    for phi in [-1.136_868_4e-13, 1e-13, 3e-7, 1e-3, -0.3] {
+        let phi = T::c(phi);
+        let s = phi.sin();
+        let m0 = T::ONE / (s * s);
+        for j in -4i32..=4 {
+            let m = m0 * (T::ONE + T::from_i32(j) * T::EPS);
+            for n in [-0.75, -2.0, -1e3, -1e30] {
+                let n = T::c(n);
+                let (Ok(v), Ok(f)) = (ellip_piinc(n, phi, m), ellip_f(phi, m)) else {
+                    continue;
+                };
+                let bound = f.abs() * (T::ONE + T::c(4.0) * T::EPS);
+                assert!(
+                    v.is_finite() && v.signum() == phi.signum() && v.abs() <= bound,
+                    "{n:e} {phi:e} {m:e}: {v:e} (F {f:e})"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn piinc_negative_n_domain_edge_f32_f64() {
+    piinc_negative_n_domain_edge::<f32>();
+    piinc_negative_n_domain_edge::<f64>();
+}
+
 /// Π(n; ±0|m) = ±0 for any n and m, also where n and m are near the largest finite values and
 /// the transformations' quotients overflow (the fuzz finding f32 Π(−2.6e38; −0 | 2.6e38),
 /// which was NaN).
