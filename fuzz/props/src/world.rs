@@ -14,7 +14,7 @@
 //! continuity |r(σ + h) − r(σ)| ≤ h + 2·64 eps·max(L, |σ|) + eps·(|r(σ)| + |r(σ + h)|) for
 //! h = L/1024 (two positions each within the position budget, each rounded to the output format;
 //! for t ∥ F ∥ M (any kind whose F and M lie along ±t within 1e-3) with |M|² ≤ 4K0|F| the budget is world_ivp's
-//! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor, or 1/√max(dc, ε)
+//! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor, or 4/√max(dc, ε)
 //! eps at a distance dc = ||M|²/(4K0|F|) − 1| from the critical twist (a double root that a
 //! change δ splits by √δ), if larger; above the critical
 //! twist, F̂ and M̂ within 1e-3 of t, the SHORTFALL of its set "t, F, M tilted, nearly
@@ -326,11 +326,13 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
         // Next to the critical twist itself the floor is larger: there the straight rod's
         // linearization has a double root, which a relative change δ of the state splits by
         // √δ, moving the positions by about √δ·max(L, |σ|). At a distance dc = ||M|²/(4K0|F|)
-        // − 1| from it a change of ε moves them by ε/(2√dc), up to √ε at dc ≤ ε: the floor
-        // is 1/√max(dc, ε) eps. Measured at |M|² = 4K0|F| to the rounding (fuzz finding
-        // aligned-exact-critical-continuity-f64-1): ε changes of |F|, |M| or K0 move
-        // r(σ) by 2^26 eps·max(L, |σ|) = √ε·max(L, |σ|) in f64 for σ from L to 1024 L,
-        // and r(σ + h) − r(σ) exceeded h by 4e6 eps there.
+        // − 1| from it a change δ moves them by δ/(2√dc), up to √δ at dc ≤ δ. Measured at
+        // |M|² = 4K0|F| to the rounding (fuzz finding aligned-exact-critical-continuity-f64-1):
+        // a change of ε in |F|, |M| or K0 moves r(σ) by 2^26 eps·max(L, |σ|) = √ε·max(L, |σ|)
+        // in f64 for σ from L to 1024 L. The state reaches the kernel with δ up to 16ε (the
+        // roundings of t, F, M, K0 and of the ratio as the kernel forms it), so the floor is
+        // 4/√max(dc, ε) eps (aligned-exact-critical-continuity-f64-2: r(σ + h) − r(σ)
+        // exceeded h by 2.8 √ε·L, at least 1.4 √ε·L per point, where 1/√ε was taken).
         let dc = (mm2 / (4.0 * k0 * fm) - 1.0).abs().max(eps);
         let pos_budget = if tilted && critical {
             let table = if T::MANTISSA_DIGITS == 24 {
@@ -338,7 +340,7 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
             } else {
                 1.5e6
             };
-            f64::max(table, 1.0 / dc.sqrt())
+            f64::max(table, 4.0 / dc.sqrt())
         } else if tilted && T::MANTISSA_DIGITS > 24 {
             1.64e4
         } else {
