@@ -14,10 +14,18 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use elastica::Rod;
-use plotters::element::DashedPathElement;
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::element::{DashedPathElement, Drawable, PointCollection};
 use plotters::prelude::*;
 
 type Res = Result<(), String>;
+/// A figure's drawing area (the whole SVG, or one panel of it).
+type Area<'b> = DrawingArea<SVGBackend<'b>, Shift>;
+/// A point of the SVG, in pixels.
+type Px = (i32, i32);
+/// A chart with linear axes on an SVG.
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// The figures `elastica figure` draws.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -130,6 +138,142 @@ fn diverging(t: f64) -> RGBColor {
     lerp(&C, t)
 }
 
+/// A white SVG canvas of `size` pixels at `path`.
+fn canvas(path: &Path, size: (u32, u32)) -> Result<Area<'_>, String> {
+    let root = SVGBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(e)?;
+    Ok(root)
+}
+
+/// The chart of a single-panel figure: caption at `font` pt, 20 px margin, axis label areas of
+/// 60 px (x) and 80 px (y).
+fn chart<'a, 'b>(
+    root: &'a Area<'b>,
+    caption: impl AsRef<str>,
+    font: i32,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+) -> Result<Chart<'a, 'b>, String> {
+    ChartBuilder::on(root)
+        .caption(caption, ("sans-serif", font))
+        .margin(20)
+        .x_label_area_size(60)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x, y)
+        .map_err(e)
+}
+
+/// Axis titles at `desc` pt and tick labels at `tick` pt; `grid` is `Mesh::Full` (light lines),
+/// `Mesh::Off` (none) or `Mesh::White` (drawn white).
+fn axes(
+    chart: &mut Chart,
+    x_desc: &str,
+    y_desc: &str,
+    (desc, tick): (i32, i32),
+    grid: Mesh,
+) -> Res {
+    let mut m = chart.configure_mesh();
+    m.x_desc(x_desc)
+        .y_desc(y_desc)
+        .axis_desc_style(("sans-serif", desc))
+        .label_style(("sans-serif", tick));
+    match grid {
+        Mesh::Full => {}
+        Mesh::Off => {
+            m.disable_mesh();
+        }
+        Mesh::White => {
+            m.light_line_style(WHITE);
+        }
+    }
+    m.draw().map_err(e)
+}
+
+/// The grid behind a chart (see [`axes`]).
+#[derive(Clone, Copy)]
+enum Mesh {
+    Full,
+    Off,
+    White,
+}
+
+/// The legend box at `pos`, labels at `font` pt on white of opacity `bg`, framed in black.
+fn legend<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    pos: SeriesLabelPosition,
+    font: i32,
+    bg: f64,
+) -> Res {
+    chart
+        .configure_series_labels()
+        .position(pos)
+        .label_font(("sans-serif", font))
+        .background_style(WHITE.mix(bg))
+        .border_style(BLACK_)
+        .draw()
+        .map_err(e)
+}
+
+/// Draws `elements` (the segments of one curve) as one series whose legend entry is `label`
+/// with the sample `key`; draws nothing, and lists nothing, when there are no elements.
+fn curve<'a, 'b, E, K>(
+    chart: &mut Chart<'a, 'b>,
+    elements: impl IntoIterator<Item = E>,
+    label: impl Into<String>,
+    key: impl Fn(Px) -> K + 'a,
+) -> Res
+where
+    E: Drawable<SVGBackend<'b>>,
+    for<'c> &'c E: PointCollection<'c, (f64, f64)>,
+    K: IntoDynElement<'a, SVGBackend<'b>, Px>,
+{
+    let mut it = elements.into_iter().peekable();
+    if it.peek().is_some() {
+        chart.draw_series(it).map_err(e)?.label(label).legend(key);
+    }
+    Ok(())
+}
+
+/// A legend entry with nothing drawn in the chart.
+fn key_only<'a, 'b, K: IntoDynElement<'a, SVGBackend<'b>, Px>>(
+    chart: &mut Chart<'a, 'b>,
+    label: impl Into<String>,
+    key: impl Fn(Px) -> K + 'a,
+) -> Res {
+    chart
+        .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+        .map_err(e)?
+        .label(label)
+        .legend(key);
+    Ok(())
+}
+
+/// Legend sample of a line: 24 px of `style`.
+fn line_key(style: ShapeStyle) -> impl Fn(Px) -> PathElement<Px> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style)
+}
+
+/// Legend sample of a dashed line: 24 px of `style`, dashes of `dash` px 4 px apart.
+fn dashed_key(
+    dash: i32,
+    style: ShapeStyle,
+) -> impl Fn(Px) -> DashedPathElement<std::vec::IntoIter<Px>, i32> {
+    move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], dash, 4, style)
+}
+
+/// Legend sample of a colour: a filled box `w` px wide and `2 h` px high.
+fn box_key(w: i32, h: i32, c: RGBColor) -> impl Fn(Px) -> Rectangle<Px> {
+    move |(x, y)| Rectangle::new([(x, y - h), (x + w, y + h)], c.filled())
+}
+
+/// Ends the line being built: keeps it in `segs` if it has two points or more.
+fn flush(segs: &mut Vec<Vec<(f64, f64)>>, cur: &mut Vec<(f64, f64)>) {
+    if cur.len() > 1 {
+        segs.push(std::mem::take(cur));
+    }
+    cur.clear();
+}
+
 /// Contiguous runs of finite points (a `None` breaks the line).
 fn runs(pts: &[(f64, Option<f64>)]) -> Vec<Vec<(f64, f64)>> {
     let mut out = vec![];
@@ -137,17 +281,10 @@ fn runs(pts: &[(f64, Option<f64>)]) -> Vec<Vec<(f64, f64)>> {
     for &(x, y) in pts {
         match y {
             Some(y) if y.is_finite() => cur.push((x, y)),
-            _ => {
-                if cur.len() > 1 {
-                    out.push(std::mem::take(&mut cur));
-                }
-                cur.clear();
-            }
+            _ => flush(&mut out, &mut cur),
         }
     }
-    if cur.len() > 1 {
-        out.push(cur);
-    }
+    flush(&mut out, &mut cur);
     out
 }
 
@@ -179,61 +316,45 @@ fn domain(path: &Path) -> Res {
         curves.push((amin, alow));
     }
     let (y0, y1) = (-3.5, 5.0);
-    let root = SVGBackend::new(path, (1200, 800)).into_drawing_area();
-    root.fill(&WHITE).map_err(e)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Domain of definition a ≥ a_Min(λ, tP) (solid) and a_Low(λ, tP) (dashed), eq. 3.6–3.8",
-            ("sans-serif", 24),
-        )
-        .margin(20)
-        .x_label_area_size(60)
-        .y_label_area_size(80)
-        .build_cartesian_2d(l0..l1, y0..y1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc("λ  (dimensionless axial moment, eq. 2.21)")
-        .y_desc("a  (dimensionless, eq. 2.21)")
-        .axis_desc_style(("sans-serif", 20))
-        .label_style(("sans-serif", 16))
-        .draw()
-        .map_err(e)?;
+    let root = canvas(path, (1200, 800))?;
+    let mut chart = chart(
+        &root,
+        "Domain of definition a ≥ a_Min(λ, tP) (solid) and a_Low(λ, tP) (dashed), eq. 3.6–3.8",
+        24,
+        l0..l1,
+        y0..y1,
+    )?;
+    axes(
+        &mut chart,
+        "λ  (dimensionless axial moment, eq. 2.21)",
+        "a  (dimensionless, eq. 2.21)",
+        (20, 16),
+        Mesh::Full,
+    )?;
     let clip = |v: Vec<(f64, f64)>| -> Vec<(f64, f64)> {
         v.into_iter().map(|(x, y)| (x, y.clamp(y0, y1))).collect()
     };
     for (i, ((amin, alow), &(label, _))) in curves.iter().zip(&cases).enumerate() {
-        let c = TAB[i];
-        let w = if i == 0 { 4 } else { 2 };
-        for (j, r) in runs(amin).into_iter().enumerate() {
-            let s = chart
-                .draw_series(LineSeries::new(clip(r), c.stroke_width(w)))
-                .map_err(e)?;
-            if j == 0 {
-                s.label(format!("a_Min, {label}")).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(w))
-                });
-            }
-        }
-        for (j, r) in runs(alow).into_iter().enumerate() {
-            let s = chart
-                .draw_series(DashedLineSeries::new(clip(r), 8, 5, c.stroke_width(2)))
-                .map_err(e)?;
-            if j == 0 {
-                s.label(format!("a_Low, {label}")).legend(move |(x, y)| {
-                    DashedPathElement::new(vec![(x, y), (x + 24, y)], 6, 4, c.stroke_width(2))
-                });
-            }
-        }
+        let solid = TAB[i].stroke_width(if i == 0 { 4 } else { 2 });
+        let dashed = TAB[i].stroke_width(2);
+        curve(
+            &mut chart,
+            runs(amin)
+                .into_iter()
+                .flat_map(|r| LineSeries::new(clip(r), solid)),
+            format!("a_Min, {label}"),
+            line_key(solid),
+        )?;
+        curve(
+            &mut chart,
+            runs(alow)
+                .into_iter()
+                .flat_map(|r| DashedLineSeries::new(clip(r), 8, 5, dashed)),
+            format!("a_Low, {label}"),
+            dashed_key(6, dashed),
+        )?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font(("sans-serif", 16))
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK_)
-        .draw()
-        .map_err(e)?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight, 16, 0.9)?;
     root.present().map_err(e)
 }
 
@@ -242,7 +363,7 @@ fn domain(path: &Path) -> Res {
 
 /// One heat map with a colour bar in `area`.
 fn heat_map(
-    area: &DrawingArea<SVGBackend, plotters::coord::Shift>,
+    area: &Area,
     title: &str,
     bar_desc: &str,
     cells: &[(f64, f64, Option<f64>)],
@@ -262,15 +383,13 @@ fn heat_map(
         .y_label_area_size(65)
         .build_cartesian_2d(-3.0..3.0, -3.0..3.0)
         .map_err(e)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("λ  (dimensionless axial moment)")
-        .y_desc("tP  (dimensionless twist moment)")
-        .axis_desc_style(("sans-serif", 18))
-        .label_style(("sans-serif", 15))
-        .draw()
-        .map_err(e)?;
+    axes(
+        &mut chart,
+        "λ  (dimensionless axial moment)",
+        "tP  (dimensionless twist moment)",
+        (18, 15),
+        Mesh::Off,
+    )?;
     let grey = RGBColor(190, 190, 190);
     chart
         .draw_series(cells.iter().map(|&(x, y, v)| {
@@ -279,31 +398,17 @@ fn heat_map(
         }))
         .map_err(e)?;
     // tP = λ (Fig. 2 line) for orientation
-    chart
-        .draw_series(DashedLineSeries::new(
-            vec![(-3.0, -3.0), (3.0, 3.0)],
-            6,
-            5,
-            BLACK_.stroke_width(1),
-        ))
-        .map_err(e)?
-        .label("tP = λ")
-        .legend(|(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 6, 4, BLACK_));
+    let thin = BLACK_.stroke_width(1);
+    curve(
+        &mut chart,
+        DashedLineSeries::new(vec![(-3.0, -3.0), (3.0, 3.0)], 6, 5, thin),
+        "tP = λ",
+        dashed_key(6, thin),
+    )?;
     if !note.is_empty() {
-        chart
-            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-            .map_err(e)?
-            .label(note)
-            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], grey.filled()));
+        key_only(&mut chart, note, box_key(16, 6, grey))?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .label_font(("sans-serif", 15))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK_)
-        .draw()
-        .map_err(e)?;
+    legend(&mut chart, SeriesLabelPosition::UpperLeft, 15, 0.85)?;
     let mut cb = ChartBuilder::on(&bar)
         .margin_top(50)
         .margin_bottom(70)
@@ -355,9 +460,8 @@ fn helix_maps(path: &Path) -> Res {
         .iter()
         .map(|&(l, t, p)| (l, t, p.map(|p| p.clamp(-pcap, pcap))))
         .collect();
-    let root = SVGBackend::new(path, (1800, 820)).into_drawing_area();
-    root.fill(&WHITE).map_err(e)?;
-    let root = root
+    let root = canvas(path, (1800, 820))?
+
         .titled(
             "Helices on the domain bound a = a_Min(λ, tP) (Table II, Fig. 4): radius ρ0 and pitch p_z",
             ("sans-serif", 26),
@@ -428,10 +532,7 @@ fn p_h(path: &Path) -> Res {
                 (Some(p), Some(c)) if p.is_finite() => {
                     let crossed = prev.is_some_and(|(_, _, c0)| (c0 < 0.0) != (c < 0.0));
                     if crossed {
-                        if cur.len() > 1 {
-                            segs.push(std::mem::take(&mut cur));
-                        }
-                        cur.clear();
+                        flush(&mut segs, &mut cur);
                     }
                     let inside = p.abs() <= ycap;
                     let prev_inside = prev.is_some_and(|(_, p0, _)| p0.abs() <= ycap);
@@ -444,61 +545,42 @@ fn p_h(path: &Path) -> Res {
                         cur.push((a, p));
                     } else if prev_inside && !crossed {
                         cur.push((a, p.clamp(-ycap, ycap)));
-                        if cur.len() > 1 {
-                            segs.push(std::mem::take(&mut cur));
-                        }
-                        cur.clear();
+                        flush(&mut segs, &mut cur);
                     }
                     prev = Some((a, p, c));
                 }
                 _ => {
-                    if cur.len() > 1 {
-                        segs.push(std::mem::take(&mut cur));
-                    }
-                    cur.clear();
+                    flush(&mut segs, &mut cur);
                     prev = None;
                 }
             }
         }
-        if cur.len() > 1 {
-            segs.push(cur);
-        }
+        flush(&mut segs, &mut cur);
         branches.push(segs);
     }
-    let root = SVGBackend::new(path, (1200, 800)).into_drawing_area();
-    root.fill(&WHITE).map_err(e)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("Core-helix pitch p_H(a) on the envelope branches k = 1..4, ρH = {rh}, ρG = {rg} (Fig. 9)"),
-            ("sans-serif", 24),
-        )
-        .margin(20)
-        .x_label_area_size(60)
-        .y_label_area_size(80)
-        .build_cartesian_2d(a0..a1, -ycap..ycap)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc("a  (dimensionless, eq. 2.21)")
-        .y_desc("p_H  (units of √(K0/F); clipped to ±50)")
-        .axis_desc_style(("sans-serif", 20))
-        .label_style(("sans-serif", 16))
-        .draw()
-        .map_err(e)?;
+    let root = canvas(path, (1200, 800))?;
+    let mut chart = chart(
+        &root,
+        format!("Core-helix pitch p_H(a) on the envelope branches k = 1..4, ρH = {rh}, ρG = {rg} (Fig. 9)"),
+        24,
+        a0..a1,
+        -ycap..ycap,
+    )?;
+    axes(
+        &mut chart,
+        "a  (dimensionless, eq. 2.21)",
+        "p_H  (units of √(K0/F); clipped to ±50)",
+        (20, 16),
+        Mesh::Full,
+    )?;
     for (i, segs) in branches.iter().enumerate() {
-        let c = TAB[i];
-        let w = if i < 2 { 3 } else { 2 };
-        for (j, s) in segs.iter().enumerate() {
-            let ser = chart
-                .draw_series(LineSeries::new(s.clone(), c.stroke_width(w)))
-                .map_err(e)?;
-            if j == 0 {
-                ser.label(format!("branch k = {}", i + 1))
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(w))
-                    });
-            }
-        }
+        let style = TAB[i].stroke_width(if i < 2 { 3 } else { 2 });
+        curve(
+            &mut chart,
+            segs.iter().flat_map(|s| LineSeries::new(s.clone(), style)),
+            format!("branch k = {}", i + 1),
+            line_key(style),
+        )?;
         if segs.is_empty() {
             eprintln!("figure p-h: branch k = {} absent on [{a0}, {a1}]", i + 1);
         }
@@ -514,28 +596,18 @@ fn p_h(path: &Path) -> Res {
             None => merged.push((format!("{k}"), a)),
         }
     }
+    let thin = BLACK_.stroke_width(1);
     for (ks, a) in merged {
-        let s = chart
-            .draw_series(DashedLineSeries::new(
-                vec![(a, -ycap), (a, ycap)],
-                8,
-                6,
-                BLACK_.stroke_width(1),
-            ))
-            .map_err(e)?;
         let lab = format!("asymptote c_φ = 0, k = {ks}: a = {a:.12}");
         eprintln!("figure p-h: {lab}");
-        s.label(lab)
-            .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 6, 4, BLACK_));
+        curve(
+            &mut chart,
+            DashedLineSeries::new(vec![(a, -ycap), (a, ycap)], 8, 6, thin),
+            lab,
+            dashed_key(6, thin),
+        )?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .label_font(("sans-serif", 16))
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK_)
-        .draw()
-        .map_err(e)?;
+    legend(&mut chart, SeriesLabelPosition::UpperLeft, 16, 0.9)?;
     root.present().map_err(e)
 }
 
@@ -587,27 +659,21 @@ fn chirality(path: &Path) -> Res {
     let amin: Vec<(f64, Option<f64>)> = lin(l0, l1, 601)
         .map(|l| (l, elastica::a_min(l, tp).ok()))
         .collect();
-    let root = SVGBackend::new(path, (1300, 850)).into_drawing_area();
-    root.fill(&WHITE).map_err(e)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("Chirality classes {{S_H, S_G, S_P}} over (λ, a) at tP = {tp} (Sec. V A 4, Fig. 8 style)"),
-            ("sans-serif", 24),
-        )
-        .margin(20)
-        .x_label_area_size(60)
-        .y_label_area_size(80)
-        .build_cartesian_2d(l0..l1, a0..a1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("λ  (dimensionless axial moment)")
-        .y_desc("a  (dimensionless, eq. 2.21)")
-        .axis_desc_style(("sans-serif", 20))
-        .label_style(("sans-serif", 16))
-        .draw()
-        .map_err(e)?;
+    let root = canvas(path, (1300, 850))?;
+    let mut chart = chart(
+        &root,
+        format!("Chirality classes {{S_H, S_G, S_P}} over (λ, a) at tP = {tp} (Sec. V A 4, Fig. 8 style)"),
+        24,
+        l0..l1,
+        a0..a1,
+    )?;
+    axes(
+        &mut chart,
+        "λ  (dimensionless axial moment)",
+        "a  (dimensionless, eq. 2.21)",
+        (20, 16),
+        Mesh::Off,
+    )?;
     chart
         .draw_series(
             cells
@@ -621,40 +687,21 @@ fn chirality(path: &Path) -> Res {
             .map_err(e)?;
     }
     for &((sh, sg), c) in &classes {
-        chart
-            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-            .map_err(e)?
-            .label(format!(
-                "{{S_H, S_G, S_P}} = {{{}, {}, {}}}",
-                sign_str(sh),
-                sign_str(sg),
-                sign_str(s_p)
-            ))
-            .legend(move |(x, y)| Rectangle::new([(x, y - 7), (x + 18, y + 7)], c.filled()));
+        let label = format!(
+            "{{S_H, S_G, S_P}} = {{{}, {}, {}}}",
+            sign_str(sh),
+            sign_str(sg),
+            sign_str(s_p)
+        );
+        key_only(&mut chart, label, box_key(18, 7, c))?;
     }
-    chart
-        .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-        .map_err(e)?
-        .label("S_H or S_G = 0 (frontier, helix, or undefined)")
-        .legend(move |(x, y)| Rectangle::new([(x, y - 7), (x + 18, y + 7)], frontier.filled()));
-    chart
-        .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-        .map_err(e)?
-        .label("outside the domain (a < a_Min)")
-        .legend(move |(x, y)| Rectangle::new([(x, y - 7), (x + 18, y + 7)], outside.filled()));
-    chart
-        .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
-        .map_err(e)?
-        .label("a = a_Min(λ, tP) (helices)")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK_.stroke_width(2)));
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .label_font(("sans-serif", 16))
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK_)
-        .draw()
-        .map_err(e)?;
+    let frontier_label = "S_H or S_G = 0 (frontier, helix, or undefined)";
+    key_only(&mut chart, frontier_label, box_key(18, 7, frontier))?;
+    let outside_label = "outside the domain (a < a_Min)";
+    key_only(&mut chart, outside_label, box_key(18, 7, outside))?;
+    let helices = "a = a_Min(λ, tP) (helices)";
+    key_only(&mut chart, helices, line_key(BLACK_.stroke_width(2)))?;
+    legend(&mut chart, SeriesLabelPosition::LowerRight, 16, 0.9)?;
     root.present().map_err(e)
 }
 
@@ -708,63 +755,53 @@ fn rod(path: &Path) -> Res {
     let (uc, vc) = ((u0 + u1) / 2.0, (v0 + v1) / 2.0);
     let (u0, u1) = (uc - span * pw / 2.0, uc + span * pw / 2.0);
     let (v0, v1) = (vc - span * ph / 2.0, vc + span * ph / 2.0);
-    let root = SVGBackend::new(path, (1000, 1000)).into_drawing_area();
-    root.fill(&WHITE).map_err(e)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "Rod (λ, tP, a) = ({lambda}, {tp}, {a}), 3 periods: core helix and tube (Fig. 6 style); class {{{}, {}, {}}}",
-                sign_str(ch.s_h),
-                sign_str(ch.s_g),
-                sign_str(ch.s_p)
-            ),
-            ("sans-serif", 20),
-        )
-        .margin(20)
-        .x_label_area_size(60)
-        .y_label_area_size(80)
-        .build_cartesian_2d(u0..u1, v0..v1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .light_line_style(WHITE)
-        .x_desc("isometric u = (x − y)/√2  (units of √(K0/F))")
-        .y_desc("isometric v = (2z − x − y)/√6  (units of √(K0/F))")
-        .axis_desc_style(("sans-serif", 18))
-        .label_style(("sans-serif", 15))
-        .draw()
-        .map_err(e)?;
-    let tube_c = RGBColor(170, 170, 170);
-    for (i, cc) in circles.iter().enumerate() {
-        let s = chart
-            .draw_series(LineSeries::new(cc.clone(), tube_c.stroke_width(1)))
-            .map_err(e)?;
-        if i == 0 {
-            s.label(format!(
-                "tube circles, radius ρG = {:.4} (eq. 5.9)",
-                h.rho_g
-            ))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], tube_c));
-        }
-    }
-    let rc = TAB[0];
-    chart
-        .draw_series(LineSeries::new(trajectory, rc.stroke_width(3)))
-        .map_err(e)?
-        .label("rod r(s), s ∈ [0, 3 s_per]")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], rc.stroke_width(3)));
-    let hc = TAB[1];
+    let root = canvas(path, (1000, 1000))?;
+    let mut chart = chart(
+        &root,
+        format!(
+            "Rod (λ, tP, a) = ({lambda}, {tp}, {a}), 3 periods: core helix and tube (Fig. 6 style); class {{{}, {}, {}}}",
+            sign_str(ch.s_h),
+            sign_str(ch.s_g),
+            sign_str(ch.s_p)
+        ),
+        20,
+        u0..u1,
+        v0..v1,
+    )?;
+    axes(
+        &mut chart,
+        "isometric u = (x − y)/√2  (units of √(K0/F))",
+        "isometric v = (2z − x − y)/√6  (units of √(K0/F))",
+        (18, 15),
+        Mesh::White,
+    )?;
+    let tube = RGBColor(170, 170, 170).stroke_width(1);
+    curve(
+        &mut chart,
+        circles
+            .iter()
+            .flat_map(|cc| LineSeries::new(cc.clone(), tube)),
+        format!("tube circles, radius ρG = {:.4} (eq. 5.9)", h.rho_g),
+        line_key(tube),
+    )?;
+    let rod_style = TAB[0].stroke_width(3);
+    curve(
+        &mut chart,
+        LineSeries::new(trajectory, rod_style),
+        "rod r(s), s ∈ [0, 3 s_per]",
+        line_key(rod_style),
+    )?;
+    let helix_style = TAB[1].stroke_width(3);
     let p_h = h.p_h.map_or("∞".to_string(), |p| format!("{p:.4}"));
-    chart
-        .draw_series(DashedLineSeries::new(core, 10, 6, hc.stroke_width(3)))
-        .map_err(e)?
-        .label(format!(
+    curve(
+        &mut chart,
+        DashedLineSeries::new(core, 10, 6, helix_style),
+        format!(
             "core helix r_H(s_H), ρH = {:.4}, p_H = {p_h} (eq. 5.2)",
             h.rho_h
-        ))
-        .legend(move |(x, y)| {
-            DashedPathElement::new(vec![(x, y), (x + 24, y)], 8, 4, hc.stroke_width(3))
-        });
+        ),
+        dashed_key(8, helix_style),
+    )?;
     // axis triad at the lower-left corner
     let len = span * 90.0;
     let o = (u0 + span * 110.0, v0 + span * 70.0);
@@ -786,13 +823,6 @@ fn rod(path: &Path) -> Res {
             )))
             .map_err(e)?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .label_font(("sans-serif", 15))
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK_)
-        .draw()
-        .map_err(e)?;
+    legend(&mut chart, SeriesLabelPosition::UpperLeft, 15, 0.9)?;
     root.present().map_err(e)
 }
