@@ -117,32 +117,9 @@ impl Table {
     }
 }
 
+/// The ulp of T at `hi` (host_tests::ulp::ulp_of at the f64 value `hi`), as f64 (a power of two).
 fn ulp_of<T: Real>(hi: f64) -> f64 {
-    let p = T::MANTISSA_DIGITS as i32;
-    let emin = T::MIN_POSITIVE.to_f64().log2().round() as i32 + 1;
-    let e = if hi == 0.0 || !hi.is_finite() {
-        emin
-    } else {
-        let (_, e) = frexp(hi);
-        e.max(emin)
-    };
-    pow2(e - p)
-}
-
-/// 2^k exactly for −1074 ≤ k ≤ 1023 (`powi` underflows through its reciprocal below ≈ −1022).
-fn pow2(k: i32) -> f64 {
-    if k >= -1022 {
-        f64::from_bits(((k.min(1023) + 1023) as u64) << 52)
-    } else {
-        f64::from_bits(1u64 << (k + 1074).max(0))
-    }
-}
-
-/// hi = f · 2^e with 0.5 ≤ |f| < 1.
-fn frexp(x: f64) -> (f64, i32) {
-    let f = Float::with_val(64, x);
-    let e = f.get_exp().unwrap();
-    (x / pow2(e), e)
+    host_tests::ulp::ulp_of::<T>(&Float::with_val(PREC, hi)).to_f64()
 }
 
 /// Conditioning bound (ulps of T at r) of the root r of the exact polynomial c (highest degree
