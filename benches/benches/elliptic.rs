@@ -34,15 +34,16 @@ fn group<'a>(c: &'a mut Criterion, name: &str, prec: &str) -> BenchmarkGroup<'a,
     g
 }
 
-/// A group with `elastica` and `ellip` on the same set.
-macro_rules! pair {
-    ($c:expr, $name:literal, $prec:expr, $set:expr, $ours:expr, $peer:expr) => {{
+/// For each line `name, set, ours, peer;`: the group `name/prec` with `elastica` and `ellip`
+/// on the same set.
+macro_rules! pairs {
+    ($c:expr, $prec:expr; $($name:literal, $set:expr, $ours:expr, $peer:expr;)*) => {$({
         let pts = &$set;
         let mut g = group($c, $name, $prec);
         g.bench_function("elastica", |b| per_point(b, pts, $ours));
         g.bench_function("ellip", |b| per_point(b, pts, $peer));
         g.finish();
-    }};
+    })*};
 }
 
 /// Every elliptic group for one precision (one body, instantiated for f32 and f64).
@@ -59,76 +60,18 @@ macro_rules! elliptic_benches {
             let xy = cast::<$t, 2>(&sets::xy(N_POINTS));
             let u_m = cast::<$t, 2>(&sets::u_m(N_POINTS));
 
-            pair!(c, "ellip_k", prec, m, |[m]| ee::ellip_k(m), |[m]| {
-                ellip::ellipk(m)
-            });
-            pair!(c, "ellip_e", prec, m, |[m]| ee::ellip_e(m), |[m]| {
-                ellip::ellipe(m)
-            });
-            pair!(
-                c,
-                "ellip_pi",
-                prec,
-                n_m,
-                |[n, m]| ee::ellip_pi(n, m),
-                |[n, m]| ellip::ellippi(n, m)
-            );
-            pair!(
-                c,
-                "ellip_f",
-                prec,
-                phi_m,
-                |[p, m]| ee::ellip_f(p, m),
-                |[p, m]| ellip::ellipf(p, m)
-            );
-            pair!(
-                c,
-                "ellip_einc",
-                prec,
-                phi_m,
-                |[p, m]| ee::ellip_einc(p, m),
-                |[p, m]| ellip::ellipeinc(p, m)
-            );
-            pair!(
-                c,
-                "ellip_piinc",
-                prec,
-                n_phi_m,
-                |[n, p, m]| ee::ellip_piinc(n, p, m),
-                |[n, p, m]| ellip::ellippiinc(p, n, m)
-            );
-            pair!(
-                c,
-                "carlson_rf",
-                prec,
-                xyz,
-                |[x, y, z]| ee::carlson_rf(x, y, z),
-                |[x, y, z]| ellip::elliprf(x, y, z)
-            );
-            pair!(
-                c,
-                "carlson_rd",
-                prec,
-                xyz,
-                |[x, y, z]| ee::carlson_rd(x, y, z),
-                |[x, y, z]| ellip::elliprd(x, y, z)
-            );
-            pair!(
-                c,
-                "carlson_rj",
-                prec,
-                xyzp,
-                |[x, y, z, p]| ee::carlson_rj(x, y, z, p),
-                |[x, y, z, p]| ellip::elliprj(x, y, z, p)
-            );
-            pair!(
-                c,
-                "carlson_rc",
-                prec,
-                xy,
-                |[x, y]| ee::carlson_rc(x, y),
-                |[x, y]| ellip::elliprc(x, y)
-            );
+            pairs! { c, prec;
+                "ellip_k", m, |[m]| ee::ellip_k(m), |[m]| ellip::ellipk(m);
+                "ellip_e", m, |[m]| ee::ellip_e(m), |[m]| ellip::ellipe(m);
+                "ellip_pi", n_m, |[n, m]| ee::ellip_pi(n, m), |[n, m]| ellip::ellippi(n, m);
+                "ellip_f", phi_m, |[p, m]| ee::ellip_f(p, m), |[p, m]| ellip::ellipf(p, m);
+                "ellip_einc", phi_m, |[p, m]| ee::ellip_einc(p, m), |[p, m]| ellip::ellipeinc(p, m);
+                "ellip_piinc", n_phi_m, |[n, p, m]| ee::ellip_piinc(n, p, m), |[n, p, m]| ellip::ellippiinc(p, n, m);
+                "carlson_rf", xyz, |[x, y, z]| ee::carlson_rf(x, y, z), |[x, y, z]| ellip::elliprf(x, y, z);
+                "carlson_rd", xyz, |[x, y, z]| ee::carlson_rd(x, y, z), |[x, y, z]| ellip::elliprd(x, y, z);
+                "carlson_rj", xyzp, |[x, y, z, p]| ee::carlson_rj(x, y, z, p), |[x, y, z, p]| ellip::elliprj(x, y, z, p);
+                "carlson_rc", xy, |[x, y]| ee::carlson_rc(x, y), |[x, y]| ellip::elliprc(x, y);
+            }
 
             let mut g = group(c, "jacobi_sncndn", prec);
             g.bench_function("elastica", |b| {
@@ -163,22 +106,27 @@ fn batch_ns<T: Copy, const K: usize, R>(
     t.elapsed().as_secs_f64() * 1e9 / (passes * pts.len()) as f64
 }
 
+/// One batch each of F, ellip's F, E(φ), ellip's E(φ) on `pts`, in that order: ns per call.
+macro_rules! f_einc_round_of {
+    ($pts:expr) => {
+        [
+            batch_ns($pts, 20, |[p, m]| ee::ellip_f(p, m)),
+            batch_ns($pts, 20, |[p, m]| ellip::ellipf(p, m)),
+            batch_ns($pts, 20, |[p, m]| ee::ellip_einc(p, m)),
+            batch_ns($pts, 20, |[p, m]| ellip::ellipeinc(p, m)),
+        ]
+    };
+}
+
 /// The interleaved minimum-time table of F and E(φ) beside `ellip` (see the module docs).
 fn interleaved_report() {
     let p64 = cast::<f64, 2>(&sets::phi_m(N_POINTS));
     let p32 = cast::<f32, 2>(&sets::phi_m(N_POINTS));
     let mut best = [f64::INFINITY; 8];
     for _ in 0..150 {
-        let t = [
-            batch_ns(&p64, 20, |[p, m]| ee::ellip_f(p, m)),
-            batch_ns(&p64, 20, |[p, m]| ellip::ellipf(p, m)),
-            batch_ns(&p64, 20, |[p, m]| ee::ellip_einc(p, m)),
-            batch_ns(&p64, 20, |[p, m]| ellip::ellipeinc(p, m)),
-            batch_ns(&p32, 20, |[p, m]| ee::ellip_f(p, m)),
-            batch_ns(&p32, 20, |[p, m]| ellip::ellipf(p, m)),
-            batch_ns(&p32, 20, |[p, m]| ee::ellip_einc(p, m)),
-            batch_ns(&p32, 20, |[p, m]| ellip::ellipeinc(p, m)),
-        ];
+        let [a, b, c, d] = f_einc_round_of!(&p64);
+        let [e, f, g, h] = f_einc_round_of!(&p32);
+        let t = [a, b, c, d, e, f, g, h];
         for (b, v) in best.iter_mut().zip(t) {
             *b = b.min(v);
         }

@@ -82,8 +82,10 @@ fn race<T: Copy, R1, R2>(
     (a, b)
 }
 
-macro_rules! kernel {
-    ($want:expr, $label:literal, $file:literal, $t:ty, |$p:ident| $ours:expr, $peer:expr) => {{
+/// For each line `label, file, |p| ours, peer;` of the table: if `$want(label)`, the race of
+/// ours and the peer on both sets of `file_PREC.csv`, one printed line per set.
+macro_rules! kernels {
+    ($want:expr, $t:ty; $($label:literal, $file:literal, |$p:ident| $ours:expr, $peer:expr;)*) => {$({
         if $want($label) {
             let prec = stringify!($t);
             let rows = load(&format!("{}_{prec}", $file));
@@ -107,76 +109,23 @@ macro_rules! kernel {
                 );
             }
         }
-    }};
+    })*};
 }
 
+/// Every kernel in precision `$t`, in table order.
 macro_rules! all {
-    ($want:expr, $t:ty) => {{
-        kernel!(
-            $want,
-            "R_F",
-            "heldout_elliprf",
-            $t,
-            |p| ee::carlson_rf(p[0], p[1], p[2]),
-            ellip::elliprf(p[0], p[1], p[2])
-        );
-        kernel!(
-            $want,
-            "R_D",
-            "heldout_elliprd",
-            $t,
-            |p| ee::carlson_rd(p[0], p[1], p[2]),
-            ellip::elliprd(p[0], p[1], p[2])
-        );
-        kernel!(
-            $want,
-            "R_J",
-            "heldout_elliprj",
-            $t,
-            |p| ee::carlson_rj(p[0], p[1], p[2], p[3]),
-            ellip::elliprj(p[0], p[1], p[2], p[3])
-        );
-        kernel!(
-            $want,
-            "R_C",
-            "heldout_elliprc",
-            $t,
-            |p| ee::carlson_rc(p[0], p[1]),
-            ellip::elliprc(p[0], p[1])
-        );
-        kernel!(
-            $want,
-            "Pi(n|m)",
-            "heldout_ellippi",
-            $t,
-            |p| ee::ellip_pi(p[0], p[1]),
-            ellip::ellippi(p[0], p[1])
-        );
-        kernel!(
-            $want,
-            "F",
-            "heldout_ellipf",
-            $t,
-            |p| ee::ellip_f(p[0], p[1]),
-            ellip::ellipf(p[0], p[1])
-        );
-        kernel!(
-            $want,
-            "E(phi)",
-            "heldout_ellipeinc",
-            $t,
-            |p| ee::ellip_einc(p[0], p[1]),
-            ellip::ellipeinc(p[0], p[1])
-        );
-        kernel!(
-            $want,
-            "Pi(phi)",
-            "heldout_ellippiinc",
-            $t,
-            |p| ee::ellip_piinc(p[0], p[1], p[2]),
-            ellip::ellippiinc(p[1], p[0], p[2])
-        );
-    }};
+    ($want:expr, $t:ty) => {
+        kernels! { $want, $t;
+            "R_F", "heldout_elliprf", |p| ee::carlson_rf(p[0], p[1], p[2]), ellip::elliprf(p[0], p[1], p[2]);
+            "R_D", "heldout_elliprd", |p| ee::carlson_rd(p[0], p[1], p[2]), ellip::elliprd(p[0], p[1], p[2]);
+            "R_J", "heldout_elliprj", |p| ee::carlson_rj(p[0], p[1], p[2], p[3]), ellip::elliprj(p[0], p[1], p[2], p[3]);
+            "R_C", "heldout_elliprc", |p| ee::carlson_rc(p[0], p[1]), ellip::elliprc(p[0], p[1]);
+            "Pi(n|m)", "heldout_ellippi", |p| ee::ellip_pi(p[0], p[1]), ellip::ellippi(p[0], p[1]);
+            "F", "heldout_ellipf", |p| ee::ellip_f(p[0], p[1]), ellip::ellipf(p[0], p[1]);
+            "E(phi)", "heldout_ellipeinc", |p| ee::ellip_einc(p[0], p[1]), ellip::ellipeinc(p[0], p[1]);
+            "Pi(phi)", "heldout_ellippiinc", |p| ee::ellip_piinc(p[0], p[1], p[2]), ellip::ellippiinc(p[1], p[0], p[2]);
+        }
+    };
 }
 
 fn main() {
