@@ -634,17 +634,15 @@ pub fn f_mp(phi: &Float, m: &Float, mc: &Float) -> Float {
     v
 }
 
-/// E(φ|m) with m and m_c given.
-pub fn einc_mp(phi: &Float, m: &Float, mc: &Float) -> Float {
-    let r = reduce(phi, m, mc);
+/// The one pass of E(φ|m) and Π(n;φ|m) over the reduced amplitude `r` (s = sin φ_r,
+/// c² = cos² φ_r, d² = Δ²): ∫ t (s/2 + c1/(t + p)) / √((t + c²)(t + d²)(t + 1)) du by
+/// [`log_trap_abs`], with its h·Σ|terms|.
+fn one_pass(r: &Reduced, c1: Float, p: &Float) -> (Float, Float) {
     let one = fl(1.0);
-    let s3 = Float::with_val(PREC, r.s.square_ref()) * &r.s;
-    // One pass: s R_F − (m s³/3) R_D = ∫ t (s/2 − (m s³/2)/(t + 1)) / √(…) du.
     let c0 = Float::with_val(PREC, &r.s / 2u32);
-    let c1 = -Float::with_val(PREC, m * &s3) / 2u32;
-    let lin = [(c1, &one)];
+    let lin = [(c1, p)];
     let a = [&r.c2, &r.d2, &one];
-    let mut v = log_trap_with(
+    log_trap_abs(
         &Integrand {
             a: &a,
             c0,
@@ -652,7 +650,16 @@ pub fn einc_mp(phi: &Float, m: &Float, mc: &Float) -> Float {
         },
         LOG_TRAP_H,
         true,
-    );
+    )
+}
+
+/// E(φ|m) with m and m_c given.
+pub fn einc_mp(phi: &Float, m: &Float, mc: &Float) -> Float {
+    let r = reduce(phi, m, mc);
+    let s3 = Float::with_val(PREC, r.s.square_ref()) * &r.s;
+    // One pass: s R_F − (m s³/3) R_D = ∫ t (s/2 − (m s³/2)/(t + 1)) / √(…) du.
+    let c1 = -Float::with_val(PREC, m * &s3) / 2u32;
+    let (mut v, _) = one_pass(&r, c1, &fl(1.0));
     if r.k != 0 {
         v += e_agm_mp(mc) * (2 * r.k);
     }
@@ -667,24 +674,12 @@ pub fn piinc_mp(n: &Float, phi: &Float, m: &Float, mc: &Float) -> Float {
 /// [`piinc_mp`] with its cancellation factor κ.
 pub fn piinc_cond_mp(n: &Float, phi: &Float, m: &Float, mc: &Float) -> (Float, f64) {
     let r = reduce(phi, m, mc);
-    let one = fl(1.0);
     let s2 = Float::with_val(PREC, r.s.square_ref());
     let s3 = Float::with_val(PREC, &s2 * &r.s);
     let p = Float::with_val(PREC, 1u32 - Float::with_val(PREC, n * &s2));
     // One pass: s R_F + (n s³/3) R_J = ∫ t (s/2 + (n s³/2)/(t + p)) / √(…) du.
-    let c0 = Float::with_val(PREC, &r.s / 2u32);
     let c1 = Float::with_val(PREC, n * &s3) / 2u32;
-    let lin = [(c1, &p)];
-    let a = [&r.c2, &r.d2, &one];
-    let (mut v, mut abs) = log_trap_abs(
-        &Integrand {
-            a: &a,
-            c0,
-            lin: &lin,
-        },
-        LOG_TRAP_H,
-        true,
-    );
+    let (mut v, mut abs) = one_pass(&r, c1, &p);
     if r.k != 0 {
         let nc = Float::with_val(PREC, 1 - n);
         let (pc, kc) = pi_complete_cond_mp(&nc, mc);
