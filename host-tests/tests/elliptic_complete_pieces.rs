@@ -77,7 +77,7 @@ fn next_dn<T: Real>(x: T) -> T {
     x - x.abs() * T::EPS * T::c(0.25) * T::c(1.0 + 1e-3)
 }
 
-fn check<T: Real>() {
+fn seams<T: Real>() {
     let (m_pts, mc_pts) = seam_points::<T>();
     let mut worst = Vec::new();
     for (name, use_mc, is_e) in [
@@ -124,12 +124,4 @@ fn check<T: Real>() {
     }
 }
 
-#[test]
-fn seams_f64() {
-    check::<f64>();
-}
-
-#[test]
-fn seams_f32() {
-    check::<f32>();
-}
+host_tests::both_precisions!(seams);
