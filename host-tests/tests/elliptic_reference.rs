@@ -230,6 +230,32 @@ fn complete_pi_identities_and_definition() {
     eprintln!("complete Pi: definition, diagonal, 19.6.5: worst {worst:e}");
 }
 
+/// F(φ|m), E(φ|m) and Π(n;φ|m) for each n of `ns`: the MPFR references against the θ-rule
+/// quadrature `rule` of their definitions, within 1e-35 relative; the worst difference.
+fn f_e_pi(rule: &theta::Rule, phi: f64, m: f64, ns: &[f64]) -> f64 {
+    let mut worst = check(
+        &format!("F({phi},{m})"),
+        &mp::ellip_f(phi, m),
+        &theta::f(rule, phi, m),
+        1e-35,
+    );
+    worst = worst.max(check(
+        &format!("E({phi},{m})"),
+        &mp::ellip_einc(phi, m),
+        &theta::einc(rule, phi, m),
+        1e-35,
+    ));
+    for &n in ns {
+        worst = worst.max(check(
+            &format!("Pi({n};{phi},{m})"),
+            &mp::ellip_piinc(n, phi, m),
+            &theta::piinc(rule, n, phi, m),
+            1e-35,
+        ));
+    }
+    worst
+}
+
 #[test]
 fn legendre_incomplete_vs_definition() {
     let rule = theta::Rule::new(7);
@@ -247,26 +273,7 @@ fn legendre_incomplete_vs_definition() {
         (2.0e-9, 0.5),
     ];
     for (phi, m) in pts {
-        worst = worst.max(check(
-            &format!("F({phi},{m})"),
-            &mp::ellip_f(phi, m),
-            &theta::f(&rule, phi, m),
-            1e-35,
-        ));
-        worst = worst.max(check(
-            &format!("E({phi},{m})"),
-            &mp::ellip_einc(phi, m),
-            &theta::einc(&rule, phi, m),
-            1e-35,
-        ));
-        for n in [-2.0, 0.4, 0.95, m] {
-            worst = worst.max(check(
-                &format!("Pi({n};{phi},{m})"),
-                &mp::ellip_piinc(n, phi, m),
-                &theta::piinc(&rule, n, phi, m),
-                1e-35,
-            ));
-        }
+        worst = worst.max(f_e_pi(&rule, phi, m, &[-2.0, 0.4, 0.95, m]));
     }
     // Principal values (n sin²φ > 1; poles in several periods) and n > 1 below the pole.
     for (n, phi, m) in [
@@ -295,24 +302,7 @@ fn legendre_incomplete_vs_definition() {
         (1.0, 1.0),
         (-1.5, 1.0 - 1e-8),
     ] {
-        worst = worst.max(check(
-            &format!("F({phi},{m})"),
-            &mp::ellip_f(phi, m),
-            &theta::f(&rule8, phi, m),
-            1e-35,
-        ));
-        worst = worst.max(check(
-            &format!("E({phi},{m})"),
-            &mp::ellip_einc(phi, m),
-            &theta::einc(&rule8, phi, m),
-            1e-35,
-        ));
-        worst = worst.max(check(
-            &format!("Pi(0.99;{phi},{m})"),
-            &mp::ellip_piinc(0.99, phi, m),
-            &theta::piinc(&rule8, 0.99, phi, m),
-            1e-35,
-        ));
+        worst = worst.max(f_e_pi(&rule8, phi, m, &[0.99]));
     }
     // The diagonal n = m: Π(m;φ|m) = (E(φ|m) − m s c/Δ)/m_c (DLMF 19.6.13, k'² = m_c).
     for (phi, m) in [
