@@ -97,6 +97,16 @@ fn sign(r: &mut Rng) -> f64 {
     }
 }
 
+/// Four [`any_mag`] draws, in order.
+fn four_mags<T: Real>(r: &mut Rng) -> [f64; 4] {
+    [
+        any_mag::<T>(r),
+        any_mag::<T>(r),
+        any_mag::<T>(r),
+        any_mag::<T>(r),
+    ]
+}
+
 /// The largest decimal exponent usable in `T` (300 in f64, 37 in f32).
 fn dec_max<T: Real>() -> f64 {
     if T::MANTISSA_DIGITS == 24 {
@@ -108,25 +118,11 @@ fn dec_max<T: Real>() -> f64 {
 
 fn rj_sets<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
     let mut r = Rng::new(0xe001);
-    let spread = (0..n)
-        .map(|_| {
-            [
-                any_mag::<T>(&mut r),
-                any_mag::<T>(&mut r),
-                any_mag::<T>(&mut r),
-                any_mag::<T>(&mut r),
-            ]
-        })
-        .collect();
+    let spread = (0..n).map(|_| four_mags::<T>(&mut r)).collect();
     let mut r = Rng::new(0xe002);
     let one_zero = (0..n)
         .map(|i| {
-            let mut a = [
-                any_mag::<T>(&mut r),
-                any_mag::<T>(&mut r),
-                any_mag::<T>(&mut r),
-                any_mag::<T>(&mut r),
-            ];
+            let mut a = four_mags::<T>(&mut r);
             if let Some(v) = a.get_mut(i % 3) {
                 *v = 0.0;
             }
@@ -154,12 +150,8 @@ fn rj_sets<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
     let mut r = Rng::new(0xe004);
     let pv = (0..n)
         .map(|i| {
-            let mut a = [
-                any_mag::<T>(&mut r),
-                any_mag::<T>(&mut r),
-                any_mag::<T>(&mut r),
-                -any_mag::<T>(&mut r),
-            ];
+            let mut a = four_mags::<T>(&mut r);
+            a[3] = -a[3];
             if i % 3 == 0 {
                 if let Some(v) = a.get_mut(i % 2) {
                     *v = 0.0;
