@@ -292,16 +292,21 @@ fn pi_inc_sets<T: Real>(n: usize) -> Vec<Set<(f64, f64, f64)>> {
     ]
 }
 
+/// m uniform in [−1, 1] (30 %) or −10^k with k uniform in [0, dm].
+fn small_or_negative_m<T: Real>(r: &mut Rng, dm: f64) -> f64 {
+    if r.unit() < 0.3 {
+        rt::<T>(r.uniform(-1.0, 1.0))
+    } else {
+        -pow10::<T>(r, 0.0, dm)
+    }
+}
+
 fn pi_sets<T: Real>(n: usize) -> Vec<Set<(f64, f64)>> {
     let dm = dec_max::<T>();
     let mut r = Rng::new(0xe201);
     let neg_n = (0..n)
         .map(|_| {
-            let m = if r.unit() < 0.3 {
-                rt::<T>(r.uniform(-1.0, 1.0))
-            } else {
-                -pow10::<T>(&mut r, 0.0, dm)
-            };
+            let m = small_or_negative_m::<T>(&mut r, dm);
             (-pow10::<T>(&mut r, 1.0, dm), m)
         })
         .collect();
@@ -312,11 +317,7 @@ fn pi_sets<T: Real>(n: usize) -> Vec<Set<(f64, f64)>> {
     let mut r = Rng::new(0xe203);
     let big_n = (0..n)
         .map(|_| {
-            let m = if r.unit() < 0.3 {
-                rt::<T>(r.uniform(-1.0, 1.0))
-            } else {
-                -pow10::<T>(&mut r, 0.0, dm)
-            };
+            let m = small_or_negative_m::<T>(&mut r, dm);
             (pow10::<T>(&mut r, 1.0, dm), m)
         })
         .collect();
