@@ -144,20 +144,12 @@ fn complete_agm_vs_quadrature() {
         11.0, 1e10, 1e100, 1e300,
     ] {
         let mcf = fl(mc);
-        let k = mp::k_agm_mp(&mcf);
-        worst = worst.max(check(
-            &format!("K mc={mc:e}"),
-            &mp::k_quad_mp(&mcf),
-            &k,
-            TOL,
-        ));
-        let e = mp::e_agm_mp(&mcf);
-        worst = worst.max(check(
-            &format!("E mc={mc:e}"),
-            &mp::e_quad_mp(&mcf),
-            &e,
-            TOL,
-        ));
+        for (name, quad, agm) in [
+            ("K", mp::k_quad_mp(&mcf), mp::k_agm_mp(&mcf)),
+            ("E", mp::e_quad_mp(&mcf), mp::e_agm_mp(&mcf)),
+        ] {
+            worst = worst.max(check(&format!("{name} mc={mc:e}"), &quad, &agm, TOL));
+        }
     }
     // Legendre's relation E K' + E' K − K K' = π/2 (DLMF 19.7.1), m and m' = 1 − m.
     let half_pi = Float::with_val(PREC, Constant::Pi) / 2u32;
