@@ -135,24 +135,24 @@ fn run_mc_neg<T: Real>(npts: usize) -> Vec<(Outcome, f64)> {
     };
     let fl = |x: f64| Float::with_val(prec, x);
     let m_of = |mc: f64| Float::with_val(prec, 1 - fl(mc));
+    // F and E(φ) at exact m_c: the reference at (φ, 1 − m_c, m_c), the kernel at (φ, m_c).
+    type Mp = fn(&Float, &Float, &Float) -> Float;
+    let phi_mc = |name, budget, reference: Mp, kernel: fn(T, T) -> ell::Result<T>| {
+        let outcome = measure(
+            name,
+            &set,
+            |&(_, phi, mc)| (reference(&fl(phi), &m_of(mc), &fl(mc)), 1.0),
+            |&(_, phi, mc)| kernel(T::c(phi), T::c(mc)),
+        );
+        (outcome, budget)
+    };
     vec![
-        (
-            measure(
-                "ellip_f_mc",
-                &set,
-                |&(_, phi, mc)| (mp::f_mp(&fl(phi), &m_of(mc), &fl(mc)), 1.0),
-                |&(_, phi, mc)| ell::ellip_f_mc(T::c(phi), T::c(mc)),
-            ),
-            F_BUDGET,
-        ),
-        (
-            measure(
-                "ellip_einc_mc",
-                &set,
-                |&(_, phi, mc)| (mp::einc_mp(&fl(phi), &m_of(mc), &fl(mc)), 1.0),
-                |&(_, phi, mc)| ell::ellip_einc_mc(T::c(phi), T::c(mc)),
-            ),
+        phi_mc("ellip_f_mc", F_BUDGET, mp::f_mp, ell::ellip_f_mc),
+        phi_mc(
+            "ellip_einc_mc",
             EINC_BUDGET,
+            mp::einc_mp,
+            ell::ellip_einc_mc,
         ),
         (
             measure(
