@@ -122,6 +122,35 @@ pub fn real_roots(c: &[Float]) -> Vec<Float> {
     roots
 }
 
+/// One Newton step safeguarded by bisection on the bracket (lo, hi) of a sign change, at `prec`
+/// bits: the end with the sign of f(x) moves to x (`neg_lo`: f(lo) < 0), then the iterate is
+/// x − f(x)/f′(x), or the midpoint where f′(x) = 0 or the Newton iterate leaves (lo, hi).
+pub fn bracketed_newton_step(
+    x: &Float,
+    fx: &Float,
+    dfx: &Float,
+    lo: &mut Float,
+    hi: &mut Float,
+    neg_lo: bool,
+    prec: u32,
+) -> Float {
+    if fx.is_sign_negative() == neg_lo {
+        lo.clone_from(x);
+    } else {
+        hi.clone_from(x);
+    }
+    let xn = if dfx.is_zero() {
+        Float::with_val(prec, &*lo + &*hi) / 2u32
+    } else {
+        Float::with_val(prec, x - Float::with_val(prec, fx / dfx))
+    };
+    if xn > *lo && xn < *hi {
+        xn
+    } else {
+        Float::with_val(prec, &*lo + &*hi) / 2u32
+    }
+}
+
 /// Root in (l, r) where p(l) has sign `neg_left` and p(r) the other: bracketed Newton.
 fn bracketed(c: &[Float], mut l: Float, mut r: Float, neg_left: bool) -> Float {
     let dc = derivative(c);
@@ -131,20 +160,8 @@ fn bracketed(c: &[Float], mut l: Float, mut r: Float, neg_left: bool) -> Float {
         if p.is_zero() {
             return x;
         }
-        if p.is_sign_negative() == neg_left {
-            l = x.clone();
-        } else {
-            r = x.clone();
-        }
         let (dp, _) = eval(&dc, &x);
-        let mut nx = if dp.is_zero() {
-            Float::with_val(PREC, &l + &r) / 2u32
-        } else {
-            Float::with_val(PREC, &x - Float::with_val(PREC, &p / &dp))
-        };
-        if !(nx > l && nx < r) {
-            nx = Float::with_val(PREC, &l + &r) / 2u32;
-        }
+        let nx = bracketed_newton_step(&x, &p, &dp, &mut l, &mut r, neg_left, PREC);
         let diff = Float::with_val(PREC, &nx - &x).abs();
         let scale = Float::with_val(PREC, nx.abs_ref()) >> (PREC - 4);
         x = nx;

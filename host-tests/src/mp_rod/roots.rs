@@ -10,6 +10,7 @@
 //! with the differences u2 − u1, u3 − u1, u3 − u2 (taken at [`WP`], so they keep full relative
 //! accuracy near double roots). ε0 = 0 is factored exactly: q = u (u² + ε2 u + ε1).
 
+use crate::mp_poly::bracketed_newton_step;
 use rug::Float;
 use std::cmp::Ordering;
 
@@ -114,19 +115,7 @@ fn solve_bracket(c: &[Float], lo: &Float, hi: &Float, prec: u32) -> Float {
         if fx.is_zero() {
             return x;
         }
-        if fx.is_sign_negative() == neg_lo {
-            lo.clone_from(&x);
-        } else {
-            hi.clone_from(&x);
-        }
-        let mut xn = if dfx.is_zero() {
-            Float::with_val(prec, &lo + &hi) / 2u32
-        } else {
-            Float::with_val(prec, &x - Float::with_val(prec, &fx / &dfx))
-        };
-        if !(xn > lo && xn < hi) {
-            xn = Float::with_val(prec, &lo + &hi) / 2u32;
-        }
+        let xn = bracketed_newton_step(&x, &fx, &dfx, &mut lo, &mut hi, neg_lo, prec);
         let step = Float::with_val(prec, &xn - &x).abs();
         let scale = Float::with_val(prec, xn.abs_ref()).max(&Float::with_val(prec, 1e-300));
         let width = Float::with_val(prec, &hi - &lo);
