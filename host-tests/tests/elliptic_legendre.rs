@@ -49,28 +49,23 @@ fn run_fe<T: Real>(n: usize, which: &str) -> Vec<(Outcome, f64)> {
     let mut out = Vec::new();
     let mut sets = pts::incomplete_phi_m::<T>(n);
     sets.extend(pts::incomplete_big_m::<T>(n));
+    type Mp = fn(f64, f64) -> rug::Float;
+    type Kernel<U> = fn(U, U) -> ell::Result<U>;
+    let (name, reference, kernel, budget): (&str, Mp, Kernel<T>, f64) = if which == "f" {
+        ("ellip_f", mp::ellip_f, ell::ellip_f, F_BUDGET)
+    } else {
+        ("ellip_einc", mp::ellip_einc, ell::ellip_einc, EINC_BUDGET)
+    };
     for s in sets {
-        if which == "f" {
-            out.push((
-                measure(
-                    "ellip_f",
-                    &s,
-                    |&(phi, m)| (mp::ellip_f(phi, m), 1.0),
-                    |&(phi, m)| ell::ellip_f(T::c(phi), T::c(m)),
-                ),
-                F_BUDGET,
-            ));
-        } else {
-            out.push((
-                measure(
-                    "ellip_einc",
-                    &s,
-                    |&(phi, m)| (mp::ellip_einc(phi, m), 1.0),
-                    |&(phi, m)| ell::ellip_einc(T::c(phi), T::c(m)),
-                ),
-                EINC_BUDGET,
-            ));
-        }
+        out.push((
+            measure(
+                name,
+                &s,
+                |&(phi, m)| (reference(phi, m), 1.0),
+                |&(phi, m)| kernel(T::c(phi), T::c(m)),
+            ),
+            budget,
+        ));
     }
     out
 }
