@@ -392,6 +392,22 @@ fn references_outside_unit() {
     assert!(worst < 1e-40, "{worst:e}");
 }
 
+/// m uniform in (1, 2] (μ = 1/m in [1/2, 1), the hyperbolic series of the reciprocal-modulus
+/// transformation), u uniform within ±2 quarter periods: where ε(u|m) = √m (ε(v|μ) − μ_c v)
+/// is a sum of terms up to 3.7 times the value (fuzz finding
+/// `epsilon-reciprocal-modulus-hyperbolic-f32-1`, f32 ε(0.5 | 1.78125) at 12.7 ulp); the set
+/// "m in (1, 21]" has m log-uniform from 1 + 1e-3 and placed few points there.
+fn above_one_uniform(n: usize, seed: u64) -> Vec<(f64, Par)> {
+    let mut g = Rng::new(seed);
+    (0..n)
+        .map(|_| {
+            let par = Par::M(1.0 + g.unit());
+            let k = 2.0 * k_of(par);
+            (g.uniform(-k, k), par)
+        })
+        .collect()
+}
+
 /// |m| ≫ 1: m = ±10^3 … ±`hi` (log-uniform, both signs; `hi` near the precision's largest), u = ±√(t/|m|) with t = |m|u²
 /// log-uniform in [1e−9, 30], so the scaled argument v = √|m| u runs from far below the
 /// small-u branch's cut (|m|u² ≤ ε) to several quarter periods, at nomes of the mapped
@@ -441,6 +457,10 @@ fn all_sets<T: Real>() -> Vec<(&'static str, Vec<(f64, Par)>)> {
         ("m = -1e-1..-1e-16", seams(20, 8, false)),
         ("m in (1, 21]", outside(600, 9, true, 20.0, false)),
         ("m in [-20, 0)", outside(600, 10, false, 20.0, false)),
+        (
+            "m in (1, 2], u within 2 quarter periods",
+            above_one_uniform(600, 15),
+        ),
         (
             "|m| >= 1e3, |m|u^2 in [1e-9, 30]",
             huge_m(600, 14, if f32p { 3e38 } else { 1.7e308 }),

@@ -203,8 +203,23 @@ fn core_hyp<T: Real, const EPS: bool, const MC: bool>(p: &JacobiParam<T>, x: T, 
         let zt = p.scale.hi
             * (T::c(-2.0) * (py * d1) + T::c(4.0) * (p4 * d2) - T::c(6.0) * (p9 * d3))
             / (T::ONE + t4m);
-        let dnsc = t * ((T::ONE + fm1) * (T::ONE + hm1) / (T::ONE + gm1));
-        ar * if MC { p.e_coef_mc } else { p.e_coef } + dnsc + zt
+        if MC {
+            // ε(u) − m_c u for the reciprocal-modulus transformation (m = 1/μ in (1, 2]):
+            // the coefficient term and Z are negative, dn sc is up to 2.3 times the result
+            // (3.7 for the sum of the three magnitudes, at m = 1.88, u at 0.42 K), so dn sc's
+            // rounding is what the difference amplifies. It is formed as tanh x (libm, ≤ 1 ulp)
+            // plus tanh x·δ, δ = (1 + f)(1 + h)/(1 + g) − 1 (|δ| ≤ 0.53 for |r| ≤ K/2, by
+            // mpmath; δ's roundings enter scaled by |δ|), with tanh x added last. The product
+            // form (1 − w)/(1 + w)·(1 + f)(1 + h)/(1 + g) put all its roundings on dn sc:
+            // ε(0.5 | 1.78125) was 12.7 ulp off in f32 (now 3.3), and host-tests `jacobi` set
+            // "m in (1, 2]" measured 8.21 ulp in f64 (now 5.25).
+            let del = (fm1 + hm1 + fm1 * hm1 - gm1) / (T::ONE + gm1);
+            let th = x.tanh();
+            th + ((ar * p.e_coef_mc + zt) + th * del)
+        } else {
+            let dnsc = t * ((T::ONE + fm1) * (T::ONE + hm1) / (T::ONE + gm1));
+            ar * p.e_coef + dnsc + zt
+        }
     } else {
         T::ZERO
     };
