@@ -41,8 +41,9 @@ pub(crate) struct Elastic<T> {
     /// the force-free positions are used only for |σ| ≤ σ_d (its error is ε μ̃ there).
     sigma_d: T,
     /// The anchor s* of the direct displacement ([`Elastic::disp_direct`]), kept only far from
-    /// the canonical axis (u2 ≥ 64 max(1, u3 − u2)), where differencing two points cancels;
-    /// elsewhere the exact path's difference is as accurate.
+    /// the canonical axis (u2 ≥ 64 max(1, u3 − u2)), where differencing two points cancels, and
+    /// for |s*| ≥ 64, where s* + σ/μ̃ would round σ/μ̃ to ulp(s*) ≥ 64 ε; elsewhere the exact
+    /// path's difference is as accurate (m ≤ ½ only: [`Anchor::new`]).
     anchor: Option<Anchor<T>>,
 }
 
@@ -583,7 +584,12 @@ impl<T: Real> Elastic<T> {
         let sigma_d = mu * (T::c(6.0) * T::EPS).cbrt();
         let ff = super::force_free::ForceFree::new(k0, k3, frame0, moment).ok();
         let rr = &fr.rod().per.r;
-        let anchor = if rr.u2 >= T::c(64.0) * rr.d23.max(T::ONE) {
+        // far from the axis, or far from the canonical origin: r_c(s*) has z ≈ s*, and
+        // s* + σ/μ̃ keeps only ulp(s*) of σ/μ̃ (fuzz finding aligned-critical-twist-position-
+        // jump-f32-1: f32 s* = 3.5e8, half the period of a rod within 6e-8 μ̃ of its axis, so
+        // r(σ) stood still for 32 μ̃ and then jumped by 32 μ̃); the addition theorems take σ/μ̃
+        // apart from s*
+        let anchor = if rr.u2 >= T::c(64.0) * rr.d23.max(T::ONE) || s_star.abs() >= T::c(64.0) {
             Anchor::new(fr.rod(), s_star)
         } else {
             None

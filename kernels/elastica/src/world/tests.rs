@@ -817,3 +817,58 @@ fn near_straight_stable_frames_match_state() {
     );
     assert!(f64t <= 64.0 && f32t <= 64.0, "tangent {f64t} / {f32t} eps");
 }
+
+/// The f32 state of the world fuzz finding `aligned-critical-twist-position-jump-f32-1`: t ∥ F
+/// ∥ M, M antiparallel to F, at the critical twist |M|² = 4K0|F| (|F| = 2, K0 = 2^(25/4), K3 =
+/// 2^(−1/16)), rounded to T. Continuity along 1024 μ̃ in steps of μ̃/2: each step moves r by
+/// at most its length plus the position budget 64 eps·max(μ̃, |σ|) at both ends. The f32 rod
+/// sits within 6e-8 μ̃ of its canonical axis, half a period (s* = 3.5e8) from the canonical
+/// origin: differencing r_c(s* + σ/μ̃) − r_c(s*) kept σ/μ̃ only to ulp(s*) = 32, and r(σ)
+/// stood at r0 for 16 μ̃, then jumped 32 μ̃ (197 m). Before the anchor at |s*| ≥ 64 this
+/// test's f64 state stepped 36 times its budget (its f32 state, rounded from the f32 tangent
+/// here rather than the fuzz case's f64 one, 0.21); after, 0.011 and 0.018.
+fn critical_twist_continuity<T: Real>() -> f64 {
+    let k0 = (25.0f64 / 4.0).exp2();
+    let k = Stiffness {
+        k0: T::c(k0),
+        k3: T::c((-1.0f64 / 16.0).exp2()),
+    };
+    let t = [
+        0.405_323_833_227_157_6,
+        0.914_173_185_825_347_9,
+        -4.656_612_873e-10,
+    ];
+    let fm = 2.0;
+    let mm = (4.0 * k0 * fm).sqrt();
+    let rod = WorldRod::from_state(
+        k,
+        c3::<T>([0.15, 0.5, -0.75]),
+        c3::<T>(t),
+        None,
+        c3::<T>(scale(fm, t)),
+        c3::<T>(scale(-mm, t)),
+    )
+    .unwrap();
+    let l = (k0 / fm).sqrt();
+    let eps = T::EPS.to_f64();
+    let mut worst = 0.0f64;
+    let mut prev = (0.0f64, f3(rod.position(T::ZERO).unwrap()));
+    for j in 1..=2048 {
+        let s = T::c(l * f64::from(j) / 2.0);
+        let sf = s.to_f64();
+        let p = f3(rod.position(s).unwrap());
+        let step = dist(p, prev.1) - (sf - prev.0);
+        let budget = 2.0 * 64.0 * eps * l.max(sf);
+        worst = worst.max(step / budget);
+        prev = (sf, p);
+    }
+    worst
+}
+
+#[test]
+fn critical_twist_aligned_rod_is_continuous() {
+    let w64 = critical_twist_continuity::<f64>();
+    let w32 = critical_twist_continuity::<f32>();
+    std::println!("critical twist continuity: step excess / budget f64 {w64:.3e}, f32 {w32:.3e}");
+    assert!(w64 <= 1.0 && w32 <= 1.0, "f64 {w64:e}, f32 {w32:e}");
+}
