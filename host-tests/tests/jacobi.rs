@@ -462,7 +462,7 @@ fn all_sets<T: Real>() -> Vec<(&'static str, Vec<(f64, Par)>)> {
             above_one_uniform(600, 15),
         ),
         (
-            "|m| >= 1e3, |m|u^2 in [1e-9, 30]",
+            "abs(m) >= 1e3, abs(m) u^2 in [1e-9, 30]",
             huge_m(600, 14, if f32p { 3e38 } else { 1.7e308 }),
         ),
         ("m outside, u to 1e3 periods", {
