@@ -829,25 +829,22 @@ pub fn carlson_rj<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
             [v[0], v[1], v[2], -v[3]]
         })
         .collect();
-    // p ≫ x, y, z: p/max ≈ 1e9..1e14 (held-out misses), x, y, z log-uniform within 1e±2.
-    let mut r = Rng::new(0x8208);
-    let pbig = (0..n)
-        .map(|_| {
-            let v = [0; 3].map(|_| rt::<T>(r.log_uniform(1e-2, 1e2)));
-            let mx = v[0].max(v[1]).max(v[2]);
-            [v[0], v[1], v[2], rt::<T>(mx * r.log_uniform(1e9, 1e14))]
-        })
-        .collect();
+    // x, y, z log-uniform within 1e±2 and p/max(x, y, z) log-uniform in [lo, hi]
+    let p_over_max = |seed: u64, lo: f64, hi: f64| -> Vec<[f64; 4]> {
+        let mut r = Rng::new(seed);
+        (0..n)
+            .map(|_| {
+                let v = [0; 3].map(|_| rt::<T>(r.log_uniform(1e-2, 1e2)));
+                let mx = v[0].max(v[1]).max(v[2]);
+                [v[0], v[1], v[2], rt::<T>(mx * r.log_uniform(lo, hi))]
+            })
+            .collect()
+    };
+    // p ≫ x, y, z: p/max ≈ 1e9..1e14 (held-out misses)
+    let pbig = p_over_max(0x8208, 1e9, 1e14);
     // p between and beyond: p/max ≈ 1e1..1e9 (the p-phase of duplication and the threshold of
     // its replacement)
-    let mut r = Rng::new(0x820a);
-    let pmid = (0..n)
-        .map(|_| {
-            let v = [0; 3].map(|_| rt::<T>(r.log_uniform(1e-2, 1e2)));
-            let mx = v[0].max(v[1]).max(v[2]);
-            [v[0], v[1], v[2], rt::<T>(mx * r.log_uniform(1e1, 1e9))]
-        })
-        .collect();
+    let pmid = p_over_max(0x820a, 1e1, 1e9);
     // Spreads max/min of 1e30 and more (p > 0; held-out misses of an external suite whose
     // exact binary inputs run from 1e-33 to 1e31): the four values log-uniform there, drawn
     // until their spread is at least 1e30.
