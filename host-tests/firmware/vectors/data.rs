@@ -399,285 +399,275 @@ pub static F32: &[Vector] = &[
     // uniform
     Vector { kind: Kind::Rf, x: &[2.5784099102020264, 7.852471351623535, 9.926068305969238], hi: &[0.39956101592192284], lo: &[8.800250529100159e-18], unit: &[2.9802322387695313e-8], host: &[0x3ecc9343], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rf, x: &[0.18339741230010986, 0.4029868245124817, 6.919576644897461], hi: &[0.8860451541880459], lo: &[-1.319018776748353e-17], unit: &[5.960464477539063e-8], host: &[0x3f62d3db], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[1.2389419078826904, 5.598344802856445, 8.647451400756836], hi: &[0.4731438566329755], lo: &[9.359656192824662e-18], unit: &[2.9802322387695313e-8], host: &[0x3ef23fea], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rf, x: &[5.16338586807251, 9.502163887023926, 6.995919227600098], hi: &[0.3755894062923813], lo: &[-1.513727117581522e-17], unit: &[2.9802322387695313e-8], host: &[0x3ec04d41], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[2.8570826053619385, 8.199406623840332, 9.491618156433105], hi: &[0.3951376518553195], lo: &[1.8354736123725565e-17], unit: &[2.9802322387695313e-8], host: &[0x3eca4f7c], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rf, x: &[9.885252952575684, 1.4221175909042358, 6.681766510009766], hi: &[0.4387905495188096], lo: &[-1.2589640742722323e-17], unit: &[2.9802322387695313e-8], host: &[0x3ee0a927], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[7.229410648345947, 3.434584379196167, 4.900595664978027], hi: &[0.445103998503299], lo: &[1.0575597439059064e-17], unit: &[2.9802322387695313e-8], host: &[0x3ee3e4ac], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rf, x: &[8.645909309387207, 1.3246625661849976, 1.0819607973098755], hi: &[0.6024351691764678], lo: &[2.1976017499550116e-17], unit: &[5.960464477539063e-8], host: &[0x3f1a3931], budget: 2.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rf, x: &[9.875383377075195, 6.16308069229126, 1.8502775430679321], hi: &[0.43373071785584943], lo: &[8.99829805537098e-18], unit: &[2.9802322387695313e-8], host: &[0x3ede11f4], budget: 2.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rf, x: &[3.1262190341949463, 2.369260787963867, 7.333068370819092], hi: &[0.5020845695336696], lo: &[-2.0402726372260876e-17], unit: &[5.960464477539063e-8], host: &[0x3f00889d], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[9.882065773010254, 9.722609519958496, 1.67140793800354], hi: &[0.4015943535562447], lo: &[-3.9348814528902486e-18], unit: &[2.9802322387695313e-8], host: &[0x3ecd9dc6], budget: 2.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rf, x: &[1.650454785903401e-25, 9.259521115587138e-25, 8.41242551226658e-25], hi: &[1326237456104.277], lo: &[-1.2176220891950815e-5], unit: &[131072.0], host: &[0x539a64f5], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rf, x: &[1.6531188488006592, 7.203372958110138e-32, 2.1258531645193224e-21], hi: &[19.78451526508976], lo: &[6.324020852323062e-16], unit: &[1.9073486328125e-6], host: &[0x419e46b0], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[7.898717229022319e-17, 7.1762632174529525e-25, 7.101949561952739e-25], hi: &[1120008760.0010319], lo: &[3.0586390872496106e-8], unit: &[128.0], host: &[0x4e8583f4], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rf, x: &[1.678186201037451e24, 8.380528332989187e32, 4.764020672139962e24], hi: &[3.5970325365817626e-16], lo: &[6.574177848741438e-33], unit: &[2.6469779601696886e-23], host: &[0x25cf5ad6], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[1.4760088278470672e-26, 3.1917442223460866e-17, 141603.34375], hi: &[0.06991283892291972], lo: &[9.026490444122285e-19], unit: &[7.450580596923828e-9], host: &[0x3d8f2e76], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rf, x: &[3.171824239887877e-13, 423767.9375, 5.34430776550502e-30], hi: &[0.03418630227335512], lo: &[-2.9333443814364857e-18], unit: &[3.725290298461914e-9], host: &[0x3d0c06f0], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[1.382275669515792e-37, 4.548035942976783e-16, 4.318121691467009e20], hi: &[2.059995270863143e-9], lo: &[9.195417462206055e-26], unit: &[2.220446049250313e-16], host: &[0x310d8fd2], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rf, x: &[2422.514404296875, 6.688867943904585e23, 1.6877409406727752e-16], hi: &[3.046990570554737e-11], lo: &[-3.1415737080054453e-27], unit: &[3.469446951953614e-18], host: &[0x2e060210], budget: 2.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rf, x: &[4.663638800577715e-20, 1.5307696606243044e-27, 7.755629539489746], hi: &[8.857171459034134], lo: &[-5.890517648191066e-16], unit: &[9.5367431640625e-7], host: &[0x410db6f9], budget: 2.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rf, x: &[1637.580810546875, 4.640222303410035e19, 5.63378721452068e-9], hi: &[2.9841441430517135e-9], lo: &[7.995852463757583e-26], unit: &[2.220446049250313e-16], host: &[0x314d119e], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[5.3508746978000896e17, 4.316425909136994e-33, 363076.84375], hi: &[2.1046864731198928e-8], lo: &[7.885198517538632e-25], unit: &[1.7763568394002505e-15], host: &[0x32b4ca8b], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
     Vector { kind: Kind::Rf, x: &[0.0, 4.86607872052236e-11, 5.111906453691972e-9], hi: &[52029.88379214446], lo: &[-8.605638167747566e-13], unit: &[0.00390625], host: &[0x474b3de2], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rf, x: &[11.779236793518066, 1.7202551134687383e-6, 0.0], hi: &[2.6968945421325192], lo: &[1.8309117722771797e-16], unit: &[2.384185791015625e-7], host: &[0x402c99ec], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[2.9797418610198893e-35, 0.0, 7.084105685110392e32], hi: &[2.9664845550346795e-15], lo: &[-3.0497879397447114e-32], unit: &[2.117582368135751e-22], host: &[0x2755c1fb], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rf, x: &[1.4801557917201607e25, 5.8736076690814145e-31, 0.0], hi: &[1.6939117554537313e-11], lo: &[-9.08676676165635e-28], unit: &[1.734723475976807e-18], host: &[0x2d94ff80], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[0.0, 4.472884484130191e-6, 993507338616832.0], hi: &[7.871574365253502e-7], lo: &[-4.9875230936451204e-23], unit: &[5.684341886080802e-14], host: &[0x35534d0b], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rf, x: &[4.210920899698185e-18, 0.0, 12097159168.0], hi: &[0.00030002465604116863], lo: &[2.2803339022075497e-20], unit: &[2.9103830456733704e-11], host: &[0x399d4ca1], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[2559146.5, 6.723616339966212e-27, 0.0], hi: &[0.024314036106173262], lo: &[6.795754433631327e-19], unit: &[1.862645149230957e-9], host: &[0x3cc72e3b], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rf, x: &[3.7093423054849807e-23, 0.0, 1.354654731537424e-37], hi: &[2956773701028.5825], lo: &[0.00017177369686164712], unit: &[262144.0], host: &[0x542c1b5c], budget: 2.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rf, x: &[0.0, 6.022606552102339e17, 7.452950062658559e-11], hi: &[4.3187609723681776e-8], lo: &[-3.018536027338265e-24], unit: &[3.552713678800501e-15], host: &[0x33397d47], budget: 2.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rf, x: &[0.0, 1.7959367412362006e-21, 1.0832817539114604e36], hi: &[6.413977359820324e-17], lo: &[-6.150181577608473e-33], unit: &[6.617444900424222e-24], host: &[0x2493e571], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[0.00912402756512165, 0.0, 1.3400753919843176e-24], hi: &[277.6653352267151], lo: &[2.086276006321899e-14], unit: &[3.0517578125e-5], host: &[0x438ad52a], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
     Vector { kind: Kind::Rf, x: &[0.031663861125707626, 0.031663861125707626, 0.031663861125707626], hi: &[5.619763819387049], lo: &[2.0192726210824885e-16], unit: &[4.76837158203125e-7], host: &[0x40b3d51b], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rf, x: &[0.02109992317855358, 0.02109992317855358, 0.02109992317855358], hi: &[6.884296440492192], lo: &[1.485031040806475e-16], unit: &[4.76837158203125e-7], host: &[0x40dc4c28], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[2.747359275817871, 2.747359275817871, 2.747359275817871], hi: &[0.6033124281319985], lo: &[-1.473818038254133e-17], unit: &[5.960464477539063e-8], host: &[0x3f1a72af], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rf, x: &[2.1580722332000732, 2.1580722332000732, 2.854555130004883], hi: &[0.6485802906256062], lo: &[-2.8285737058065444e-17], unit: &[5.960464477539063e-8], host: &[0x3f26095c], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[0.004163375124335289, 0.004163375124335289, 0.11353449523448944], hi: &[7.065766443129436], lo: &[-4.386779645791862e-17], unit: &[4.76837158203125e-7], host: &[0x40e21ac2], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rf, x: &[0.005388287827372551, 0.005388287827372551, 0.22407446801662445], hi: &[5.4549689328227124], lo: &[1.5154746165634462e-16], unit: &[4.76837158203125e-7], host: &[0x40ae8f1b], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[6.8213324546813965, 6.8213324546813965, 0.9097976684570313], hi: &[0.49229237070974047], lo: &[3.289538664722382e-18], unit: &[2.9802322387695313e-8], host: &[0x3efc0dbf], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rf, x: &[0.0011957891983911395, 0.0012047350173816085, 0.0011868433794006705], hi: &[28.91845706568252], lo: &[-1.195923565254622e-15], unit: &[1.9073486328125e-6], host: &[0x41e75900], budget: 2.0, shortfall: false, expect_error: false },
-    // near_equal
-    Vector { kind: Kind::Rf, x: &[0.0010895594023168087, 0.0010895594023168087, 0.0010895594023168087], hi: &[30.295250203246805], lo: &[-6.936587366534299e-16], unit: &[1.9073486328125e-6], host: &[0x41f25cac], budget: 2.0, shortfall: false, expect_error: false },
-    // near_equal
-    Vector { kind: Kind::Rf, x: &[599.5029296875, 599.5259399414063, 0.025106586515903473], hi: &[0.06389049345802962], lo: &[3.3752823635735143e-18], unit: &[7.450580596923828e-9], host: &[0x3d82d905], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[0.05746597424149513, 0.05746597424149513, 0.05746597424149513], hi: &[4.17152271791566], lo: &[4.116219654677497e-16], unit: &[4.76837158203125e-7], host: &[0x40857d1d], budget: 2.0, shortfall: false, expect_error: false },
     // peer:rf(1e-300&1&1e300)
     Vector { kind: Kind::Rf, x: &[1e-37, 1.0, 1e37], hi: &[1.3908999559250515e-17], lo: &[-5.549909373125229e-34], unit: &[1.6543612251060553e-24], host: &[0x238049b2], budget: 2.0, shortfall: false, expect_error: false },
     // peer:rf(1e-300&1&1e300)
-    Vector { kind: Kind::Rf, x: &[1.0, 1e-37, 1e37], hi: &[1.3908999559250515e-17], lo: &[-5.549909373125229e-34], unit: &[1.6543612251060553e-24], host: &[0x238049b2], budget: 2.0, shortfall: false, expect_error: false },
-    // peer:rf(1e-300&1&1e300)
     Vector { kind: Kind::Rf, x: &[1e37, 1.0, 1e-37], hi: &[1.3908999559250515e-17], lo: &[-5.549909373125229e-34], unit: &[1.6543612251060553e-24], host: &[0x238049b2], budget: 2.0, shortfall: false, expect_error: false },
     // peer:rf(1e-300&1&1e300)
-    Vector { kind: Kind::Rf, x: &[0.0, 1e-37, 1e37], hi: &[2.7379614349642346e-17], lo: &[7.6462952566591505e-34], unit: &[1.6543612251060553e-24], host: &[0x23fc884a], budget: 2.0, shortfall: false, expect_error: false },
-    // peer:rf(1e-300&1&1e300)
-    Vector { kind: Kind::Rf, x: &[1e-37, 1e-37, 1e37], hi: &[2.7160421965213007e-17], lo: &[-1.3780556923743058e-33], unit: &[1.6543612251060553e-24], host: &[0x23fa82bb], budget: 2.0, shortfall: false, expect_error: false },
-    // peer:rf(1e-300&1&1e300)
     Vector { kind: Kind::Rf, x: &[1e-37, 1e37, 1e37], hi: &[4.967294132898051e-19], lo: &[-1.1744033786106076e-35], unit: &[5.169878828456423e-26], host: &[0x21129bd0], budget: 2.0, shortfall: false, expect_error: false },
-    // peer:rf(1e-300&1&1e300)
-    Vector { kind: Kind::Rf, x: &[0.0, 1.0, 1e37], hi: &[1.3908999559250515e-17], lo: &[-5.54890937312523e-34], unit: &[1.6543612251060553e-24], host: &[0x238049b2], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[129900240896.0, 2.054152977865769e17, 2.054152977865769e17], hi: &[3.464046422659798e-9], lo: &[2.4081373258996673e-26], unit: &[2.220446049250313e-16], host: &[0x316e0c26], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[1.1748817847293508e-28, 97351540736.0, 1.1748817847293508e-28], hi: &[0.00014582624906485343], lo: &[2.022073368592603e-21], unit: &[1.4551915228366852e-11], host: &[0x3918e8f0], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[2.7024230151004496e-32, 4.406558708193038e-29, 4.406558708193038e-29], hi: &[232970640066095.38], lo: &[0.008464068651917863], unit: &[16777216.0], host: &[0x5753e2b4], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[2.073523237421056e16, 2.073523237421056e16, 2.073574562280243e16], hi: &[6.944544337250967e-9], lo: &[-1.5464438276984691e-25], unit: &[4.440892098500626e-16], host: &[0x31ee9cdc], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[7.305880899366457e-6, 9.109397535334712e-14, 7.305880899366457e-6], hi: &[581.102457422776], lo: &[-3.747312135398404e-14], unit: &[6.103515625e-5], host: &[0x4411468f], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[6.725561878633379e26, 0.01839476078748703, 0.01839476078748703], hi: &[1.2947466422516265e-12], lo: &[-9.158473141290095e-30], unit: &[1.0842021724855044e-19], host: &[0x2bb6382a], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[0.002990239765495062, 0.002990239765495062, 9993615803678720.0], hi: &[2.2026741740335e-7], lo: &[3.0591844283292214e-24], unit: &[1.4210854715202004e-14], host: &[0x346c82a6], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[3.4040257373296476e22, 0.3695376217365265, 0.5408300161361694], hi: &[1.4651529522737177e-10], lo: &[9.59163618958237e-28], unit: &[1.3877787807814457e-17], host: &[0x2f211864], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[15.189964294433594, 3.072390432551486e31, 8.582942962646484], hi: &[6.443666042127807e-15], lo: &[-3.7427854833123465e-31], unit: &[4.235164736271502e-22], host: &[0x27e82854], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[886.2691650390625, 886.2691650390625, 1534236819456.0], hi: &[9.146430955602146e-6], lo: &[7.630970241580181e-22], unit: &[9.094947017729282e-13], host: &[0x3719739f], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rd, x: &[0.6221692562103271, 6.136510372161865, 5.390261173248291], hi: &[0.12471385759768612], lo: &[-6.2987829439646474e-18], unit: &[7.450580596923828e-9], host: &[0x3dff69fa], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rd, x: &[3.8607430458068848, 2.630946159362793, 8.844263076782227], hi: &[0.06627681969029761], lo: &[2.2617477061190778e-18], unit: &[7.450580596923828e-9], host: &[0x3d87bc24], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[7.7899298667907715, 7.686413764953613, 5.214107513427734], hi: &[0.06574968356449035], lo: &[1.251081539894629e-18], unit: &[7.450580596923828e-9], host: &[0x3d86a7c5], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rd, x: &[6.058418273925781, 6.097903728485107, 1.4973379373550415], hi: &[0.2134779326544439], lo: &[1.1166693962665654e-18], unit: &[1.4901161193847656e-8], host: &[0x3e5a99f6], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.8829821944236755, 8.308547019958496, 6.824681282043457], hi: &[0.08400459616652824], lo: &[6.54811850417845e-19], unit: &[7.450580596923828e-9], host: &[0x3dac0a9a], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rd, x: &[4.315004825592041, 1.334352731704712, 9.906309127807617], hi: &[0.06581796521724645], lo: &[5.2107199863227094e-18], unit: &[7.450580596923828e-9], host: &[0x3d86cb91], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[4.042873382568359, 5.908638954162598, 5.296119213104248], hi: &[0.08580155187288083], lo: &[2.2913934269056293e-18], unit: &[7.450580596923828e-9], host: &[0x3dafb8b9], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rd, x: &[4.53267765045166, 7.459936141967773, 1.90408194065094], hi: &[0.18207803897898353], lo: &[2.8859831753933894e-18], unit: &[1.4901161193847656e-8], host: &[0x3e3a72aa], budget: 3.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rd, x: &[1.513936996459961, 2.7697677612304688, 1.1882336139678955], hi: &[0.5445434567108053], lo: &[2.151059660349908e-18], unit: &[5.960464477539063e-8], host: &[0x3f0b6733], budget: 3.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rd, x: &[1.5008668899536133, 8.816446304321289, 6.923261642456055], hi: &[0.0739086542219699], lo: &[-6.684591446649926e-18], unit: &[7.450580596923828e-9], host: &[0x3d975d6c], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[2.179306745529175, 9.05419921875, 2.8193249702453613], hi: &[0.15269398335610576], lo: &[1.3756449582289022e-18], unit: &[1.4901161193847656e-8], host: &[0x3e1c5bd0], budget: 3.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rd, x: &[1.229961553612935e-12, 1.1866467359262789e-31, 4.998567216651069e19], hi: &[3.122011756751781e-28], lo: &[-7.427554004087605e-45], unit: &[2.407412430484045e-35], host: &[0x11c5e18a], budget: 3.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rd, x: &[1.7139569624121103e-37, 3.3473545382962436e24, 13730205138944.0], hi: &[1.1942448358923561e-25], lo: &[-6.41688204088547e-42], unit: &[1.232595164407831e-32], host: &[0x1613d721], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[9.79482166485468e-8, 5.684359837058147e-19, 0.2454640120267868], hi: &[191.26345248467584], lo: &[-7.431191301015807e-16], unit: &[1.52587890625e-5], host: &[0x433f4370], budget: 3.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rd, x: &[5.738397293778879e23, 1120.412841796875, 1785.4173583984375], hi: &[1.2376750931760228e-15], lo: &[-7.05712092332562e-32], unit: &[1.0587911840678754e-22], host: &[0x26b25e27], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[7.978624882107927e-19, 2.98153734636025e36, 1.2128197157388628e-28], hi: &[176617.45635998572], lo: &[-7.566069299056796e-12], unit: &[0.015625], host: &[0x482c7a5c], budget: 3.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rd, x: &[23.622106552124023, 7.675499096921577e-33, 2.110598611653856e26], hi: &[2.848322916890678e-38], lo: &[-1.4093359562983296e-54], unit: &[2.802596928649634e-45], host: &[0x11b13d2], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[20360487501824.0, 8.0686489730465465e31, 2.135911321461063e-31], hi: &[1.6015302597196997e-7], lo: &[6.929548514993242e-24], unit: &[1.4210854715202004e-14], host: &[0x342bf687], budget: 3.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rd, x: &[11.121390342712402, 1.1729278325042728e-27, 175762124570624.0], hi: &[2.006109881889291e-20], lo: &[1.4966924731043308e-36], unit: &[1.6155871338926322e-27], host: &[0x1ebd78c2], budget: 3.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rd, x: &[6.114881081156556e34, 30630277120.0, 2.2333012165057857e-30], hi: &[4.638506106863673e-8], lo: &[-8.050385294409005e-25], unit: &[3.552713678800501e-15], host: &[0x334738e9], budget: 3.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rd, x: &[2.7895248422282748e-5, 1.1999270479239028e-30, 4.1413850340177305e-6], hi: &[126740748.5696809], lo: &[-1.2223995937747526e-9], unit: &[8.0], host: &[0x4cf1bd22], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[5.230437933369396e-32, 4.696359286800442e-19, 1.3279337379692215e-23], hi: &[3.2961386942322916e32], lo: &[2.029806504654037e16], unit: &[3.8685626227668134e25], host: &[0x7582027f], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
     Vector { kind: Kind::Rd, x: &[0.0, 666.7931518554688, 1.416743495300801e-26], hi: &[8.200389142534891e24], lo: &[-394107890.0454025], unit: &[5.764607523034235e17], host: &[0x68d91000], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rd, x: &[6.680601927655516e-6, 0.0, 1.4401415326518477e17], hi: &[1.4326293945040537e-24], lo: &[-3.876865624958549e-41], unit: &[9.860761315262648e-32], host: &[0x17ddb04c], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[8.729686633501804e36, 0.0, 4.368787905393459e16], hi: &[2.3241329419519102e-35], lo: &[-4.5930437196333614e-52], unit: &[1.4349296274686127e-42], host: &[0x5f724eb], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rd, x: &[0.0, 5.258574437580984e-34, 924319040.0], hi: &[5.233409299354178e-12], lo: &[-1.2987821168618652e-28], unit: &[4.336808689942018e-19], host: &[0x2cb8225c], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.0, 3.9681589448798543e-14, 2.3331285105434506e-20], hi: &[6.454864988541254e26], lo: &[50200180574.2442], unit: &[7.378697629483821e19], host: &[0x6c057bc5], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rd, x: &[0.0, 456758624.0, 1888092028928.0], hi: &[5.261960821466987e-18], lo: &[5.037984355088897e-35], unit: &[4.1359030627651384e-25], host: &[0x22c221d1], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[1.651775383706492e21, 0.0, 11340.4638671875], hi: &[6.509010029873037e-15], lo: &[3.3454877849694097e-31], unit: &[4.235164736271502e-22], host: &[0x27ea8305], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rd, x: &[2.064101150607992e-25, 0.0, 8.944503520858667e-19], hi: &[2.846769026132309e28], lo: &[-1059845175077.6805], unit: &[2.3611832414348226e21], host: &[0x6eb7f7d8], budget: 3.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rd, x: &[7705898.0, 0.0, 6.074887945174018e20], hi: &[3.2830158789990305e-30], lo: &[3.016496825803277e-46], unit: &[3.76158192263132e-37], host: &[0xe852cc9], budget: 3.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rd, x: &[3.222038051209804e-34, 0.0, 38819.30078125], hi: &[1.7348127006477134e-5], lo: &[-1.6773078064028604e-22], unit: &[1.8189894035458565e-12], host: &[0x379186d1], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.0, 1.1706439940633678e-18, 4.135459769766259e-12], hi: &[2.8270849123746417e18], lo: &[-215.0008956895448], unit: &[274877906944.0], host: &[0x5e1cef4c], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
     Vector { kind: Kind::Rd, x: &[4.993014335632324, 7.708907604217529, 4.2196973472319115e-25], hi: &[744393850285.5892], lo: &[5.6345618171399686e-5], unit: &[65536.0], host: &[0x532d5155], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
-    Vector { kind: Kind::Rd, x: &[2.6335678100585938, 2.6111948490142822, 1.0446737946113027e23], hi: &[2.2845343897536602e-33], lo: &[9.338880519368043e-50], unit: &[1.8367099231598242e-40], host: &[0x93dcaac], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[1.9552834033966064, 5.307877063751221, 1.0873208869090924e-33], hi: &[2.8240807116344264e16], lo: &[-0.9180026005040604], unit: &[2147483648.0], host: &[0x5ac8a9ba], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
-    Vector { kind: Kind::Rd, x: &[6.248287677764893, 8.167641639709473, 6.522565126898527e-11], hi: &[51997.340180014486], lo: &[3.0649404960726704e-12], unit: &[0.00390625], host: &[0x474b1d57], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[2.519859552383423, 4.942764759063721, 467938213888.0], hi: &[1.1700451626606158e-16], lo: &[-1.0964044065206227e-32], unit: &[1.3234889800848443e-23], host: &[0x2506e5a2], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
-    Vector { kind: Kind::Rd, x: &[5.828073024749756, 2.008504867553711, 4.2329553252784535e-5], hi: &[133.99174286753083], lo: &[1.3581915929100567e-14], unit: &[1.52587890625e-5], host: &[0x4305fde3], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[6.26623010635376, 7.8434906005859375, 8.278886795043945], hi: &[0.04626780431640458], lo: &[-3.3073410680543733e-18], unit: &[3.725290298461914e-9], host: &[0x3d3d834f], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
-    Vector { kind: Kind::Rd, x: &[7.330869674682617, 3.325469970703125, 2.232334089133485e-21], hi: &[12859894164.670685], lo: &[-4.640068336222934e-7], unit: &[1024.0], host: &[0x503fa09b], budget: 3.0, shortfall: false, expect_error: false },
-    // z_extreme
-    Vector { kind: Kind::Rd, x: &[8.597758293151855, 6.072934150695801, 4.378176488810553e20], hi: &[7.356683947633422e-30], lo: &[4.9174275104983935e-46], unit: &[7.52316384526264e-37], host: &[0xf153617], budget: 3.0, shortfall: false, expect_error: false },
-    // z_extreme
-    Vector { kind: Kind::Rd, x: &[8.511474609375, 1.4564701318740845, 2.9726808729392817e21], hi: &[4.385178656163639e-31], lo: &[-1.3921169122410782e-47], unit: &[4.70197740328915e-38], host: &[0xd0e4ea3], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[8.550259590148926, 5.580646514892578, 5.041731005705056e-29], hi: &[61164511544525.06], lo: &[0.0027908615737002327], unit: &[4194304.0], host: &[0x565e83e3], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
     Vector { kind: Kind::Rd, x: &[0.05469043180346489, 0.05469043180346489, 0.05469043180346489], hi: &[78.18671586493724], lo: &[-4.607356181075078e-15], unit: &[7.62939453125e-6], host: &[0x429c5f99], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rd, x: &[29.161806106567383, 29.179092407226563, 29.179092407226563], hi: &[0.006345553851492725], lo: &[2.2155590327483194e-19], unit: &[4.656612873077393e-10], host: &[0x3bcfee5d], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.47600188851356506, 0.47600188851356506, 0.47600188851356506], hi: &[3.044997822149215], lo: &[1.0221771093656606e-16], unit: &[2.384185791015625e-7], host: &[0x4042e13f], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rd, x: &[820.021728515625, 820.0222778320313, 820.0211791992188], hi: &[4.25855376029957e-5], lo: &[-2.2636838801809073e-21], unit: &[3.637978807091713e-12], host: &[0x38329ddf], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[38.419639587402344, 38.419639587402344, 38.419639587402344], hi: &[0.004199233943823944], lo: &[1.648429399618931e-19], unit: &[4.656612873077393e-10], host: &[0x3b8999ba], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rd, x: &[1.0413708686828613, 1.0413936376571655, 1.0413936376571655], hi: &[0.9409801640830022], lo: &[2.743700580996349e-17], unit: &[5.960464477539063e-8], host: &[0x3f70e413], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.0307913888245821, 0.0307913888245821, 0.0307913888245821], hi: &[185.07854778056503], lo: &[-5.128908091499262e-15], unit: &[1.52587890625e-5], host: &[0x4339141c], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rd, x: &[0.11171282827854156, 0.11069530993700027, 0.11069530993700027], hi: &[27.07776250191426], lo: &[9.988468480380505e-16], unit: &[1.9073486328125e-6], host: &[0x41d89f42], budget: 3.0, shortfall: false, expect_error: false },
-    // near_equal
-    Vector { kind: Kind::Rd, x: &[2.52581524848938, 2.52581524848938, 2.52581524848938], hi: &[0.24911370953521797], lo: &[7.848915234962749e-19], unit: &[1.4901161193847656e-8], host: &[0x3e7f17aa], budget: 3.0, shortfall: false, expect_error: false },
-    // near_equal
-    Vector { kind: Kind::Rd, x: &[0.04613553732633591, 0.04613553732633591, 0.04613553732633591], hi: &[100.91288569521757], lo: &[-4.4583792137444725e-15], unit: &[7.62939453125e-6], host: &[0x42c9d366], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[369.6448059082031, 369.6448059082031, 369.6448059082031], hi: &[0.0001407093924681853], lo: &[6.134632215305552e-21], unit: &[1.4551915228366852e-11], host: &[0x39138b64], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[9.434998877699547e-33, 9.434998877699547e-33, 45945475072.0], hi: &[1.4877276774801817e-14], lo: &[-6.953234403661602e-31], unit: &[1.6940658945086007e-21], host: &[0x288600aa], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[9344271.0, 9344271.0, 9344275.0], hi: &[3.5009160344307936e-11], lo: &[-1.7994507814541562e-27], unit: &[3.469446951953614e-18], host: &[0x2e19f8cf], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[4.523763290111285e-25, 4.523763290111285e-25, 4.913724061600711e18], hi: &[1.3562001104905152e-26], lo: &[-6.582579511178239e-43], unit: &[1.5407439555097887e-33], host: &[0x14864fc3], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[6.6540432292819946e22, 6.6540432292819946e22, 5.711243869128075e-26], hi: &[1.8865585328109745e-10], lo: &[1.2348543101737568e-26], unit: &[1.3877787807814457e-17], host: &[0x2f4f6de7], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[42888249344.0, 42888249344.0, 1.7714429034754176e-8], hi: &[5.255564322032921e-7], lo: &[-5.25345606416843e-23], unit: &[5.684341886080802e-14], host: &[0x350d13f7], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[6.122737407684326, 0.08094728738069534, 1.978123294993285e17], hi: &[6.57581502433357e-25], lo: &[-3.219887958855234e-41], unit: &[4.930380657631324e-32], host: &[0x174b82f9], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[2.6453800201416016, 0.3276784420013428, 41835821006848.0], hi: &[1.6941147269191023e-19], lo: &[-3.482389020770373e-36], unit: &[1.2924697071141057e-26], host: &[0x2048017a], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[0.0061276499181985855, 0.00019925733795389533, 6889585770496.0], hi: &[2.9111954713615864e-18], lo: &[-9.458615913738586e-35], unit: &[2.0679515313825692e-25], host: &[0x2256ceee], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[26.30687141418457, 0.8206945657730103, 4.627518985867362e19], hi: &[2.0231800982258765e-28], lo: &[2.0795364314336734e-45], unit: &[2.407412430484045e-35], host: &[0x11803bf9], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[842.0267944335938, 720.9877319335938, 3.580085858282368e21], hi: &[2.9659823376750623e-31], lo: &[-1.7667600529773035e-47], unit: &[2.350988701644575e-38], host: &[0xcc080d6], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rj, x: &[0.975955069065094, 8.13365364074707, 8.887490272521973, 4.854665756225586], hi: &[0.09450968934544125], lo: &[4.484793441182982e-18], unit: &[7.450580596923828e-9], host: &[0x3dc18e4c], budget: 4.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rj, x: &[2.144024133682251, 4.90118932723999, 1.8885306119918823, 8.148697853088379], hi: &[0.10650765406075909], lo: &[6.212699512757035e-19], unit: &[7.450580596923828e-9], host: &[0x3dda20b0], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[9.596542358398438, 8.131393432617188, 0.8256577253341675, 1.3891364336013794], hi: &[0.1911448482219454], lo: &[-6.6511841734190305e-18], unit: &[1.4901161193847656e-8], host: &[0x3e43bb79], budget: 4.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rj, x: &[2.615384578704834, 3.066587448120117, 9.952006340026855, 1.15294349193573], hi: &[0.2170963384196948], lo: &[7.64194260749685e-18], unit: &[1.4901161193847656e-8], host: &[0x3e5e4e82], budget: 4.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rj, x: &[6.927589416503906, 6.972072124481201, 1.8314549922943115, 8.173696517944336], hi: &[0.06887449303359061], lo: &[-3.76676884783177e-18], unit: &[7.450580596923828e-9], host: &[0x3d8d0e12], budget: 4.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rj, x: &[1.863508701324463, 5.266265392303467, 9.072141647338867, 9.837005615234375], hi: &[0.060454507088385394], lo: &[-3.2831222440248773e-18], unit: &[3.725290298461914e-9], host: &[0x3d779f25], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[8.479720115661621, 5.022067546844482, 7.5722174644470215, 0.9154107570648193], hi: &[0.15119652980079257], lo: &[3.5578698606286276e-18], unit: &[1.4901161193847656e-8], host: &[0x3e1ad342], budget: 4.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rj, x: &[1.9635091085444755e-24, 4.673645470631982e-9, 7.651340727381109e-16, 0.015833137556910515], hi: &[25492843.55879607], lo: &[8.080498037704083e-10], unit: &[2.0], host: &[0x4bc27eb7], budget: 4.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rj, x: &[3.6142828096705215e-15, 1.5312122477996163e-24, 0.01239875890314579, 6.853963851928711], hi: &[61.92353391114293], lo: &[-2.888835434946207e-15], unit: &[3.814697265625e-6], host: &[0x4277b1b3], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[2.256225177099323e-23, 4.285530411685483e-30, 2.921940504049136e-28, 7.8121223282397e25], hi: &[5.5777455295514755e-14], lo: &[1.3875771352263504e-30], unit: &[3.3881317890172014e-21], host: &[0x297b3307], budget: 4.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rj, x: &[5.403528230503966e-30, 2.6647923286367837e-19, 2.618743243087973e-11, 1555923328.0], hi: &[0.003989303024493501], lo: &[-1.2550315900814765e-19], unit: &[4.656612873077393e-10], host: &[0x3b82b8b4], budget: 4.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rj, x: &[12048.701171875, 4.841717776339535e-27, 1.3582611132652104e-37, 2.879520827076089e34], hi: &[3.453062676567176e-35], lo: &[2.9275669874753496e-52], unit: &[2.8698592549372254e-42], host: &[0x63798a8], budget: 4.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rj, x: &[2.661413341645221e-34, 1.0533072839592763e36, 5.278321017859604e18, 2.040113418898225e-24], hi: &[1.3992179699870562e-15], lo: &[7.774131060057832e-32], unit: &[1.0587911840678754e-22], host: &[0x26c9a607], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[2.1264842532434993e-22, 89.88330841064453, 6.534012244356432e-29, 2.0589000928631186e32], hi: &[4.3934212281786006e-32], lo: &[1.0476822591284777e-48], unit: &[2.938735877055719e-39], host: &[0xb641e96], budget: 4.0, shortfall: false, expect_error: false },
     // one_zero
     Vector { kind: Kind::Rj, x: &[0.0, 451203563520.0, 1.0898396567426971e-6, 6.913213924930606e-12], hi: &[2551.7495380264654], lo: &[3.789337172185609e-14], unit: &[0.000244140625], host: &[0x451f7bfe], budget: 4.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rj, x: &[3.052733344735297e-34, 0.0, 1.0517058242729738e18, 7.594844891878338e-12], hi: &[10198.326044627018], lo: &[4.640139214216549e-13], unit: &[0.0009765625], host: &[0x461f594e], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[1.0171531778501402e-28, 0.0, 460.2046203613281, 2932420864.0], hi: &[1.7491991824337955e-9], lo: &[5.479010686441293e-26], unit: &[1.1102230246251565e-16], host: &[0x30f0687a], budget: 4.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rj, x: &[3.396730867497727e-14, 0.0, 1.0111750297910029e23, 1314243456.0], hi: &[1.916516719465577e-19], lo: &[-1.4720783519255553e-36], unit: &[1.2924697071141057e-26], host: &[0x2062432b], budget: 4.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rj, x: &[2.1725631648848328e-23, 2.8006802500316747e-23, 0.0, 1.704033832441998e-12], hi: &[5.5624333881733084e23], lo: &[-12530831.743727203], unit: &[3.602879701896397e16], host: &[0x66eb9407], budget: 4.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rj, x: &[38900844199936.0, 2.6792074151085845e24, 0.0, 4.959828121126053e-12], hi: &[2.0726460214443315e-13], lo: &[1.0141236313717548e-29], unit: &[1.3552527156068805e-20], host: &[0x2a695bf5], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[138383818752.0, 2.091641970736191e-9, 0.0, 6.136143233293232e21], hi: &[3.181257680005496e-26], lo: &[-2.0472424268949588e-42], unit: &[3.0814879110195774e-33], host: &[0x151d873b], budget: 4.0, shortfall: false, expect_error: false },
     // p~x&y&z
     Vector { kind: Kind::Rj, x: &[0.021931400522589684, 57.09434509277344, 0.5836332440376282, 0.021932553499937057], hi: &[2.9295236100575384], lo: &[2.0805750177768708e-17], unit: &[2.384185791015625e-7], host: &[0x403b7d50], budget: 4.0, shortfall: false, expect_error: false },
     // p~x&y&z
-    Vector { kind: Kind::Rj, x: &[0.028514904901385307, 0.028514904901385307, 0.02851487509906292, 0.028514890000224113], hi: &[207.67890297482572], lo: &[1.2648237764058423e-15], unit: &[1.52587890625e-5], host: &[0x434fadcd], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[0.007905537262558937, 22.487361907958984, 0.042478252202272415, 0.007905537262558937], hi: &[24.07065463967235], lo: &[1.0849678139354024e-15], unit: &[1.9073486328125e-6], host: &[0x41c090b4], budget: 4.0, shortfall: false, expect_error: false },
     // p~x&y&z
-    Vector { kind: Kind::Rj, x: &[2.5437519550323486, 325.28594970703125, 307.79547119140625, 325.28594970703125], hi: &[0.0003679422269125234], lo: &[1.6360547882916166e-20], unit: &[2.9103830456733704e-11], host: &[0x39c0e85e], budget: 4.0, shortfall: false, expect_error: false },
-    // p~x&y&z
-    Vector { kind: Kind::Rj, x: &[168.46392822265625, 168.46392822265625, 168.46392822265625, 168.46392822265625], hi: &[0.00045734045030900903], lo: &[-1.0673527868165544e-20], unit: &[2.9103830456733704e-11], host: &[0x39efc732], budget: 4.0, shortfall: false, expect_error: false },
-    // p~x&y&z
-    Vector { kind: Kind::Rj, x: &[1.1817365884780884, 1.1817365884780884, 1.1817365884780884, 1.1817365884780884], hi: &[0.7784289457068668], lo: &[4.859539004338949e-17], unit: &[5.960464477539063e-8], host: &[0x3f47471f], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[648.2893676757813, 648.2893676757813, 648.2896118164063, 648.2894897460938], hi: &[6.0582411060057314e-5], lo: &[2.8913328746347743e-21], unit: &[3.637978807091713e-12], host: &[0x387e19de], budget: 4.0, shortfall: false, expect_error: false },
     // peer:p_tiny
     Vector { kind: Kind::Rj, x: &[4.315461158752441, 2.6854381561279297, 2.0329983234405518, 2.8521783268584017e-21], hi: &[14.7460947840572], lo: &[-8.880553801478859e-16], unit: &[9.5367431640625e-7], host: &[0x416bf001], budget: 4.0, shortfall: false, expect_error: false },
     // peer:p_tiny
-    Vector { kind: Kind::Rj, x: &[7.343314170837402, 9.369451522827148, 9.932019233703613, 4.5204095187097865e-14], hi: &[1.8525145490137442], lo: &[7.644306519469003e-17], unit: &[1.1920928955078125e-7], host: &[0x3fed1f35], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[6.13410758972168, 6.147684097290039, 9.640377044677734, 2.1465851402092076e-17], hi: &[3.12467467938219], lo: &[1.5358852215102227e-16], unit: &[2.384185791015625e-7], host: &[0x4047faac], budget: 4.0, shortfall: false, expect_error: false },
     // peer:p_tiny
-    Vector { kind: Kind::Rj, x: &[4.461546897888184, 6.280016899108887, 3.5156617164611816, 1.9746535958325788e-21], hi: &[7.341131036086127], lo: &[3.065874083076263e-16], unit: &[4.76837158203125e-7], host: &[0x40eaea8b], budget: 4.0, shortfall: false, expect_error: false },
-    // peer:p_tiny
-    Vector { kind: Kind::Rj, x: &[4.013462066650391, 3.638028383255005, 5.247270584106445, 7.583692253438387e-33], hi: &[12.8157808127375], lo: &[1.7876766022624119e-16], unit: &[9.5367431640625e-7], host: &[0x414d0d71], budget: 4.0, shortfall: false, expect_error: false },
-    // peer:p_tiny
-    Vector { kind: Kind::Rj, x: &[5.150321006774902, 6.143494129180908, 9.037175178527832, 1.526416146258036e-11], hi: &[2.320605336234779], lo: &[-1.544030578550662e-16], unit: &[2.384185791015625e-7], host: &[0x401484cb], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[9.826168060302734, 1.3583314418792725, 7.533381938934326, 8.686850609500307e-13], hi: &[4.256651803881616], lo: &[7.857363864413696e-17], unit: &[4.76837158203125e-7], host: &[0x4088367e], budget: 4.0, shortfall: false, expect_error: false },
     // pv:p<0
     Vector { kind: Kind::Rj, x: &[9.892415046691895, 2.6173388957977295, 4.852034091949463, -2.0236728191375732], hi: &[0.0035508803507683312], lo: &[1.5816448496516226e-19], unit: &[2.3283064365386963e-10], host: &[0x3b68b5f8], budget: 32.0, shortfall: false, expect_error: false },
     // pv:p<0
-    Vector { kind: Kind::Rj, x: &[1.5293705463409424, 8.368042945861816, 6.670446395874023, -1.310755729675293], hi: &[0.035355825801782995], lo: &[3.859583743545628e-19], unit: &[3.725290298461914e-9], host: &[0x3d10d145], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[0.4501460790634155, 4.008907318115234, 4.737893581390381, -2.9753661155700684], hi: &[-0.173358944733468], lo: &[5.5963654622530046e-18], unit: &[1.4901161193847656e-8], host: &[0xbe318501], budget: 32.0, shortfall: false, expect_error: false },
     // pv:p<0
-    Vector { kind: Kind::Rj, x: &[5.744063854217529, 9.926248550415039, 1.9269005060195923, -5.4544878005981445], hi: &[-0.05324275384426617], lo: &[2.53532604239209e-18], unit: &[3.725290298461914e-9], host: &[0xbd5a1512], budget: 32.0, shortfall: false, expect_error: false },
-    // pv:p<0
-    Vector { kind: Kind::Rj, x: &[3.4417104721069336, 9.58814811706543, 2.014657735824585, -2.927286148071289], hi: &[-0.051181894363678655], lo: &[2.254543629221467e-18], unit: &[3.725290298461914e-9], host: &[0xbd51a41b], budget: 32.0, shortfall: false, expect_error: false },
-    // pv:p<0
-    Vector { kind: Kind::Rj, x: &[6.862910270690918, 7.6194233894348145, 9.799137115478516, -6.934335708618164], hi: &[-0.022482296187267478], lo: &[-5.914972938804556e-19], unit: &[1.862645149230957e-9], host: &[0xbcb82ccd], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[6.249086856842041, 0.6204184889793396, 2.893554210662842, -0.8011540770530701], hi: &[0.022254913293058103], lo: &[9.448990081960032e-19], unit: &[1.862645149230957e-9], host: &[0x3cb64ff0], budget: 32.0, shortfall: false, expect_error: false },
     // pv:wide
     Vector { kind: Kind::Rj, x: &[2.570796715919409e-22, 109774.8046875, 4.3498254134544756e29, -3.2322589830843795e-22], hi: &[4.5751161993804915e-7], lo: &[-4.7864350104676645e-24], unit: &[2.842170943040401e-14], host: &[0x34f59feb], budget: 32.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rj, x: &[2.7450314527082927e-32, 1297.1846923828125, 1.8096830700642386e-9, -3.591832563818906e-29], hi: &[9027250005494092.0], lo: &[0.24228090574137132], unit: &[1073741824.0], host: &[0x5a0048f1], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[5.755063502313193e28, 1.4480940890848615e-9, 5.011485700379126e-5, -1620.0596923828125], hi: &[-7.204590831256357e-17], lo: &[-1.0401300426390762e-33], unit: &[6.617444900424222e-24], host: &[0xa4a62067], budget: 32.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rj, x: &[4.016843580623271e-21, 148552114241536.0, 126475797790720.0, -0.004766992758959532], hi: &[-2.6490501455910797e-21], lo: &[6.908435810670703e-38], unit: &[2.0194839173657902e-28], host: &[0x9d482814], budget: 32.0, shortfall: false, expect_error: false },
-    // pv:wide
-    Vector { kind: Kind::Rj, x: &[5.825785116711485e-25, 7.236246046815609e-10, 5.213607941592895e19, -5.963181822675691e-34], hi: &[223465332.85274535], lo: &[-1.4886677891707105e-8], unit: &[16.0], host: &[0x4d551cf8], budget: 32.0, shortfall: false, expect_error: false },
-    // pv:wide
-    Vector { kind: Kind::Rj, x: &[7.109885552357499e-20, 1.1220890753019241e-13, 3226.189208984375, -5.511443878124144e-30], hi: &[7292664722666481.0], lo: &[-0.09139452657495198], unit: &[536870912.0], host: &[0x59cf451e], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[4.392117006845254e-22, 1.4143736770228313e-26, 3.3256837991146966e27, -4.103201263205847e-6], hi: &[-2.418260541663699e-7], lo: &[-8.075501667221255e-24], unit: &[2.842170943040401e-14], host: &[0xb481d451], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:tiny_x
+    Vector { kind: Kind::Rj, x: &[2.837209000718457e-41, 4066176804061184.0, 4.7177345306528947e20, -0.8386335372924805], hi: &[-3.396884793590656e-26], lo: &[1.6970942208381875e-43], unit: &[3.0814879110195774e-33], host: &[0x952834a0], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:tiny_x
+    Vector { kind: Kind::Rj, x: &[2.1013871771014957e-40, 1.7299379225991578e17, 3.0962942681364635e21, -0.018040550872683525], hi: &[-3.1170213139497674e-28], lo: &[1.9091559632726656e-45], unit: &[2.407412430484045e-35], host: &[0x91c5908d], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:tiny_x
+    Vector { kind: Kind::Rj, x: &[4.908748520529834e-42, 6.352564150442394e16, 1.5868470670435287e19, -0.3082399368286133], hi: &[-1.1941726432838255e-26], lo: &[2.2262822390456194e-43], unit: &[7.703719777548943e-34], host: &[0x946c87c0], budget: 32.0, shortfall: false, expect_error: false },
+    // p/max:1e9..1e14
+    Vector { kind: Kind::Rj, x: &[0.16889415681362152, 0.02934800460934639, 0.10687441378831863, 11222772613120.0], hi: &[8.913996960886668e-13], lo: &[-2.1353116955874053e-29], unit: &[5.421010862427522e-20], host: &[0x2b7ae81e], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e9..1e14
+    Vector { kind: Kind::Rj, x: &[40.301856994628906, 0.0668029934167862, 0.05712874233722687, 1665616314368.0], hi: &[1.116515403775444e-12], lo: &[7.537054434483667e-29], unit: &[1.0842021724855044e-19], host: &[0x2b9d22b6], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e9..1e14
+    Vector { kind: Kind::Rj, x: &[2.789323329925537, 0.0666024386882782, 63.405670166015625, 253542973440.0], hi: &[4.200773239303865e-12], lo: &[3.5597944929080204e-28], unit: &[4.336808689942018e-19], host: &[0x2c93cd34], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e1..1e9
+    Vector { kind: Kind::Rj, x: &[0.09549171477556229, 0.01820431463420391, 1.19084632396698, 1185728256.0], hi: &[5.394559291051933e-9], lo: &[-1.1451876503807507e-25], unit: &[4.440892098500626e-16], host: &[0x31b95b0b], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e1..1e9
+    Vector { kind: Kind::Rj, x: &[2.3569343090057373, 0.14932289719581604, 5.707767963409424, 1473573.125], hi: &[1.4623691746239752e-6], lo: &[-2.2714729559446142e-23], unit: &[1.1368683772161603e-13], host: &[0x35c446a1], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e1..1e9
+    Vector { kind: Kind::Rj, x: &[2.336695909500122, 3.1032302379608154, 0.1325223594903946, 6486531.0], hi: &[3.8855391216150936e-7], lo: &[-1.2528001060792997e-23], unit: &[2.842170943040401e-14], host: &[0x34d09a70], budget: 4.0, shortfall: false, expect_error: false },
+    // spread>=1e30
+    Vector { kind: Kind::Rj, x: &[3.805096654628704e-30, 26062456.0, 3.751708276418203e19, 8.418408172673662e-18], hi: &[5.194021656975904e-5], lo: &[-2.9567055008266106e-21], unit: &[3.637978807091713e-12], host: &[0x3859da62], budget: 4.0, shortfall: false, expect_error: false },
+    // spread>=1e30
+    Vector { kind: Kind::Rj, x: &[1.8946269798394233e19, 7.163845211488606e-11, 1.1892962932598049e-21, 1.5059201900248418e-17], hi: &[32766.561419213533], lo: &[5.067868087078937e-13], unit: &[0.001953125], host: &[0x46fffd20], budget: 4.0, shortfall: false, expect_error: false },
+    // spread>=1e30
+    Vector { kind: Kind::Rj, x: &[4.069493789007324e20, 5.0762373412211956e-26, 7.63789466873277e-6, 156.3661651611328], hi: &[8.664584021583151e-12], lo: &[6.4674043036219235e-28], unit: &[8.673617379884035e-19], host: &[0x2d186dd1], budget: 4.0, shortfall: false, expect_error: false },
+    // pv:x>>y&z&-p
+    Vector { kind: Kind::Rj, x: &[11603544.0, 31.32753562927246, 290.0663146972656, -93.75218963623047], hi: &[2.864929363974283e-8], lo: &[1.5417672077859995e-24], unit: &[1.7763568394002505e-15], host: &[0x32f61877], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:x>>y&z&-p
+    Vector { kind: Kind::Rj, x: &[11603544.0, 31.32753562927246, 290.0663146972656, -93.939697265625], hi: &[2.5158888165737863e-8], lo: &[1.5555699217430406e-24], unit: &[1.7763568394002505e-15], host: &[0x32d81cfa], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:x>>y&z&-p
+    Vector { kind: Kind::Rj, x: &[11603544.0, 31.32753562927246, 290.0663146972656, -94.220947265625], hi: &[1.994940211865123e-8], lo: &[1.5180279373266225e-24], unit: &[1.7763568394002505e-15], host: &[0x32ab5d34], budget: 32.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rc, x: &[6.9316816329956055, 0.059551652520895004], hi: &[1.1709055117280618], lo: &[-2.3772547456071393e-17], unit: &[1.1920928955078125e-7], host: &[0x3f95e03b], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[9.411362648010254, 4.331274032592773], hi: &[0.41654895983649515], lo: &[8.280589051058062e-18], unit: &[2.9802322387695313e-8], host: &[0x3ed545e8], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[9.39248275756836, 8.055264472961426], hi: &[0.34325365914968275], lo: &[-2.488336923661901e-17], unit: &[2.9802322387695313e-8], host: &[0x3eafbef2], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[6.872620582580566, 8.188278198242188], hi: &[0.3595728411635668], lo: &[-4.886218612119794e-18], unit: &[2.9802322387695313e-8], host: &[0x3eb819ee], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[4.637552738189697, 8.488187789916992], hi: &[0.3765869100735187], lo: &[1.7649968276763123e-17], unit: &[2.9802322387695313e-8], host: &[0x3ec0d000], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[5.5979228019714355, 8.997817993164063], hi: &[0.35902938447123045], lo: &[-1.5415470277077395e-17], unit: &[2.9802322387695313e-8], host: &[0x3eb7d2b3], budget: 2.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rc, x: &[6.713289737701416, 4.653194904327393], hi: &[0.43480154747654803], lo: &[-8.429299012233871e-18], unit: &[2.9802322387695313e-8], host: &[0x3ede9e4f], budget: 2.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rc, x: &[2.7340166568756104, 0.39181259274482727], hi: &[1.062838996480146], lo: &[7.382460550454159e-18], unit: &[1.1920928955078125e-7], host: &[0x3f880b1c], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[5.59882116317749, 1.9384922981262207], hi: &[0.5868984127033575], lo: &[-1.869379909884052e-17], unit: &[5.960464477539063e-8], host: &[0x3f163efa], budget: 2.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rc, x: &[0.003511951770633459, 2.288309921919271e18], hi: &[1.0383946817779562e-9], lo: &[5.0931718640447645e-26], unit: &[1.1102230246251565e-16], host: &[0x308eb744], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rc, x: &[2.0151038224053043e17, 7.478619327430728e-18], hi: &[8.984802942660213e-8], lo: &[1.45699907591413e-24], unit: &[7.105427357601002e-15], host: &[0x33c0f27a], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[1.6085193781938516e-35, 83265970176.0], hi: &[5.443598725501717e-6], lo: &[2.3555450573320477e-22], unit: &[4.547473508864641e-13], host: &[0x36b6a828], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rc, x: &[0.00807689968496561, 870570.0625], hi: &[0.0016834157386857059], lo: &[-2.1618583965334704e-20], unit: &[1.1641532182693481e-10], host: &[0x3adca60f], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[3.856734654738285e-24, 1.6637241056161943e-34], hi: &[6429415822645.01], lo: &[-0.000327166837482895], unit: &[524288.0], host: &[0x54bb1ee1], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rc, x: &[1.388821698576384e16, 2207423232.0], hi: &[7.230067833063675e-8], lo: &[5.531120292063307e-25], unit: &[7.105427357601002e-15], host: &[0x339b43b8], budget: 2.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rc, x: &[0.3437722623348236, 7.519309596586161e35], hi: &[1.811468947609708e-18], lo: &[-2.548839953229026e-35], unit: &[2.0679515313825692e-25], host: &[0x2205a9ae], budget: 2.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rc, x: &[1.5564678994446635e-13, 39724152.0], hi: &[0.0002492255479479314], lo: &[-1.6314418612588064e-20], unit: &[2.9103830456733704e-11], host: &[0x3982aa7d], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[1.378014687846576e34, 1.1340306406659948e32], hi: &[2.644117289466587e-17], lo: &[-7.264342401341715e-34], unit: &[1.6543612251060553e-24], host: &[0x23f3e075], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
     Vector { kind: Kind::Rc, x: &[0.0, 1.2825993115890902e-14], hi: &[13869933.402743412], lo: &[4.96469247575587e-10], unit: &[1.0], host: &[0x4b53a36d], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 6.755460690010676e23], hi: &[1.9111395120255707e-12], lo: &[-1.4547798436390417e-28], unit: &[2.168404344971009e-19], host: &[0x2c067c07], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.0, 139209024.0], hi: &[0.00013313314232246158], lo: &[1.0131780252126616e-20], unit: &[1.4551915228366852e-11], host: &[0x390b99a8], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 1.0673169346414595e-17], hi: &[480809651.5534152], lo: &[2.452146189699631e-8], unit: &[32.0], host: &[0x4de54496], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.0, 3.257453509654055e-29], hi: &[275220490132411.22], lo: &[0.00852996912786107], unit: &[16777216.0], host: &[0x577a4fc4], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 2.9991733193026624e-36], hi: &[9.070246606906504e17], lo: &[-14.246624324343504], unit: &[68719476736.0], host: &[0x5d496662], budget: 2.0, shortfall: false, expect_error: false },
-    // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 8.785610923808473e-27], hi: &[16758451770437.58], lo: &[-0.00019979838244749753], unit: &[1048576.0], host: &[0x5573de19], budget: 2.0, shortfall: false, expect_error: false },
-    // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 1.7994178958039493e-36], hi: &[1.1709918147197985e18], lo: &[82.36382479322373], unit: &[137438953472.0], host: &[0x5d820197], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.0, 2.7987927444370185e-20], hi: &[9389327928.341627], lo: &[-1.0440742400926537e-7], unit: &[1024.0], host: &[0x500be972], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
     Vector { kind: Kind::Rc, x: &[3.225398063659668, 3.225398063659668], hi: &[0.5568116836521119], lo: &[-4.6323490629565644e-17], unit: &[5.960464477539063e-8], host: &[0x3f0e8b36], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
-    Vector { kind: Kind::Rc, x: &[5.508585453033447, 5.508585453033447], hi: &[0.4260690173361764], lo: &[1.1479201319678612e-17], unit: &[2.9802322387695313e-8], host: &[0x3eda25b8], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.006339829880744219, 0.006338078062981367], hi: &[12.560334455108165], lo: &[7.393846146096138e-17], unit: &[9.5367431640625e-7], host: &[0x4148f721], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
-    Vector { kind: Kind::Rc, x: &[0.06385958939790726, 0.06385958939790726], hi: &[3.9571903296142654], lo: &[-5.298609947369318e-17], unit: &[2.384185791015625e-7], host: &[0x407d429b], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.08672980964183807, 0.08672980964183807], hi: &[3.3955943588286006], lo: &[1.9713445664911256e-16], unit: &[2.384185791015625e-7], host: &[0x4059516b], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
-    Vector { kind: Kind::Rc, x: &[0.014703755266964436, 0.014703755266964436], hi: &[8.246807689549223], lo: &[-8.512060006555687e-16], unit: &[9.5367431640625e-7], host: &[0x4103f2ed], budget: 2.0, shortfall: false, expect_error: false },
-    // x~y
-    Vector { kind: Kind::Rc, x: &[0.9608163833618164, 0.9608163833618164], hi: &[1.0201870351544489], lo: &[-9.470726295769014e-17], unit: &[1.1920928955078125e-7], host: &[0x3f82957d], budget: 2.0, shortfall: false, expect_error: false },
-    // x~y
-    Vector { kind: Kind::Rc, x: &[0.0010568515863269567, 0.0010545930126681924], hi: &[30.78241285891409], lo: &[-1.6971485635570391e-15], unit: &[1.9073486328125e-6], host: &[0x41f64262], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[25.95955467224121, 25.96236228942871], hi: &[0.19626177617417886], lo: &[9.469148196095284e-18], unit: &[1.4901161193847656e-8], host: &[0x3e48f8d9], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
     Vector { kind: Kind::Rc, x: &[6.203882694244385, -6.049596309661865], hi: &[0.25433685014412705], lo: &[1.4587392006752678e-17], unit: &[2.9802322387695313e-8], host: &[0x3e823870], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
-    Vector { kind: Kind::Rc, x: &[4.542859077453613, -3.959813356399536], hi: &[0.3191983732810561], lo: &[-1.889088063226866e-17], unit: &[2.9802322387695313e-8], host: &[0x3ea36df9], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[7.808135509490967, -3.115783214569092], hi: &[0.3751606209683604], lo: &[-1.0238541108475511e-18], unit: &[2.9802322387695313e-8], host: &[0x3ec0150e], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
-    Vector { kind: Kind::Rc, x: &[1.7269177436828613, -9.28276252746582], hi: &[0.1262637395338901], lo: &[-1.8057533574049666e-18], unit: &[1.4901161193847656e-8], host: &[0x3e014b48], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[1.0561798810958862, -2.03166127204895], hi: &[0.38116702417068793], lo: &[5.377862931300196e-18], unit: &[2.9802322387695313e-8], host: &[0x3ec32853], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
-    Vector { kind: Kind::Rc, x: &[6.442906856536865, -9.794538497924805], hi: &[0.18395890088790048], lo: &[-4.2658473747835484e-19], unit: &[1.4901161193847656e-8], host: &[0x3e3c5fb8], budget: 2.0, shortfall: false, expect_error: false },
-    // pv:y<0
-    Vector { kind: Kind::Rc, x: &[1.7395391464233398, -6.140169620513916], hi: &[0.18164119011984453], lo: &[7.35463002434873e-18], unit: &[1.4901161193847656e-8], host: &[0x3e3a0025], budget: 2.0, shortfall: false, expect_error: false },
-    // pv:y<0
-    Vector { kind: Kind::Rc, x: &[5.749949932098389, -1.4554519653320313], hi: &[0.5357415801223183], lo: &[-6.299523789023348e-18], unit: &[5.960464477539063e-8], host: &[0x3f09265c], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[3.007138729095459, -0.6685629487037659], hi: &[0.780509289534452], lo: &[-9.127930956523647e-18], unit: &[5.960464477539063e-8], host: &[0x3f47cf75], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
     Vector { kind: Kind::Rc, x: &[5.078093657716647e22, -7.257109538716579e34], hi: &[3.1051792465067937e-24], lo: &[-7.388687763260839e-41], unit: &[1.9721522630525295e-31], host: &[0x1870406a], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rc, x: &[6.661479007297189e-11, -2.3695206739076586e29], hi: &[3.444489217294427e-35], lo: &[2.7413263818475594e-52], unit: &[2.8698592549372254e-42], host: &[0x63723f5], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[57698.92578125, -3.574486995378477e34], hi: &[6.720013452947538e-33], lo: &[-1.7062514532115962e-49], unit: &[7.346839692639297e-40], host: &[0xa0b91b8], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rc, x: &[1.4695839522778451e-15, -1.1296694237268938e-27], hi: &[381899738.34185344], lo: &[1.4117572437076386e-8], unit: &[32.0], host: &[0x4db61a9e], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[1.075045157595775e18, -1.8461857843677412e34], hi: &[5.616140331831278e-26], lo: &[4.046222615973412e-42], unit: &[6.162975822039155e-33], host: &[0x158b0c85], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rc, x: &[1.2376355204961613e-15, -2.6605091207404715e-36], hi: &[696066014.6404847], lo: &[-4.3737639172179754e-8], unit: &[64.0], host: &[0x4e25f47f], budget: 2.0, shortfall: false, expect_error: false },
-    // pv:wide
-    Vector { kind: Kind::Rc, x: &[5.506312628078547e-10, -9.103401330928397e24], hi: &[2.5776665945862614e-30], lo: &[7.700345941741266e-47], unit: &[1.88079096131566e-37], host: &[0xe51200a], budget: 2.0, shortfall: false, expect_error: false },
-    // pv:wide
-    Vector { kind: Kind::Rc, x: &[1.6712761530195754e33, -1.2810437579153342e-18], hi: &[1.4564630778227741e-15], lo: &[-5.701556205058263e-33], unit: &[1.0587911840678754e-22], host: &[0x26d1e601], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[5.040920586907305e-5, -5.145462269594499e-31], hi: &[4312.215676597379], lo: &[2.078594473723391e-13], unit: &[0.00048828125], host: &[0x4586c1b9], budget: 2.0, shortfall: false, expect_error: false },
+    // [3&7]:x<y
+    Vector { kind: Kind::Rc, x: &[4.615649223327637, 5.775442600250244], hi: &[0.43146916433763716], lo: &[1.0851199449872286e-17], unit: &[2.9802322387695313e-8], host: &[0x3edce987], budget: 2.0, shortfall: false, expect_error: false },
+    // [3&7]:x<y
+    Vector { kind: Kind::Rc, x: &[4.687298774719238, 4.701613903045654], hi: &[0.46142078119940416], lo: &[-4.015330730807948e-18], unit: &[2.9802322387695313e-8], host: &[0x3eec3f58], budget: 2.0, shortfall: false, expect_error: false },
+    // [3&7]:x<y
+    Vector { kind: Kind::Rc, x: &[4.258411884307861, 5.998855113983154], hi: &[0.4311648216666896], lo: &[1.469970053462262e-17], unit: &[2.9802322387695313e-8], host: &[0x3edcc1a3], budget: 2.0, shortfall: false, expect_error: false },
+    // [3&7]:x<y
+    Vector { kind: Kind::Rc, x: &[6.374007225036621, 6.7413010597229], hi: &[0.3887344854691007], lo: &[2.1893324886897063e-18], unit: &[2.9802322387695313e-8], host: &[0x3ec70835], budget: 2.0, shortfall: false, expect_error: false },
+    // [1&8]^2
+    Vector { kind: Kind::Rc, x: &[4.669618129730225, 4.595142841339111], hi: &[0.46524773942322184], lo: &[5.55166217698205e-18], unit: &[2.9802322387695313e-8], host: &[0x3eee34f4], budget: 2.0, shortfall: false, expect_error: false },
+    // [1&8]^2
+    Vector { kind: Kind::Rc, x: &[3.9225990772247314, 5.063388347625732], hi: &[0.4630535625288544], lo: &[-4.805722554425071e-18], unit: &[2.9802322387695313e-8], host: &[0x3eed155b], budget: 2.0, shortfall: false, expect_error: false },
+    // [1&8]^2
+    Vector { kind: Kind::Rc, x: &[6.4927897453308105, 4.235374450683594], hi: &[0.45067165360337186], lo: &[-2.175950360583361e-17], unit: &[2.9802322387695313e-8], host: &[0x3ee6be6f], budget: 2.0, shortfall: false, expect_error: false },
+    // [1&8]^2
+    Vector { kind: Kind::Rc, x: &[7.454521656036377, 5.7297868728637695], hi: &[0.3992208566919906], lo: &[-1.5485265997249938e-17], unit: &[2.9802322387695313e-8], host: &[0x3ecc66ae], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Sncndn, x: &[-4.872814655303955, 0.723452627658844], hi: &[0.5808603991032771, -0.8140031921028207, 0.869429668933853], lo: &[2.8137664557354555e-17, 1.422329707828431e-17, 4.5153499484122947e-17], unit: &[1.1920928955078125e-7, 1.1920928955078125e-7, 1.1920928955078125e-7], host: &[0x3f14b344, 0xbf506284, 0x3f5e92f2], budget: 4.0, shortfall: false, expect_error: false },
     // uniform
@@ -1403,285 +1393,275 @@ pub static F64: &[Vector] = &[
     // uniform
     Vector { kind: Kind::Rf, x: &[2.57840979104931, 7.852471324750367, 9.92606784652508], hi: &[0.39956102200606797], lo: &[-1.648382883576821e-17], unit: &[5.551115123125783e-17], host: &[0x3fd9926864916ef8], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rf, x: &[0.18339741440091428, 0.4029868310328688, 6.919576794204416], hi: &[0.8860451459399654], lo: &[1.5955657289305576e-17], unit: &[1.1102230246251565e-16], host: &[0x3fec5a7b5992ef32], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[1.2389418623214132, 5.598345003709645, 8.647451688627765], hi: &[0.47314385173479656], lo: &[1.4504065828613523e-17], unit: &[5.551115123125783e-17], host: &[0x3fde47fd2660487b], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rf, x: &[5.163385975199266, 9.50216405191106, 6.995919266846858], hi: &[0.375589403580256], lo: &[-1.8082875518916703e-17], unit: &[5.551115123125783e-17], host: &[0x3fd809a823467c6f], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[2.8570825707472247, 8.199406890880237, 9.4916186036761], hi: &[0.3951376463966233], lo: &[-2.2220142410125227e-17], unit: &[5.551115123125783e-17], host: &[0x3fd949ef692c483e], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rf, x: &[9.885253096279413, 1.4221176120785384, 6.681766667274149], hi: &[0.43879054557028513], lo: &[-1.1312339828716316e-17], unit: &[5.551115123125783e-17], host: &[0x3fdc1524f0c12d03], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[7.229410552349437, 3.4345844465853173, 4.900595587308402], hi: &[0.4451039995595953], lo: &[1.456171207585646e-17], unit: &[5.551115123125783e-17], host: &[0x3fdc7c957c5b583b], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rf, x: &[8.64590884941148, 1.3246625454370997, 1.0819608045078288], hi: &[0.6024351780282767], lo: &[-2.420874090778026e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe347262372eca3], budget: 2.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rf, x: &[9.875383412330878, 6.163080520850609, 1.8502774912151077], hi: &[0.4337307210025784], lo: &[1.3240495216415134e-17], unit: &[5.551115123125783e-17], host: &[0x3fdbc23e7f7e8034], budget: 2.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rf, x: &[3.1262191371087624, 2.3692608098117107, 7.3330685906195505], hi: &[0.502084563198419], lo: &[2.694429329518564e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe01113a5586fdc], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[9.882066065254516, 9.722609077635378, 1.6714079057590359], hi: &[0.40159435557095335], lo: &[-1.8587556749649604e-17], unit: &[5.551115123125783e-17], host: &[0x3fd9b3b8cfdbde40], budget: 2.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rf, x: &[1.1525267059958473e-201, 1.3630176255273223e-195, 6.261217304927781e-196], hi: &[5.115968401608704e97], lo: &[3.0574903151061894e81], unit: &[7.588550360256754e81], host: &[0x5437f388f0c8bb82], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rf, x: &[58.888844857382146, 3.1155466528989023e-253, 2.428873118701552e-168], hi: &[25.592903409231777], lo: &[1.5656433748161052e-15], unit: &[3.552713678800501e-15], host: &[0x403997c88490565f], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[2.751996125040234e-131, 1.7258926493136004e-196, 1.586202852520472e-196], hi: &[1.444569106166532e67], lo: &[-2.993564311802154e50], unit: &[2.9931553532536892e51], host: &[0x4de12570f3c36236], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rf, x: &[2.6159098082184996e196, 8.819498523139086e266, 1.2350315925905635e200], hi: &[2.637922963536128e-132], lo: &[1.0648611897852176e-148], unit: &[3.1282548362235952e-148], host: &[0x249df560d4c200b2], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[3.6322930144080246e-210, 1.7736842193916625e-134, 5.827212594346655e41], hi: &[2.6652791134946237e-19], lo: &[1.7880027148360832e-35], unit: &[4.81482486096809e-35], host: &[0x3c13aa91e50bee3a], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rf, x: &[4.563131460651503e-102, 4.220490096629552e45, 4.5559542001801685e-238], hi: &[2.6258213529535782e-21], lo: &[-4.727822075133676e-38], unit: &[3.76158192263132e-37], host: &[0x3ba8ccd8b1c53d12], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[1.3802465710327744e-299, 4.017698548750837e-125, 2.056845027048393e167], hi: &[7.435737757596919e-82], lo: &[1.378864291579968e-98], unit: &[1.1704190886730496e-97], host: &[0x2f169212111201df], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rf, x: &[2.754213612534401e27, 1.508462931972285e193, 1.2980463637093204e-128], hi: &[4.948638083849622e-95], lo: &[-2.442535639763302e-111], unit: &[6.653062250012736e-111], host: &[0x2c5a6cf1f52b72dc], budget: 2.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rf, x: &[1.8194144652345675e-157, 3.804960806634344e-218, 16334702.450952828], hi: &[0.047046557684842706], lo: &[-2.398732836034839e-18], unit: &[6.938893903907228e-18], host: &[0x3fa8167c854aa345], budget: 2.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rf, x: &[1.1510741953970323e26, 2.8735761949565668e159, 1.3019613784198814e-67], hi: &[2.8908398880406795e-78], lo: &[-1.517914703273767e-94], unit: &[4.794036587204811e-94], host: &[0x2fd56c522e44067d], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[5.546060471503111e143, 3.8202233157312996e-263, 1.2052279234205451e45], hi: &[1.5438871430065853e-70], lo: &[8.59204911264757e-87], unit: &[3.217223493417518e-86], host: &[0x31710c7ffc895d6e], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
     Vector { kind: Kind::Rf, x: &[0.0, 2.4128669263988034e-84, 5.919618292473881e-68], hi: &[8.325311164908344e34], lo: &[3.1910297813147075e18], unit: &[1.8446744073709552e19], host: &[0x473008b20012d59e], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rf, x: &[483875624.0963774, 1.8262645212941164e-47, 0.0], hi: &[0.0029637706936505373], lo: &[-1.547236107170959e-19], unit: &[4.336808689942018e-19], host: &[0x3f68477a46776050], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[1.1505559680151005e-280, 0.0, 2.2576796949891836e266], hi: &[4.195040652952475e-131], lo: &[-1.0448767310983964e-147], unit: &[5.0052077379577523e-147], host: &[0x24ddc6cb848e719b], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rf, x: &[1.2121985500641903e204, 7.638584933218671e-246, 0.0], hi: &[4.709791788898722e-100], lo: &[-2.2629584327828496e-116], unit: &[1.0151767349262597e-115], host: &[0x2b507b7e184e410a], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[0.0, 4.2304519770949485e-44, 3.969029445492362e121], hi: &[3.036777162446586e-59], lo: &[-1.4589102858014474e-75], unit: &[4.421718300208356e-75], host: &[0x33c86649cfb2a9e8], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rf, x: &[1.3078890277060787e-141, 0.0, 5.64269964430454e81], hi: &[3.4306629551416333e-39], lo: &[-8.481665702870349e-56], unit: &[6.525304467998525e-55], host: &[0x37f2ada572611e9a], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[9.068348464747669e51, 6.1855021156191e-213, 0.0], hi: &[3.2082918239711745e-24], lo: &[-1.3967464228028883e-40], unit: &[3.6734198463196485e-40], host: &[0x3b0f07588736f2b1], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rf, x: &[1.3472073120410073e-182, 0.0, 1.1718734974088198e-299], hi: &[1.173068884094116e93], lo: &[-9.088210879872956e76], unit: &[2.315841784746324e77], host: &[0x5341fef6bddd478b], budget: 2.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rf, x: &[0.0, 1.4468208085483443e144, 7.651425455590704e-83], hi: &[2.1773239626516667e-70], lo: &[9.90070628228414e-87], unit: &[3.217223493417518e-86], host: &[0x31780b3290ee598d], budget: 2.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rf, x: &[0.0, 6.187978042784926e-169, 1.4913481007890362e292], hi: &[4.351599816397767e-144], lo: &[-1.1179300743699468e-161], unit: &[5.6902623986817984e-160], host: &[0x222b2b50befc782f], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[2.890496718016647e-17, 0.0, 2.7301282513948586e-194], hi: &[38166084051.25297], lo: &[3.3019882226734883e-6], unit: &[7.62939453125e-6], host: &[0x4221c5c073a68185], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
     Vector { kind: Kind::Rf, x: &[0.031663861128477896, 0.03166386112847807, 0.03166386112847772], hi: &[5.6197638191412125], lo: &[-2.9755596935337696e-17], unit: &[8.881784197001252e-16], host: &[0x40167aa35dd9d280], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rf, x: &[0.02109992389902019, 0.02109992389902017, 0.02109992389902017], hi: &[6.884296322958459], lo: &[-3.9638468454770067e-16], unit: &[8.881784197001252e-16], host: &[0x401b8984f9ac518c], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[2.747359266740147, 2.7473592667401423, 2.7473592667401423], hi: &[0.6033124291287202], lo: &[5.5458987461386716e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe34e55de0c19fa], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rf, x: &[2.158072134412285, 2.158072134327294, 2.854555037421433], hi: &[0.6485803039239829], lo: &[1.2376571269102496e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe4c12b7b45dd29], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[0.0041633749647359, 0.00416337496474725, 0.11353449602007698], hi: &[7.065766482304434], lo: &[-1.4027166654649463e-17], unit: &[8.881784197001252e-16], host: &[0x401c435849eaae99], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rf, x: &[0.0053882878875066, 0.00538828788777943, 0.2240744694540511], hi: &[5.454968910483543], lo: &[2.3468439051304515e-16], unit: &[8.881784197001252e-16], host: &[0x4015d1e35ebce4ef], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[6.821332322053553, 6.821332322053547, 0.9097976832429782], hi: &[0.4922923739680826], lo: &[1.7654609105104686e-17], unit: &[5.551115123125783e-17], host: &[0x3fdf81b7df90d6e7], budget: 2.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rf, x: &[0.0011957891993711884, 0.0012047350130311746, 0.0011868433857112023], hi: &[28.918457053638825], lo: &[2.9326496619084376e-16], unit: &[3.552713678800501e-15], host: &[0x403ceb20006028c6], budget: 2.0, shortfall: false, expect_error: false },
-    // near_equal
-    Vector { kind: Kind::Rf, x: &[0.0010895594289739138, 0.0010895594284911173, 0.0010895594284911173], hi: &[30.295249837120508], lo: &[1.7584999202636017e-15], unit: &[3.552713678800501e-15], host: &[0x403e4b957e4a94f8], budget: 2.0, shortfall: false, expect_error: false },
-    // near_equal
-    Vector { kind: Kind::Rf, x: &[599.5029571235085, 599.5259450633896, 0.025106587093713086], hi: &[0.0638904925911331], lo: &[-6.106216837523884e-18], unit: &[1.3877787807814457e-17], host: &[0x3fb05b2098344987], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[0.05746597246785087, 0.05746597246785238, 0.05746597246784936], hi: &[4.171522782291124], lo: &[2.5248350530896948e-16], unit: &[8.881784197001252e-16], host: &[0x4010afa3ab11d654], budget: 2.0, shortfall: false, expect_error: false },
     // peer:rf(1e-300&1&1e300)
     Vector { kind: Kind::Rf, x: &[1e-300, 1.0, 1e300], hi: &[3.4677405831022676e-148], lo: &[-3.0643998284764897e-164], unit: &[6.946121092140867e-164], host: &[0x2151bc81fe02a013], budget: 2.0, shortfall: false, expect_error: false },
     // peer:rf(1e-300&1&1e300)
-    Vector { kind: Kind::Rf, x: &[1.0, 1e-300, 1e300], hi: &[3.4677405831022676e-148], lo: &[-3.0643998284764897e-164], unit: &[6.946121092140867e-164], host: &[0x2151bc81fe02a013], budget: 2.0, shortfall: false, expect_error: false },
-    // peer:rf(1e-300&1&1e300)
     Vector { kind: Kind::Rf, x: &[1e300, 1.0, 1e-300], hi: &[3.4677405831022676e-148], lo: &[-3.0643998284764897e-164], unit: &[6.946121092140867e-164], host: &[0x2151bc81fe02a013], budget: 2.0, shortfall: false, expect_error: false },
     // peer:rf(1e-300&1&1e300)
-    Vector { kind: Kind::Rf, x: &[0.0, 1e-300, 1e300], hi: &[6.921618222593336e-148], lo: &[2.1883616723783732e-166], unit: &[1.3892242184281734e-163], host: &[0x2161b36e989e0ab3], budget: 2.0, shortfall: false, expect_error: false },
-    // peer:rf(1e-300&1&1e300)
-    Vector { kind: Kind::Rf, x: &[1e-300, 1e-300, 1e300], hi: &[6.914686750787736e-148], lo: &[3.0991643498644255e-164], unit: &[1.3892242184281734e-163], host: &[0x2161aee4e5ebc003], budget: 2.0, shortfall: false, expect_error: false },
-    // peer:rf(1e-300&1&1e300)
     Vector { kind: Kind::Rf, x: &[1e-300, 1e300, 1e300], hi: &[1.5707963267948966e-150], lo: &[-2.4714775845133478e-167], unit: &[2.7133285516175262e-166], host: &[0x20d4913bde5bf118], budget: 2.0, shortfall: false, expect_error: false },
-    // peer:rf(1e-300&1&1e300)
-    Vector { kind: Kind::Rf, x: &[0.0, 1.0, 1e300], hi: &[3.4677405831022676e-148], lo: &[-3.0643998284764897e-164], unit: &[6.946121092140867e-164], host: &[0x2151bc81fe02a013], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[129900241907.28151, 2.05415298340949e17, 2.05415298340949e17], hi: &[3.46404641798098e-9], lo: &[1.722729746348866e-25], unit: &[4.1359030627651384e-25], host: &[0x3e2dc184c507e412], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[1.1748817677053946e-28, 97351541249.99301, 1.1748817677053946e-28], hi: &[0.00014582624871157043], lo: &[-5.452536751288189e-21], unit: &[2.710505431213761e-20], host: &[0x3f231d1df02fc881], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[2.7024230156532875e-32, 4.406558793435802e-29, 4.406558793435802e-29], hi: &[232970637847098.16], lo: &[0.008292897209016171], unit: &[0.03125], host: &[0x42ea7c5683954745], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[2.073523302643303e16, 2.073523302643303e16, 2.0735745661548064e16], hi: &[6.944544262275426e-9], lo: &[-1.3759937638022772e-25], unit: &[8.271806125530277e-25], host: &[0x3e3dd39b6f3abe2e], budget: 2.0, shortfall: false, expect_error: false },
+    // x&y&y
+    Vector { kind: Kind::Rf, x: &[7.305880999980354e-6, 9.10939725761269e-14, 7.305880999980354e-6], hi: &[581.1024534223257], lo: &[-8.792497258510413e-15], unit: &[1.1368683772161603e-13], host: &[0x408228d1d3199204], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[6.725561746801176e26, 0.01839476169712697, 0.01839476169712697], hi: &[1.2947466536098889e-12], lo: &[3.0461968087696224e-29], unit: &[2.0194839173657902e-28], host: &[0x3d76c705428d0a23], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[0.0029902397827880427, 0.0029902397827880427, 9993615953520120.0], hi: &[2.2026741579810443e-7], lo: &[9.360812357258108e-24], unit: &[2.6469779601696886e-23], host: &[0x3e8d9054addae801], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[3.4040257069712144e22, 0.3695376097217358, 0.5408300451860665], hi: &[1.4651529581672506e-10], lo: &[-3.0463601722873058e-27], unit: &[2.5849394142282115e-26], host: &[0x3de4230c769a1446], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[15.189964056285767, 3.072390463286361e31, 8.582942612700231], hi: &[6.443666013185963e-15], lo: &[2.380350203163207e-33], unit: &[7.888609052210118e-31], host: &[0x3cfd050a86850534], budget: 2.0, shortfall: false, expect_error: false },
+    // x>>y~z
+    Vector { kind: Kind::Rf, x: &[886.2691695723023, 886.2691695723023, 1534236834951.6064], hi: &[9.146430911425469e-6], lo: &[-3.8680087853478153e-23], unit: &[1.6940658945086007e-21], host: &[0x3ee32e73e478ee74], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rd, x: &[0.6221692503794907, 6.13651031068775, 5.390260994068045], hi: &[0.12471386235749256], lo: &[1.5041540899195999e-18], unit: &[1.3877787807814457e-17], host: &[0x3fbfed3f682eeb2e], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rd, x: &[3.86074310476622, 2.6309461044801896, 8.844263154685013], hi: &[0.06627681915599633], lo: &[-1.2772487148931848e-18], unit: &[1.3877787807814457e-17], host: &[0x3fb0f78482c2066d], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[7.789929650921947, 7.6864138786933704, 5.214107443037702], hi: &[0.06574968460095033], lo: &[3.4764932116991935e-18], unit: &[1.3877787807814457e-17], host: &[0x3fb0d4f8a9155979], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rd, x: &[6.05841848689884, 6.097903805266763, 1.497337931010101], hi: &[0.21347792959122214], lo: &[-9.494988320995096e-18], unit: &[2.7755575615628914e-17], host: &[0x3fcb533eab018c28], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.8829822018305034, 8.3085467645584, 6.824681452700574], hi: &[0.08400459486175563], lo: &[-4.8849925376150454e-18], unit: &[1.3877787807814457e-17], host: &[0x3fb581533ba51cc2], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rd, x: &[4.315004672505129, 1.3343527874720373, 9.906308893829793], hi: &[0.06581796699206474], lo: &[-6.406184521681614e-18], unit: &[1.3877787807814457e-17], host: &[0x3fb0d9723fb85a26], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[4.042873307533062, 5.908638818548372, 5.296119178754082], hi: &[0.08580155343807008], lo: &[-2.943903027967318e-19], unit: &[1.3877787807814457e-17], host: &[0x3fb5f71731f666e2], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rd, x: &[4.532677426978474, 7.459935976017315, 1.9040818868629916], hi: &[0.1820780475755086], lo: &[3.1280360716276226e-18], unit: &[2.7755575615628914e-17], host: &[0x3fc74e555dd40300], budget: 3.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rd, x: &[1.5139370378475359, 2.7697678059078323, 1.188233651806544], hi: &[0.5445434344522523], lo: &[-2.4383395458510502e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe16ce65a472a8b], budget: 3.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rd, x: &[1.5008668659187863, 8.816445987308754, 6.923261856644627], hi: &[0.07390865314665573], lo: &[4.923572701871663e-18], unit: &[1.3877787807814457e-17], host: &[0x3fb2ebad702802e0], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[2.1793066946799, 9.05419891402897, 2.8193248640096416], hi: &[0.15269399117653193], lo: &[-1.1154495373970935e-17], unit: &[2.7755575615628914e-17], host: &[0x3fc38b7a09330fb8], budget: 3.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rd, x: &[2.701175887696606e-97, 1.7834251905944933e-251, 5.252537734364706e159], hi: &[2.3283648480426664e-237], lo: &[1.3918441589131117e-256], unit: &[2.727932613007635e-253], host: &[0xece52c90340a43e], budget: 3.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rd, x: &[7.893988719366604e-299, 7.062082532946212e198, 3.3243417161932225e106], hi: &[3.395855491813378e-206], lo: &[-1.9806241633831353e-223], unit: &[5.5329046628180653e-222], host: &[0x1545ce14e93ef059], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[1.4799331306111757e-57, 1.1614106323101499e-148, 1.1322841841427842e-5], hi: &[4733739657.307465], lo: &[-3.862284016164705e-7], unit: &[9.5367431640625e-7], host: &[0x41f1a2722894eb60], budget: 3.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rd, x: &[4.353543398946514e192, 5.305023381488467e24, 2.3198371251534612e26], hi: &[5.3837297414541536e-123], lo: &[1.7983539765330764e-139], unit: &[6.717876107567089e-139], host: &[0x268c78b9097476d8], budget: 3.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rd, x: &[1.0960791569987587e-99, 2.191437913187302e193, 1.709481045194508e48], hi: &[3.748800934999687e-145], lo: &[-2.4249990302953026e-161], unit: &[7.112827998352248e-161], host: &[0x21f2b978fa268109], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[1.814997144150148e-147, 5.4790434973367215e295, 4.4916107288071e-227], hi: &[1.4194818776634416e39], lo: &[1.2021276645644683e23], unit: &[3.022314549036573e23], host: &[0x4810af990fbd567f], budget: 3.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rd, x: &[8.111349408121623e107, 5.055805683072954e258, 2.0938468573599537e-249], hi: &[3.237479713704888e-59], lo: &[7.418018467691886e-76], unit: &[4.421718300208356e-75], host: &[0x33ca031c0a165b3a], budget: 3.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rd, x: &[1.1266649542672394e282, 1.0540112814083555e85, 3.855309260280745e-241], hi: &[1.4020762138971276e-63], lo: &[6.270229662453863e-80], unit: &[2.698802673467014e-79], host: &[0x32e274fccc63d4d4], budget: 3.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rd, x: &[1.1799587081414895e-37, 2.503529210142305e-243, 2.265868394346356e-44], hi: &[3.854365101796533e62], lo: &[9.30257380767667e45], unit: &[4.567192616659072e46], host: &[0x4cedfb728466a899], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[2.325545218977852e-254, 2.4697867178354925e-149, 3.2526771677111103e-186], hi: &[1.855882891413668e260], lo: &[-2.2163635226926095e243], unit: &[2.7312187117075883e244], host: &[0x75f82415153b9a1b], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
     Vector { kind: Kind::Rd, x: &[0.0, 7.892696543775686e22, 2.6054030657451596e-210], hi: &[4.0985820352142086e198], lo: &[3.770338158599084e181], unit: &[5.311379928167671e182], host: &[0x692b6a3615a145d8], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rd, x: &[1.0940704077782123e-42, 0.0, 1.3249638613183187e139], hi: &[1.299220679138373e-206], lo: &[-8.511225973259061e-223], unit: &[2.7664523314090327e-222], host: &[0x1530af4c5fc795ae], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[3.3236159722111223e299, 0.0, 8.353060946585363e134], hi: &[6.229743790259208e-285], lo: &[-1.1936310886084296e-301], unit: &[7.466108948025751e-301], host: &[0x4eda4d9e6fca69f], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rd, x: &[0.0, 1.4763872478500605e-270, 4.96424396852421e72], hi: &[1.0706483685601071e-106], lo: &[5.0066965316895884e-123], unit: &[1.210184973390412e-122], host: &[0x29ef6e4852a6ed8e], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.0, 2.1873145583289944e-109, 6.62405970406445e-160], hi: &[9.683701520341294e213], lo: &[-3.248797895761119e197], unit: &[1.1960164332659527e198], host: &[0x6c5cc3d76081e57b], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rd, x: &[0.0, 1.6355973477369132e70, 3.4302272145096344e99], hi: &[5.0986174977126746e-148], lo: &[-3.2099911347002814e-164], unit: &[6.946121092140867e-164], host: &[0x215a13e81a5a3c95], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[1.0900349810677555e172, 0.0, 7.505593254452242e32], hi: &[3.8283885769971435e-119], lo: &[2.072884705208627e-135], unit: &[5.503284107318959e-135], host: &[0x2758b6f2a2f7953a], budget: 3.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rd, x: &[7.065941581511541e-201, 0.0, 4.584233351699504e-147], hi: &[6.0254058837773986e221], lo: &[-4.7874036580853674e204], unit: &[8.02633041618099e205], host: &[0x6dfaab9f24138b60], budget: 3.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rd, x: &[6.904107086564166e55, 0.0, 3.274727188029565e168], hi: &[6.586690816590684e-251], lo: &[-2.4806356785516453e-267], unit: &[7.753250807262575e-267], host: &[0xbfe2e83afa21eee], budget: 3.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rd, x: &[2.781650735068271e-272, 0.0, 1.6161997341108622e37], hi: &[1.6430963003811025e-53], lo: &[-1.0476189078618537e-69], unit: &[2.3182538441796384e-69], host: &[0x34f92e2d38dfc9e8], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.0, 4.063029447747826e-146, 5.029726782802112e-93], hi: &[5.1732218792079795e140], lo: &[-3.8259343701368973e124], unit: &[8.461516400515182e124], host: &[0x5d25b87d7cd1a64e], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
     Vector { kind: Kind::Rd, x: &[4.993014417053281, 7.7089076063405795, 2.3288715543951903e-198], hi: &[3.168623627323281e98], lo: &[1.5256166259432085e82], unit: &[6.070840288205404e82], host: &[0x54628b07cedb8c97], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
-    Vector { kind: Kind::Rd, x: &[5.239522017981358, 3.5497575985427523, 4.154734530675202e152], hi: &[6.187501042898921e-227], lo: &[6.921712847173706e-244], unit: &[9.373105086847693e-243], host: &[0x10f773e12ba1bf39], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[5.702930447261205, 5.045277071791186, 8.091799467400494e-84], hi: &[1.966107006200877e41], lo: &[1.057743702521768e25], unit: &[3.8685626227668134e25], host: &[0x48820e4b9c91a65e], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
-    Vector { kind: Kind::Rd, x: &[6.248287544876324, 8.167641170379802, 2.595394182153385e-83], hi: &[8.243103688534437e40], lo: &[-2.661589042968705e24], unit: &[9.671406556917033e24], host: &[0x486e47c7074f5bd7], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[2.5198596376103652, 4.9427646412762085, 4.199039789005945e94], hi: &[3.765038780028045e-140], lo: &[-1.499634659029377e-156], unit: &[4.661462957000129e-156], host: &[0x22fcb1f0b25115e4], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
-    Vector { kind: Kind::Rd, x: &[5.828073078352885, 2.0085049850832952, 3.470197027684565e-36], hi: &[4.707011253469623e17], lo: &[-21.539983121120827], unit: &[64.0], host: &[0x439a2110b7eebaae], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[6.266230001311193, 7.843490648045347, 27734209.61892143], hi: &[1.496729540145172e-10], lo: &[8.132598271053538e-28], unit: &[2.5849394142282115e-26], host: &[0x3de492261eaec7de], budget: 3.0, shortfall: false, expect_error: false },
     // z_extreme
-    Vector { kind: Kind::Rd, x: &[6.030735631294453, 8.99517843518984, 1.1794513672876894e-184], hi: &[3.750517522735579e91], lo: &[-3.0719761564006155e74], unit: &[7.237005577332262e75], host: &[0x52f269614f047754], budget: 3.0, shortfall: false, expect_error: false },
-    // z_extreme
-    Vector { kind: Kind::Rd, x: &[7.715407848761582, 3.7848934442240707, 1.758319546238704e-283], hi: &[1.3239332207523023e141], lo: &[3.856826009872091e124], unit: &[1.6923032801030364e125], host: &[0x5d3bcb3729c96786], budget: 3.0, shortfall: false, expect_error: false },
-    // z_extreme
-    Vector { kind: Kind::Rd, x: &[8.511474590275858, 1.4564701698522644, 1.2782260313719412e174], hi: &[4.1397301843907885e-259], lo: &[-2.103314248494024e-275], unit: &[5.776622002767455e-275], host: &[0xa4975c227c78b6d], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[8.550259334901199, 5.580646476834706, 3.6429792901678968e-230], hi: &[2.275417029264314e114], lo: &[-1.1509000619741426e98], unit: &[2.734063405978765e98], host: &[0x57ad913eddb09407], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
     Vector { kind: Kind::Rd, x: &[0.05469043171524874, 0.05469043171552715, 0.05469043171497033], hi: &[78.18671605434984], lo: &[1.9107244976716316e-16], unit: &[1.4210854715202004e-14], host: &[0x40538bf327e4c487], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rd, x: &[29.161806725238396, 29.179092480922318, 29.179092480922318], hi: &[0.006345553791879184], lo: &[-1.4966875744226427e-19], unit: &[8.673617379884035e-19], host: &[0x3f79fdcba02d9688], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.4760018986454802, 0.4760018986457123, 0.47600189864524817], hi: &[3.0449977249288778], lo: &[-1.5998922331666236e-16], unit: &[4.440892098500626e-16], host: &[0x40085c27c467b623], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rd, x: &[820.0217565497045, 820.0223103147213, 820.0212027846877], hi: &[4.258553555780364e-5], lo: &[-7.333049223551631e-22], unit: &[6.776263578034403e-21], host: &[0x3f0653bbdc2abfad], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[38.41963914267402, 38.41963914270142, 38.41963914264662], hi: &[0.004199234016738383], lo: &[-3.469650787652181e-20], unit: &[8.673617379884035e-19], host: &[0x3f7133374c52807e], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rd, x: &[1.0413708298626658, 1.0413935971969306, 1.0413935971969306], hi: &[0.9409802184771209], lo: &[-1.9656345285979815e-17], unit: &[1.1102230246251565e-16], host: &[0x3fee1c828c115973], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[0.030791388932835336, 0.030791388932834098, 0.030791388932836575], hi: &[185.07854680454003], lo: &[9.087925285918104e-15], unit: &[2.842170943040401e-14], host: &[0x406722837496968d], budget: 3.0, shortfall: false, expect_error: false },
     // near_equal
-    Vector { kind: Kind::Rd, x: &[0.11171282664038829, 0.11069530729526533, 0.11069530729526533], hi: &[27.077763396328674], lo: &[-6.428268184748678e-16], unit: &[3.552713678800501e-15], host: &[0x403b13e84d4c0ebb], budget: 3.0, shortfall: false, expect_error: false },
-    // near_equal
-    Vector { kind: Kind::Rd, x: &[2.5258153409446966, 2.5258153409445723, 2.5258153409445723], hi: &[0.24911369585734044], lo: &[-1.5012181524640233e-18], unit: &[2.7755575615628914e-17], host: &[0x3fcfe2f52458b32c], budget: 3.0, shortfall: false, expect_error: false },
-    // near_equal
-    Vector { kind: Kind::Rd, x: &[0.046135539035770834, 0.04613553903577944, 0.04613553903577944], hi: &[100.91288008658998], lo: &[5.411613191642186e-15], unit: &[1.4210854715202004e-14], host: &[0x40593a6ca09944b6], budget: 3.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rd, x: &[369.64479072177346, 369.64479173297696, 369.64478971056997], hi: &[0.0001407094013704654], lo: &[1.3537624328389782e-20], unit: &[2.710505431213761e-20], host: &[0x3f22716c8de371b7], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[9.434998959871964e-33, 9.434998959871964e-33, 45945476497.95313], hi: &[1.4877276085610795e-14], lo: &[-2.2801267439101997e-31], unit: &[3.1554436208840472e-30], host: &[0x3d10c01537c5b87a], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[9344270.792241089, 9344270.792241089, 9344275.038833123], hi: &[3.50091606803979e-11], lo: &[-3.2022829845307423e-27], unit: &[6.462348535570529e-27], host: &[0x3dc33f19f1a74124], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[3.5863130276951235e18, 3.5863130276951235e18, 6.57169496422515e-11], hi: &[1.0318922780366537e-13], lo: &[-4.871750428334878e-30], unit: &[1.262177448353619e-29], host: &[0x3d3d0b9146c5f264], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[0.00017567762272927424, 0.00017567762272927424, 0.00017201474148505655], hi: &[437674.3723905856], lo: &[-2.4801532668219453e-11], unit: &[5.820766091346741e-11], host: &[0x411ab6a97d53f52a], budget: 3.0, shortfall: false, expect_error: false },
+    // x=y
+    Vector { kind: Kind::Rd, x: &[1.3703699616850512e27, 1.3703699616850512e27, 1.3690064560788117e27], hi: &[1.9730238408149427e-41], lo: &[9.843737146904916e-58], unit: &[2.5489470578119236e-57], host: &[0x377b7ffbfbd0a5e4], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[6.122737303188601, 0.08094728761775032, 1.9781231873426547e17], hi: &[6.57581555440299e-25], lo: &[1.3702579182894947e-41], unit: &[9.183549615799121e-41], host: &[0x3ae9705f4e916128], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[2.645380069873489, 0.3276784440266804, 41835822177867.31], hi: &[1.6941146564811897e-19], lo: &[7.33714413032362e-36], unit: &[2.407412430484045e-35], host: &[0x3c09002f28e130e8], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[0.006127649973210338, 0.00019925734070586716, 6889585970622.21], hi: &[2.9111953461200508e-18], lo: &[-1.6970458542482254e-34], unit: &[3.851859888774472e-34], host: &[0x3c4ad9dd9c2495ae], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[26.30687079294678, 0.8206945447703297, 4.627518984730851e19], hi: &[2.023180100098917e-28], lo: &[7.355460523044023e-45], unit: &[4.484155085839415e-44], host: &[0x3a30077f2af4e66a], budget: 3.0, shortfall: false, expect_error: false },
+    // z/x:1e12..1e20
+    Vector { kind: Kind::Rd, x: &[842.0267850418272, 720.9877037534274, 3.5800856929909515e21], hi: &[2.9659825415708084e-31], lo: &[9.110857876505077e-48], unit: &[4.3790577010150533e-47], host: &[0x3998101acfcbf858], budget: 3.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rj, x: &[0.9759550711023357, 8.133653381649511, 8.88748982495988, 4.854665645302466], hi: &[0.09450969339979153], lo: &[2.3087602025947722e-18], unit: &[1.3877787807814457e-17], host: &[0x3fb831c98a4e9d90], budget: 4.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rj, x: &[2.1440240752603987, 4.901189304013821, 1.8885306691367076, 8.148697794391852], hi: &[0.10650765472104112], lo: &[2.979468627896727e-18], unit: &[1.3877787807814457e-17], host: &[0x3fbb4415edccefa4], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[9.59654202575156, 8.13139349669491, 0.8256577184662128, 1.3891364476429469], hi: &[0.19114484963878053], lo: &[-3.166293722946614e-18], unit: &[2.7755575615628914e-17], host: &[0x3fc8776f36ffaacb], budget: 4.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rj, x: &[2.615384524122458, 3.0665874387112546, 9.952005954887127, 1.152943456285992], hi: &[0.21709634657101284], lo: &[-7.34781770631109e-19], unit: &[2.7755575615628914e-17], host: &[0x3fcbc9d0264d422b], budget: 4.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rj, x: &[6.927589190723358, 6.972072222762607, 1.8314549518499323, 8.173696564970822], hi: &[0.06887449348422989], lo: &[-5.657821783007684e-18], unit: &[1.3877787807814457e-17], host: &[0x3fb1a1c2410b17d6], budget: 4.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rj, x: &[1.8635087272017115, 5.266265307025595, 9.072141515809813, 9.837005331588974], hi: &[0.0604545086800998], lo: &[1.574508955352324e-18], unit: &[6.938893903907228e-18], host: &[0x3faef3e4b35a827d], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[8.479720002628815, 5.022067311673072, 7.572217453675033, 0.9154107627874286], hi: &[0.15119653269478123], lo: &[4.094092502142288e-18], unit: &[2.7755575615628914e-17], host: &[0x3fc35a687198a9be], budget: 4.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rj, x: &[6.044327205254019e-193, 2.86199109221612e-68, 2.7271548701539088e-123, 2.522866615530526e-15], hi: &[4.549970586562802e50], lo: &[-1.6975667440940248e34], unit: &[8.307674973655724e34], host: &[0x4a7375255bf04094], budget: 4.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rj, x: &[7.996174953806297e-118, 8.048081332686076e-194, 3.4745963995490244e-16, 5996620.685167312], hi: &[3177.7468758169], lo: &[-1.5286142402741022e-13], unit: &[4.547473508864641e-13], host: &[0x40a8d37e6681cf83], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[5.0168053052860525e-87, 2.1674726007266323e-234, 2.026455953569423e-167, 1.4821528434787852e83], hi: &[2.684595364332585e-38], lo: &[-1.1460622448436926e-54], unit: &[5.22024357439882e-54], host: &[0x382245398b2adc4a], budget: 4.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rj, x: &[4.981780417657487e-238, 2.4961489903760448e-151, 1.5876448595718923e-86, 3.3855861351516416e74], hi: &[5.34429423379682e-30], lo: &[-3.3249237343525845e-46], unit: &[7.006492321624085e-46], host: &[0x39db194a60d97dd5], budget: 4.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rj, x: &[1.226604491557092e33, 4.316490029989239e-214, 1.1974092232200818e-299, 2.511272191311834e279], hi: &[9.725517269414355e-294], lo: &[5.36180928052525e-310], unit: &[1.390671161567e-309], host: &[0x318d8756a8a67d2], budget: 4.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rj, x: &[5.904472290434408e-273, 1.1878756897827493e292, 6.368250542895358e151, 8.243586106050798e-193], hi: &[5.967431941346045e-126], lo: &[-3.260006825119888e-142], unit: &[1.312085177259197e-141], host: &[0x25f0286deeb919df], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[1.8066763882634407e-200, 6.786757325427967e25, 727942028854.4249, 3.014050625293948e74], hi: &[2.11065049288168e-86], lo: &[1.2581884863375492e-102], unit: &[3.5718355977571093e-102], host: &[0x2e24fe56b74b1b61], budget: 4.0, shortfall: false, expect_error: false },
     // one_zero
     Vector { kind: Kind::Rj, x: &[0.0, 3.125448500451635e94, 4.511193381052585e-49, 3.2427900338341134e-91], hi: &[6.969150144770125e22], lo: &[-2019751.0523522843], unit: &[8388608.0], host: &[0x44ad83f7bcfa91bd], budget: 4.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rj, x: &[1.795700783585673e-272, 0.0, 1.3288228464702742e146, 6.950966262738145e-91], hi: &[7.853304787354832e19], lo: &[8160.547611907167], unit: &[16384.0], host: &[0x44110775bbd1fe60], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[1.0786045335750945e-227, 0.0, 3.903861880435734e21, 5.771575581941223e76], hi: &[2.39217534391821e-85], lo: &[1.1262208594177327e-102], unit: &[2.8574684782056875e-101], host: &[0x2e5dbdfae518793a], budget: 4.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rj, x: &[6.199944055245548e-110, 0.0, 3.354431209165316e186, 8.614092652437796e73], hi: &[4.0225663348632674e-165], lo: &[-1.2131345962806192e-181], unit: &[4.819839730205768e-181], host: &[0x1dcda681d146e712], budget: 4.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rj, x: &[1.7608493643195054e-184, 1.3803033344633121e-183, 0.0, 3.797984268958002e-96], hi: &[5.2389284663338385e187], lo: &[-2.9044311052661952e171], unit: &[7.729075046034517e171], host: &[0x66e814beb90d4748], budget: 4.0, shortfall: false, expect_error: false },
-    // one_zero
-    Vector { kind: Kind::Rj, x: &[1.544745785062001e110, 1.1612247169617505e198, 0.0, 2.1959443109961876e-92], hi: &[2.374345010545029e-108], lo: &[-1.0012637517663564e-124], unit: &[3.7818280418450374e-124], host: &[0x29964e14934580a6], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[2.1533968479325175e90, 4.222532530260664e-71, 0.0, 4.556298251678018e176], hi: &[8.363940244908231e-220], lo: &[-5.3028540294163895e-236], unit: &[1.5725460863274251e-235], host: &[0x1272e55a2ca12348], budget: 4.0, shortfall: false, expect_error: false },
     // p~x&y&z
     Vector { kind: Kind::Rj, x: &[0.02193139986672738, 57.0943459938275, 0.5836332622052518, 0.02193255213934757], hi: &[2.929523636441836], lo: &[-3.572750911329772e-17], unit: &[4.440892098500626e-16], host: &[0x40076faa169b036f], budget: 4.0, shortfall: false, expect_error: false },
     // p~x&y&z
-    Vector { kind: Kind::Rj, x: &[0.0285149046019381, 0.0285149046019381, 0.028514875280578732, 0.028514889941250877], hi: &[207.67890414448473], lo: &[5.587400621263564e-15], unit: &[2.842170943040401e-14], host: &[0x4069f5b9952f35c9], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[0.007905537440642084, 22.487362507556032, 0.04247825179478351, 0.0079055374406347], hi: &[24.070654047200396], lo: &[-5.642555390884307e-16], unit: &[3.552713678800501e-15], host: &[0x4038121662360e45], budget: 4.0, shortfall: false, expect_error: false },
     // p~x&y&z
-    Vector { kind: Kind::Rj, x: &[2.543751879698166, 325.2859486647935, 307.79547816823737, 325.28594866479324], hi: &[0.00036794222576364135], lo: &[-1.5045001118874198e-21], unit: &[5.421010862427522e-20], host: &[0x3f381d0bd393b018], budget: 4.0, shortfall: false, expect_error: false },
-    // p~x&y&z
-    Vector { kind: Kind::Rj, x: &[168.46393437645122, 168.46393437645116, 168.46393437645116, 168.4639343764512], hi: &[0.0004573404252498235], lo: &[5.383251356136365e-21], unit: &[5.421010862427522e-20], host: &[0x3f3df8e62b6a091c], budget: 4.0, shortfall: false, expect_error: false },
-    // p~x&y&z
-    Vector { kind: Kind::Rj, x: &[1.181736570930258, 1.181736570930258, 1.181736574768442, 1.181736576687534], hi: &[0.7784289600114969], lo: &[-3.604087639330973e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe8e8e3d9b04708], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[648.2893585652529, 648.2893585652529, 648.289642442802, 648.2895005039964], hi: &[6.058241010908204e-5], lo: &[-3.006811321887725e-21], unit: &[6.776263578034403e-21], host: &[0x3f0fc33bc2d43bf6], budget: 4.0, shortfall: false, expect_error: false },
     // peer:p_tiny
     Vector { kind: Kind::Rj, x: &[4.31546117362171, 2.6854380442960086, 2.032998428523039, 4.4287037284760294e-120], hi: &[85.05548234599023], lo: &[-6.111720145332075e-15], unit: &[1.4210854715202004e-14], host: &[0x4055438d05d36223], budget: 4.0, shortfall: false, expect_error: false },
     // peer:p_tiny
-    Vector { kind: Kind::Rj, x: &[7.3433143599309485, 9.369451679033867, 9.93201906484718, 2.0556757416719222e-45], hi: &[5.993606021089208], lo: &[2.0822077359565127e-16], unit: &[8.881784197001252e-16], host: &[0x4017f973db56bf51], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[6.134107765497627, 6.147684080577279, 9.640376770006581, 7.043008451760008e-80], hi: &[14.443392321824552], lo: &[5.662003836139564e-17], unit: &[1.7763568394002505e-15], host: &[0x402ce30451831162], budget: 4.0, shortfall: false, expect_error: false },
     // peer:p_tiny
-    Vector { kind: Kind::Rj, x: &[4.461546991573113, 6.280017077385385, 3.5156617200188593, 9.77858967760549e-122], hi: &[42.24742719184952], lo: &[2.08398130317722e-15], unit: &[7.105427357601002e-15], host: &[0x40451fabb1b89140], budget: 4.0, shortfall: false, expect_error: false },
-    // peer:p_tiny
-    Vector { kind: Kind::Rj, x: &[4.013462239975767, 3.6380284233388784, 5.2472706617197895, 4.0380363644976897e-240], hi: &[94.60419725511333], lo: &[-6.097404368033596e-15], unit: &[1.4210854715202004e-14], host: &[0x4057a6ab2af6c2dd], budget: 4.0, shortfall: false, expect_error: false },
-    // peer:p_tiny
-    Vector { kind: Kind::Rj, x: &[5.150321166386552, 6.143494115739081, 9.037175460061988, 3.422835419516216e-19], hi: &[3.882985241598374], lo: &[1.7865947034218713e-16], unit: &[4.440892098500626e-16], host: &[0x400f105a90fc201d], budget: 4.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[9.826167995354137, 1.3583314207549708, 7.533382128096105, 4.2192870916791667e-32], hi: &[10.909088318471833], lo: &[-7.792108122950535e-16], unit: &[1.7763568394002505e-15], host: &[0x4025d174062a0639], budget: 4.0, shortfall: false, expect_error: false },
     // pv:p<0
     Vector { kind: Kind::Rj, x: &[9.892415393397215, 2.6173388539584916, 4.852033957153851, -2.0236727767636875], hi: &[0.003550881641220157], lo: &[-1.1674267963926747e-19], unit: &[4.336808689942018e-19], host: &[0x3f6d16bd10ac17b8], budget: 32.0, shortfall: false, expect_error: false },
     // pv:p<0
-    Vector { kind: Kind::Rj, x: &[1.5293705290378112, 8.368042780372294, 6.670446322500504, -1.3107557584465195], hi: &[0.03535582218849439], lo: &[7.295200119795493e-21], unit: &[6.938893903907228e-18], host: &[0x3fa21a28880ba91b], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[0.45014607252719885, 4.008907500563174, 4.737893625254351, -2.975366024079601], hi: &[-0.17335893958028317], lo: &[9.89644742221821e-18], unit: &[2.7755575615628914e-17], host: &[0xbfc630a02ffbb81c], budget: 32.0, shortfall: false, expect_error: false },
     // pv:p<0
-    Vector { kind: Kind::Rj, x: &[5.744063905542564, 9.92624901495446, 1.9269005055615052, -5.454487691644951], hi: &[-0.05324275156237084], lo: &[2.9768477291598156e-18], unit: &[6.938893903907228e-18], host: &[0xbfab42a2496b3b27], budget: 32.0, shortfall: false, expect_error: false },
-    // pv:p<0
-    Vector { kind: Kind::Rj, x: &[3.4417105456769805, 9.588147718308003, 2.0146577328917257, -2.927286078407138], hi: &[-0.05118189378390705], lo: &[2.962060898664716e-18], unit: &[6.938893903907228e-18], host: &[0xbfaa34835fe60104], budget: 32.0, shortfall: false, expect_error: false },
-    // pv:p<0
-    Vector { kind: Kind::Rj, x: &[6.862910300477687, 7.6194232397620985, 9.799137302826319, -6.934335934454653], hi: &[-0.022482296754524823], lo: &[3.9464907322255597e-19], unit: &[3.469446951953614e-18], host: &[0xbf9705996532d7ba], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[6.249086942499647, 0.6204184977664617, 2.8935542924641586, -0.801154073451073], hi: &[0.022254919065433542], lo: &[1.3637765625317524e-18], unit: &[3.469446951953614e-18], host: &[0x3f96c9fe563ea1c2], budget: 32.0, shortfall: false, expect_error: false },
     // pv:wide
     Vector { kind: Kind::Rj, x: &[8.840870486566053e-176, 7.395039057468952e40, 2.050849149891831e240, -5.65916960504657e-175], hi: &[3.6723805821433405e-54], lo: &[2.222192945160188e-71], unit: &[5.795634610449096e-70], host: &[0x34d682fa04822804], budget: 32.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rj, x: &[2.352786291747869e-6, 1.4123716250795004e62, 4.527037412423564e-178, -1.9698996250509603e122], hi: &[-1.017717407169092e-151], lo: &[8.402917102802865e-168], unit: &[1.695830344760954e-167], host: &[0xa0955224d0a931fc], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[6.64546642166609e221, 1.683880347713914e206, 5.008715597968346e49, -1.6973334329033554e-233], hi: &[1.3059373896794192e-236], lo: &[5.664415299848699e-253], unit: &[2.182346090406108e-252], host: &[0xef542817f80480d], budget: 32.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rj, x: &[6.557061606100372e115, 5.119875250782107e-57, 4.675685292659779e-299, -4.939054265618318e-288], hi: &[7.168293377593049e108], lo: &[-4.3243892006223406e92], unit: &[1.0429624198832569e93], host: &[0x56886af7d7614b3e], budget: 32.0, shortfall: false, expect_error: false },
-    // pv:wide
-    Vector { kind: Kind::Rj, x: &[2.3671847719478564e-118, 2.6400690684947244e202, 1.0282204508444543, -1.0998028948662522e-207], hi: &[1.2253742073253764e-40], lo: &[1.0176133922532992e-56], unit: &[2.039157646249539e-56], host: &[0x37a5595a0211dfa8], budget: 32.0, shortfall: false, expect_error: false },
-    // pv:wide
-    Vector { kind: Kind::Rj, x: &[1.1740705440227212e-52, 1.4132079440013739e-103, 467622512.66171396, -1.9821203163058438e127], hi: &[-4.980214748960689e-130], lo: &[-1.0148284498893525e-146], unit: &[8.008332380732404e-146], host: &[0xa51617f52c87676e], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rj, x: &[3.349894518614567e49, 1.6383367319113045e-62, 4.034786879420731e-81, -2.3116723182273294e-156], hi: &[5.566733948300757e48], lo: &[1.0347583883406136e32], unit: &[6.490371073168535e32], host: &[0x4a0e78a7de1f29ed], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:tiny_x
+    Vector { kind: Kind::Rj, x: &[9.7709621183e-313, 4066176812032792.0, 4.7177345407649304e20, -0.838633535183795], hi: &[-3.396884783292075e-26], lo: &[6.241827613092605e-43], unit: &[5.739718509874451e-42], host: &[0xbaa506942bc826ef], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:tiny_x
+    Vector { kind: Kind::Rj, x: &[1.93550449797043e-310, 1.7299378957488986e17, 3.096294158859225e21, -0.018040550574806687], hi: &[-3.1170214183839063e-28], lo: &[1.7177119160084234e-44], unit: &[4.484155085839415e-44], host: &[0xba38b2120d4717f8], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:tiny_x
+    Vector { kind: Kind::Rj, x: &[9.498139663e-315, 6.352564136258329e16, 1.586847047386842e19, -0.3082399508646617], hi: &[-1.1941726534246217e-26], lo: &[-2.0410821690478365e-43], unit: &[1.4349296274686127e-42], host: &[0xba8d90f7e95a9f06], budget: 32.0, shortfall: false, expect_error: false },
+    // p/max:1e9..1e14
+    Vector { kind: Kind::Rj, x: &[0.1688941603650098, 0.029348004424363028, 0.10687441667763202, 11222772491151.605], hi: &[8.913996979620556e-13], lo: &[-4.5736183444544437e-29], unit: &[1.0097419586828951e-28], host: &[0x3d6f5d03c30fe059], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e9..1e14
+    Vector { kind: Kind::Rj, x: &[40.30185662502444, 0.06680299168603554, 0.0571287429257717, 1665616351949.619], hi: &[1.1165153836094676e-12], lo: &[-8.718759621256661e-29], unit: &[2.0194839173657902e-28], host: &[0x3d73a4569892a6ae], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e9..1e14
+    Vector { kind: Kind::Rj, x: &[2.7893234396075415, 0.06660244013723395, 63.405672039031444, 253542977911.11542], hi: &[4.200773097894264e-12], lo: &[-1.1838330740503278e-28], unit: &[8.077935669463161e-28], host: &[0x3d9279a668fe8ba1], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e1..1e9
+    Vector { kind: Kind::Rj, x: &[0.09549171690728048, 0.018204314596006452, 1.1908463809759822, 1185728269.0458646], hi: &[5.394559138657586e-9], lo: &[3.5788162113802516e-25], unit: &[8.271806125530277e-25], host: &[0x3e372b61686d4ebb], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e1..1e9
+    Vector { kind: Kind::Rj, x: &[2.3569343036851285, 0.14932289391089373, 5.70776807198209, 1473573.1935797215], hi: &[1.4623691019849898e-6], lo: &[1.9132681610946577e-24], unit: &[2.117582368135751e-22], host: &[0x3eb888d3d4ec7192], budget: 4.0, shortfall: false, expect_error: false },
+    // p/max:1e1..1e9
+    Vector { kind: Kind::Rj, x: &[2.336695966107001, 3.1032302557790556, 0.13252235970303072, 6486531.178130266], hi: &[3.885538989558159e-7], lo: &[1.61780004699033e-23], unit: &[5.293955920339377e-23], host: &[0x3e9a134e1ea33fc0], budget: 4.0, shortfall: false, expect_error: false },
+    // spread>=1e30
+    Vector { kind: Kind::Rj, x: &[3.805096614202184e-30, 26062456.92099505, 3.751708291651825e19, 8.41840776405699e-18], hi: &[5.1940216807126066e-5], lo: &[2.6672484705158424e-21], unit: &[6.776263578034403e-21], host: &[0x3f0b3b4c42a10ed0], budget: 4.0, shortfall: false, expect_error: false },
+    // spread>=1e30
+    Vector { kind: Kind::Rj, x: &[1.8946269105645797e19, 7.163845114243224e-11, 1.1892963170691183e-21, 1.505920233826709e-17], hi: &[32766.56176474079], lo: &[1.2776179787375438e-13], unit: &[3.637978807091713e-12], host: &[0x40dfffa3f3f4196f], budget: 4.0, shortfall: false, expect_error: false },
+    // spread>=1e30
+    Vector { kind: Kind::Rj, x: &[4.0694938427240455e20, 5.0762373913743825e-26, 7.637894353795164e-6, 156.36615822002477], hi: &[8.664584347518183e-12], lo: &[-6.474729173990687e-28], unit: &[1.6155871338926322e-27], host: &[0x3da30dba33ed6f03], budget: 4.0, shortfall: false, expect_error: false },
+    // pv:x>>y&z&-p
+    Vector { kind: Kind::Rj, x: &[11603544.0, 31.32753562927246, 290.0663146972656, -93.75218963623047], hi: &[2.864929363974283e-8], lo: &[1.5417672077859995e-24], unit: &[3.308722450212111e-24], host: &[0x3e5ec30ed0a43904], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:x>>y&z&-p
+    Vector { kind: Kind::Rj, x: &[11603544.0, 31.32753562927246, 290.0663146972656, -93.93969401550292], hi: &[2.5158948545833878e-8], lo: &[2.4598753212460322e-26], unit: &[3.308722450212111e-24], host: &[0x3e5b03a39d2f27f8], budget: 32.0, shortfall: false, expect_error: false },
+    // pv:x>>y&z&-p
+    Vector { kind: Kind::Rj, x: &[11603544.0, 31.32753562927246, 290.0663146972656, -94.22095058441161], hi: &[1.994934082867818e-8], lo: &[-5.785825376182243e-25], unit: &[3.308722450212111e-24], host: &[0x3e556ba20fb07532], budget: 32.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rc, x: &[6.93168158560303, 0.05955165262519942], hi: &[1.170905514129227], lo: &[5.298898508780079e-17], unit: &[2.220446049250313e-16], host: &[0x3ff2bc076b9e41ee], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[9.4113625827067, 4.331273832547917], hi: &[0.4165489661628066], lo: &[6.723232792142612e-18], unit: &[5.551115123125783e-17], host: &[0x3fdaa8bcfeb684f5], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[9.39248260456395, 8.055264381755764], hi: &[0.3432536613887942], lo: &[1.6594081403073495e-17], unit: &[5.551115123125783e-17], host: &[0x3fd5f7de34796a90], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[6.872620680912452, 8.188278145508475], hi: &[0.3595728411358243], lo: &[-2.7272844090294744e-17], unit: &[5.551115123125783e-17], host: &[0x3fd7033dce4d52a3], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[4.637552878006083, 8.488187991882066], hi: &[0.37658690525742555], lo: &[2.3742106534455848e-17], unit: &[5.551115123125783e-17], host: &[0x3fd819fff68badf8], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[5.597922829352051, 8.997817801366567], hi: &[0.3590293869250275], lo: &[1.6261089821803313e-17], unit: &[5.551115123125783e-17], host: &[0x3fd6fa5664c956ce], budget: 2.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rc, x: &[6.7132899034864835, 4.653194939048446], hi: &[0.4348015444826681], lo: &[9.089735365600993e-18], unit: &[5.551115123125783e-17], host: &[0x3fdbd3c9db736a11], budget: 2.0, shortfall: false, expect_error: false },
-    // uniform
-    Vector { kind: Kind::Rc, x: &[2.734016633288683, 0.391812591014896], hi: &[1.0628389999525107], lo: &[-3.7085809349387725e-17], unit: &[2.220446049250313e-16], host: &[0x3ff10163779b599e], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[5.598821251093059, 1.9384923435693187], hi: &[0.5868984067966154], lo: &[-1.0658693537677565e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe2c7df2ae882cd], budget: 2.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rc, x: &[1.256152064396219e-20, 7.259909787798864e148], hi: &[5.82980817576753e-75], lo: &[6.279959107261923e-92], unit: &[9.818186930595453e-91], host: &[0x3085185d8775a78a], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rc, x: &[2.0188969910469386e140, 1.3775033774199742e-139], hi: &[2.2668708472034975e-68], lo: &[-9.193375125950601e-85], unit: &[4.118046071574423e-84], host: &[0x31e38e8483493c0b], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[7.761451351780923e-283, 3.502123552360117e88], hi: &[8.393713572181233e-45], lo: &[6.0858634382497115e-61], unit: &[1.2446030555722283e-60], host: &[0x36c7f5b68b6562c7], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rc, x: &[1.075755478608812e-17, 1.4473405354526031e48], hi: &[1.305673273122882e-24], lo: &[5.422085507266302e-41], unit: &[1.8367099231598242e-40], host: &[0x3af941618224f0f4], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[1.440584125350346e-190, 1.3088065025199613e-274], hi: &[8.119160727853053e96], lo: &[-4.083054389570121e80], unit: &[9.485687950320943e80], host: &[0x540e68b5f1926899], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rc, x: &[7.697025254242646e130, 5.770781636458804e75], hi: &[2.3125496016902508e-64], lo: &[-3.833993945063317e-81], unit: &[3.3735033418337674e-80], host: &[0x32b85a9f13970fc1], budget: 2.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rc, x: &[0.00017379355721546937, 7.725551797201078e290], hi: &[5.65138796853945e-146], lo: &[-2.339175685663911e-162], unit: &[8.89103499794031e-162], host: &[0x21c6950006194cbc], budget: 2.0, shortfall: false, expect_error: false },
-    // wide
-    Vector { kind: Kind::Rc, x: &[1.4206528701232807e-104, 4.111086941868821e61], hi: &[2.4498615766735155e-31], lo: &[-1.0932020913386131e-47], unit: &[4.3790577010150533e-47], host: &[0x3993e029d6602aa0], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[6.379124179225336e276, 7.986624756920354e259], hi: &[7.979098513024894e-138], lo: &[6.4925374881904195e-155], unit: &[1.1933345169920331e-153], host: &[0x2377c13c33742dc1], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
     Vector { kind: Kind::Rc, x: &[0.0, 2.3062161693796597e-113], hi: &[3.270919611035594e56], lo: &[-1.6807444829933615e40], unit: &[4.3556142965880123e40], host: &[0x4baaadffb380da47], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 1.6346272758296118e193], hi: &[3.8851742916647405e-97], lo: &[8.353507644896255e-114], unit: &[5.19770488282245e-113], host: &[0x2bea8e47bd0a68fc], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.0, 1.0708669970707325e66], hi: &[1.5179312776120046e-33], lo: &[8.540385931792434e-50], unit: &[1.7105694144590052e-49], host: &[0x391f86b4fdeb9f18], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 2.463587561718061e-138], hi: &[1.0007736814294717e69], lo: &[7.78353483250769e52], unit: &[1.915619426082361e53], host: &[0x4e428f750775fa13], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.0, 1.0552057060993197e-231], hi: &[4.8356104953799295e115], lo: &[-3.264117431559336e99], unit: &[8.749002899132048e99], host: &[0x57f3a2d0b4a8f567], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 9.455582147049072e-289], hi: &[1.6153838662894833e144], lo: &[1.5108807016942783e128], unit: &[3.4658371176510186e128], host: &[0x5de08f0ade34901d], budget: 2.0, shortfall: false, expect_error: false },
-    // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 5.411109234773482e-212], hi: &[6.752688658038357e105], lo: &[-4.7087476390906016e89], unit: &[1.018517988167243e90], host: &[0x55e78ddf9942ff13], budget: 2.0, shortfall: false, expect_error: false },
-    // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 1.5022642517635187e-290], hi: &[1.2815829194506614e145], lo: &[8.14856492027342e128], unit: &[2.772669694120815e129], host: &[0x5e106bdd68c83e1a], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.0, 2.896841711797822e-159], hi: &[2.9184851939274434e79], lo: &[2.0672792375393513e62], unit: &[3.291009114642412e63], host: &[0x506f81731a4012b4], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
     Vector { kind: Kind::Rc, x: &[3.2253980218047036, 3.2253980218047045], hi: &[0.5568116872648958], lo: &[3.1486868665599055e-19], unit: &[1.1102230246251565e-16], host: &[0x3fe1d166be5aaa74], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
-    Vector { kind: Kind::Rc, x: &[5.508585273546067, 5.508585272917243], hi: &[0.4260690242937365], lo: &[2.6507597589258902e-17], unit: &[5.551115123125783e-17], host: &[0x3fdb44b7034b88da], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.006339829651319495, 0.006338078050484703], hi: &[12.560334539123655], lo: &[-6.144690256052163e-16], unit: &[1.7763568394002505e-15], host: &[0x40291ee42b30b5ee], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
-    Vector { kind: Kind::Rc, x: &[0.06385958758371858, 0.0638595875837185], hi: &[3.957190385824228], lo: &[-1.555678800623769e-17], unit: &[4.440892098500626e-16], host: &[0x400fa8536ed94913], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.08672980817081283, 0.08672980817086091], hi: &[3.39559438762433], lo: &[1.0866434763204834e-16], unit: &[4.440892098500626e-16], host: &[0x400b2a2d63ea9f04], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
-    Vector { kind: Kind::Rc, x: &[0.014703754972739607, 0.014703754972739586], hi: &[8.246807772059292], lo: &[2.4011850887271093e-16], unit: &[1.7763568394002505e-15], host: &[0x40207e5d969ac95c], budget: 2.0, shortfall: false, expect_error: false },
-    // x~y
-    Vector { kind: Kind::Rc, x: &[0.9608163739960712, 0.9608163739960714], hi: &[1.0201870401266848], lo: &[3.079060201521561e-18], unit: &[2.220446049250313e-16], host: &[0x3ff052afa5525abb], budget: 2.0, shortfall: false, expect_error: false },
-    // x~y
-    Vector { kind: Kind::Rc, x: &[0.0010568515591768376, 0.0010545930179185997], hi: &[30.78241293971741], lo: &[8.572382970347819e-16], unit: &[3.552713678800501e-15], host: &[0x403ec84c36e40db2], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[25.959555583305036, 25.962364086187485], hi: &[0.19626177049864593], lo: &[1.1629108546355721e-17], unit: &[2.7755575615628914e-17], host: &[0x3fc91f1b0edf953d], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
     Vector { kind: Kind::Rc, x: &[6.203882595989266, -6.0495962610861325], hi: &[0.25433685087438496], lo: &[3.0948933133192747e-18], unit: &[5.551115123125783e-17], host: &[0x3fd0470e122b1446], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
-    Vector { kind: Kind::Rc, x: &[4.542858954940905, -3.959813432221846], hi: &[0.3191983683773991], lo: &[-2.3244879654946067e-17], unit: &[5.551115123125783e-17], host: &[0x3fd46dbefe4784f4], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[7.808135430614316, -3.115783207941286], hi: &[0.3751606214166526], lo: &[2.726915290341198e-17], unit: &[5.551115123125783e-17], host: &[0x3fd802a1b1eed1e1], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
-    Vector { kind: Kind::Rc, x: &[1.7269177916056955, -9.282762418295238], hi: &[0.1262637422431312], lo: &[-1.3229388460896701e-17], unit: &[2.7755575615628914e-17], host: &[0x3fc0296909cd6acf], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[1.056179900943206, -2.0316613602042883], hi: &[0.3811670134111071], lo: &[2.4921943230861674e-17], unit: &[5.551115123125783e-17], host: &[0x3fd8650a543a8a6b], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
-    Vector { kind: Kind::Rc, x: &[6.4429069472783995, -9.794538424334437], hi: &[0.18395890247882785], lo: &[3.200977115413943e-18], unit: &[2.7755575615628914e-17], host: &[0x3fc78bf71efa30f4], budget: 2.0, shortfall: false, expect_error: false },
-    // pv:y<0
-    Vector { kind: Kind::Rc, x: &[1.7395391283725359, -6.140169736184212], hi: &[0.18164118654966616], lo: &[8.603844546420342e-18], unit: &[2.7755575615628914e-17], host: &[0x3fc74004b5eb319b], budget: 2.0, shortfall: false, expect_error: false },
-    // pv:y<0
-    Vector { kind: Kind::Rc, x: &[5.7499499250393225, -1.4554519059531759], hi: &[0.5357415891765214], lo: &[1.902927389033754e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe124cb8b93d8e6], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[3.0071388140439503, -0.6685629546405923], hi: &[0.7805092844539367], lo: &[-4.470594635435098e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe8f9ee9b5e8753], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
     Vector { kind: Kind::Rc, x: &[1.2597254342466886e184, -4.5169004217710353e282], hi: &[2.484834296217907e-191], lo: &[5.8899120353905304e-208], unit: &[3.11474842221799e-207], host: &[0x185c579f285ae8ad], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rc, x: &[3.0790068216832115e-83, -1.4890968805433817e238], hi: &[3.726339084453473e-280], lo: &[9.796996220239826e-297], unit: &[4.892989160178156e-296], host: &[0x5eb0e695a230bc8], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[4.01848815591257e38, -1.449413653693861e280], hi: &[1.3830535578062442e-261], lo: &[-9.225911660913332e-278], unit: &[2.256492969831037e-277], host: &[0x9c5c67d976daa6c], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rc, x: &[5.420117879307947e-121, -3.2390424308457233e-219], hi: &[1.545435968288635e62], lo: &[-4.9233403065079866e45], unit: &[2.283596308329536e46], host: &[0x4cd80b0dc927b9c3], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[1.5876583094828555e146, -6.833848956568648e277], hi: &[1.843797172690057e-205], lo: &[-1.7812805614809642e-222], unit: &[2.2131618651272261e-221], host: &[0x156d990cbd9b1cab], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rc, x: &[1.3462648137087243e-121, -3.5790531642630837e-289], hi: &[5.277012673753241e62], lo: &[3.3544755032791994e46], unit: &[9.134385233318143e46], host: &[0x4cf4863a97c6fb14], budget: 2.0, shortfall: false, expect_error: false },
-    // pv:wide
-    Vector { kind: Kind::Rc, x: &[8.431388087031534e-76, -2.3546248885206265e202], hi: &[1.2331837966178357e-240], lo: &[5.249387614394707e-257], unit: &[2.6639966923902686e-256], host: &[0xe20721e4a925115], budget: 2.0, shortfall: false, expect_error: false },
-    // pv:wide
-    Vector { kind: Kind::Rc, x: &[2.3772044661635132e269, -8.437119890773008e-146], hi: &[9.800649647709148e-133], lo: &[-7.702402449312316e-149], unit: &[1.5641274181117976e-148], host: &[0x248642cb18f868c6], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[1.4304920071676516e-35, -2.611889008539946e-246], hi: &[6.433182801540897e19], lo: &[3210.6109199430352], unit: &[8192.0], host: &[0x440be64485e20fcc], budget: 2.0, shortfall: false, expect_error: false },
+    // [3&7]:x<y
+    Vector { kind: Kind::Rc, x: &[4.615649220844064, 5.775442486221341], hi: &[0.43146916729798324], lo: &[-1.2690732931106131e-17], unit: &[5.551115123125783e-17], host: &[0x3fdb9d30dab1bd7e], budget: 2.0, shortfall: false, expect_error: false },
+    // [3&7]:x<y
+    Vector { kind: Kind::Rc, x: &[4.687298825953278, 4.701613820544573], hi: &[0.46142078305951056], lo: &[-1.917910998272485e-17], unit: &[5.551115123125783e-17], host: &[0x3fdd87eb093bdc19], budget: 2.0, shortfall: false, expect_error: false },
+    // [3&7]:x<y
+    Vector { kind: Kind::Rc, x: &[4.258411958894531, 5.998854896020417], hi: &[0.43116482598003036], lo: &[-1.6576581267177673e-17], unit: &[5.551115123125783e-17], host: &[0x3fdb98345ab143c6], budget: 2.0, shortfall: false, expect_error: false },
+    // [3&7]:x<y
+    Vector { kind: Kind::Rc, x: &[6.374007065160924, 6.741300862147605], hi: &[0.3887344908959548], lo: &[-1.9471733496084568e-17], unit: &[5.551115123125783e-17], host: &[0x3fd8e106a14e6be6], budget: 2.0, shortfall: false, expect_error: false },
+    // [1&8]^2
+    Vector { kind: Kind::Rc, x: &[4.669618145643926, 4.595142723586076], hi: &[0.46524774312338696], lo: &[-1.1884547520560557e-17], unit: &[5.551115123125783e-17], host: &[0x3fddc69e78502d26], budget: 2.0, shortfall: false, expect_error: false },
+    // [1&8]^2
+    Vector { kind: Kind::Rc, x: &[3.922599036498271, 5.0633884829492155], hi: &[0.46305355901140854], lo: &[3.377910463646948e-18], unit: &[5.551115123125783e-17], host: &[0x3fdda2ab651006a6], budget: 2.0, shortfall: false, expect_error: false },
+    // [1&8]^2
+    Vector { kind: Kind::Rc, x: &[6.4927896075154115, 4.235374630331885], hi: &[0.4506716493741617], lo: &[3.034566159752258e-18], unit: &[5.551115123125783e-17], host: &[0x3fdcd7cde6d2f846], budget: 2.0, shortfall: false, expect_error: false },
+    // [1&8]^2
+    Vector { kind: Kind::Rc, x: &[7.454521663027542, 5.729787034071382], hi: &[0.3992208530131862], lo: &[1.1701789152750668e-17], unit: &[5.551115123125783e-17], host: &[0x3fd98cd59ee4a9b4], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Sncndn, x: &[-4.872814783042566, 0.7234526458758989], hi: &[0.5808604474213642, -0.8140031576237604, 0.8694296420453351], lo: &[-4.825069651094099e-18, -2.4554505789086115e-17, -2.1765867235551187e-17], unit: &[2.220446049250313e-16, 2.220446049250313e-16, 2.220446049250313e-16], host: &[0x3fe29668a626deb7, 0xbfea0c50599ab68e, 0x3febd25e1cd83f16], budget: 4.0, shortfall: false, expect_error: false },
     // uniform
