@@ -63,9 +63,10 @@ const BUDGET: f64 = 64.0;
 /// - The tangent (`WorldRod::tangent`, the frame's d3) has the frame's shortfalls.
 /// - "fuzz states": the tangents within budget since `WorldRod::tangent` is the frame's d3
 ///   (was f64 770, f32 230: the canonical r'(s) on the state's roots, off |t| = 1). The
-///   positions of the |m| = 27 state (far from the axis, u0 = 752: the state's roots and the
-///   direct displacement) are 288 eps f64 / 86.6 f32 against a floor of 0.71 / 0.35; not
-///   diagnosed.
+///   positions within budget since 2026-12-25 (f64 288 → 1.34, f32 86.6 → 1.91; entries
+///   removed): the |m| = 27 state sits far from its axis (u0 = 752 ≫ −u1), where u1 = u0 + v1
+///   from the state's cubic lost its relative accuracy, and with it the √(−u1 n_c) term of φ̇;
+///   u1 now comes from u1 u2 u3 = −q² there (`small_root` in the world kernel).
 ///
 /// Measured on 2026-12-24:
 /// - "t, F, M aligned, nearly force-free" (one direction for t, F, M, |m| = 1/√ε up to 3e9):
@@ -97,8 +98,6 @@ const SHORTFALLS: &[Shortfall] = &[
     (TILTED, "f64", "moment", 163.0),              // measured 162.175
     (TILTED, "f32", "frame", 1170.0),              // measured 1167.515
     (TILTED, "f32", "tangent", 1170.0),            // measured 1167.515
-    ("fuzz states", "f64", "position", 290.0),     // measured 288.107
-    ("fuzz states", "f32", "position", 87.0),      // measured 86.550
 ];
 
 /// The set of F̂, M̂ tilted off t at large |m| ([`TILTS`]).

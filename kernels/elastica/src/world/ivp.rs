@@ -164,7 +164,7 @@ fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<(RootData<T>, StateGaps<T>)> 
         ));
     }
     let u2 = u2a.max(z).min(u3);
-    let u1 = (u0 + v1).min(z);
+    let u1 = small_root(dl, u0 + v1, v1, u2, v2, u3, v3).min(z);
     Some((
         RootData {
             u1,
@@ -177,6 +177,34 @@ fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<(RootData<T>, StateGaps<T>)> 
         },
         gaps,
     ))
+}
+
+/// u1 from the state's shifted cubic, u0 + v1 (absolute error ≈ ε(u0 + |v1|)), or from the
+/// product of the roots u1 u2 u3 = −q² (eq. 2.28c; q = 2tP − λa from the state, [`Dimless::q`])
+/// where that is the more accurate: far from the axis with |u1| ≪ u0 (nearly force-free states
+/// seen from far away) u0 + v1 cancels to nothing, and in f32 it rounds u1 to 0 (fuzz finding
+/// large-twist-elastic-past-sigma-p-f32-1: u1 = −3.2e-4 at u0 = 12634, ε u0 = 1.5e-3), which
+/// drops the √(−u1 n_c) term of φ̇ (the in-plane speed came out λρ/2 = 8e-3 instead of 1).
+/// The product form's relative error is 2δq + δu2 + δu3, with δq = ε(2|m⊥||t⊥| + |λ|u0)/|q| and
+/// δu_i = ε(u0 + |v_i|)/u_i; it is taken where its absolute error is the smaller (never where
+/// q, u2 or u3 vanish: the estimate is then infinite or NaN).
+fn small_root<T: Real>(dl: &Dimless<T>, u1s: T, v1: T, u2: T, v2: T, u3: T, v3: T) -> T {
+    let eps = T::EPS;
+    let err_s = eps * (dl.u0 + v1.abs());
+    let (rx, ry) = dl.r_perp;
+    let (tx, ty) = dl.t_perp;
+    let err_q = eps * (T::TWO * rx.hypot(ry) * tx.hypot(ty) + dl.lambda.abs() * dl.u0);
+    let q = dl.q;
+    let u1p = -(q / u2) * (q / u3);
+    let rel = T::TWO * err_q / q.abs()
+        + eps * (dl.u0 + v2.abs()) / u2
+        + eps * (dl.u0 + v3.abs()) / u3
+        + T::c(4.0) * eps;
+    if u1p.is_finite() && u1p.abs() * rel < err_s {
+        u1p
+    } else {
+        u1s
+    }
 }
 
 /// The roots v1 ≤ v2 ≤ v3 and gaps of v³ + c2 v² + c1 v + c0 when c0 is negligible (the state

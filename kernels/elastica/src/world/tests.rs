@@ -872,3 +872,39 @@ fn critical_twist_aligned_rod_is_continuous() {
     std::println!("critical twist continuity: step excess / budget f64 {w64:.3e}, f32 {w32:.3e}");
     assert!(w64 <= 1.0 && w32 <= 1.0, "f64 {w64:e}, f32 {w32:e}");
 }
+
+/// A nearly force-free state far from its canonical axis (fuzz finding
+/// large-twist-elastic-past-sigma-p-f32-1): t ⟂ F, M nearly along t with |M|/√(K0|F|) = 112, so
+/// u0 = 12634 ≫ −u1 = 3.2e-4. In f32, u0 + v1 rounded u1 to 0 and the rod moved at λρ/2 = 8e-3
+/// of its speed; u1 from the product of the roots keeps it. The f32 positions agree with f64 to
+/// 16 ε32 (μ̃ + |σ|), past σ_p and out to σ = 2L.
+#[test]
+fn far_from_axis_small_root_kept_in_f32() {
+    fn positions<T: Real>() -> [[f64; 3]; 5] {
+        let k = Stiffness {
+            k0: T::c(2.7262693643569946e-1),
+            k3: T::c(1.225732192993164e2),
+        };
+        let r0 = c3::<T>([-0.09711278975009918, 0.5, -0.75]);
+        let t = c3::<T>([0.0, 0.0, -1.0]);
+        let f = c3::<T>([-0.017261315137147903, -0.9998509883880615, 0.0]);
+        let m = c3::<T>([
+            0.001790484064258635,
+            4.39539180661086e-5,
+            -58.68825912475586,
+        ]);
+        let rod = WorldRod::from_state(k, r0, t, None, f, m).unwrap();
+        [0.004, 0.0047, 0.1, 0.5, 1.0].map(|s| f3(sub(rod.position(T::c(s)).unwrap(), r0)))
+    }
+    let (p32, p64) = (positions::<f32>(), positions::<f64>());
+    let mu = (2.7262693643569946e-1f64).sqrt();
+    for (s, (a, b)) in [0.004, 0.0047, 0.1, 0.5, 1.0]
+        .iter()
+        .zip(p32.iter().zip(&p64))
+    {
+        let tol = 16.0 * f32::EPSILON as f64 * (mu + s);
+        assert!(dist(*a, *b) <= tol, "σ = {s}: f32 {a:?} f64 {b:?}");
+        // and the rod moves at unit speed from r0: |r − r0| ≈ σ (curvature ≤ 0.02 here)
+        assert!((norm(*b) - s).abs() <= 1e-4 * s, "σ = {s}: f64 {b:?}");
+    }
+}
