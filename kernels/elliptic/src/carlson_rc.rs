@@ -1,7 +1,7 @@
 //! Carlson's degenerate integral R_C (DLMF 19.2.17), in closed form through `atan` / `log1p`
 //! (DLMF 19.2.18–19.2.20) in double-word arithmetic, with the Cauchy principal value for
 //! y < 0 (DLMF 19.2.20).
-use crate::carlson_common::{rsqrt_mul1p, rsqrt_parts};
+use crate::carlson_common::rsqrt_parts;
 use crate::compensated::ln_dw;
 use crate::{Error, Result};
 use elastica_real::{Dd, Real};
@@ -65,18 +65,25 @@ pub fn rc<T: Real>(x: T, y: T) -> T {
     if y > T::ZERO {
         rc_pos(x, y)
     } else if y < T::ZERO {
-        // DLMF 19.2.20: R_C(x, y) = √(x/(x−y)) R_C(x−y, −y)
-        if x == T::ZERO {
-            return T::ZERO;
-        }
-        if let Some(v) = rc_neg_dw(x, y) {
-            return v;
-        }
-        let xm = x - y;
-        x.sqrt() / xm.sqrt() * rc_pos(xm, -y)
+        rc_neg(x, y)
     } else {
         T::infinity()
     }
+}
+
+/// The principal value R_C(x, y), y < 0 (DLMF 19.2.20), out of line so that the common path
+/// y > 0 carries none of its registers.
+#[inline(never)]
+fn rc_neg<T: Real>(x: T, y: T) -> T {
+    // DLMF 19.2.20: R_C(x, y) = √(x/(x−y)) R_C(x−y, −y)
+    if x == T::ZERO {
+        return T::ZERO;
+    }
+    if let Some(v) = rc_neg_dw(x, y) {
+        return v;
+    }
+    let xm = x - y;
+    x.sqrt() / xm.sqrt() * rc_pos(xm, -y)
 }
 
 /// The principal value R_C(x, y), x > 0 > y, with the roundings of its pieces removed:
@@ -134,12 +141,25 @@ fn rc_neg_dw<T: Real>(x: T, y: T) -> Option<T> {
     }
 }
 
-/// R_C(x, y) for y > 0, x ≥ 0. Ratios beyond ε^−2 take the limits (relative error below ε²):
-/// x ≪ y: (π/2 − √(x/y))/√y; y ≪ x: (ln 2 + ½ ln(x/y))/√x (both logarithms split, [`ln_dw`]).
-/// Otherwise the arguments are scaled by an exact power of 4 into the range where the
-/// error-free products of [`rc_pos_in`] stay finite (R_C(4^j x, 4^j y) = 2^−j R_C(x, y)).
+/// R_C(x, y) for y > 0, x ≥ 0: [`rc_pos_in`] where max(x, y) lies in the window where its
+/// error-free products stay finite and y/x ≥ ε² (x ≪ y, x = 0 included, is its y > 2x piece);
+/// the rest in [`rc_pos_edge`].
 #[inline]
 fn rc_pos<T: Real>(x: T, y: T) -> T {
+    let hi = if x > y { x } else { y };
+    if hi <= T::CARLSON_HI_SAFE && hi >= T::CARLSON_LO_SAFE && y > x * (T::EPS * T::EPS) {
+        return rc_pos_in(x, y);
+    }
+    rc_pos_edge(x, y)
+}
+
+/// R_C(x, y), y > 0, outside [`rc_pos`]'s window. Ratios beyond ε^−2 take the limits (relative
+/// error below ε²): x ≪ y: (π/2 − √(x/y))/√y; y ≪ x: (ln 2 + ½ ln(x/y))/√x (both logarithms
+/// split, [`ln_dw`]). Otherwise the arguments are scaled by an exact power of 4 into the window
+/// (R_C(4^j x, 4^j y) = 2^−j R_C(x, y)).
+#[cold]
+#[inline(never)]
+fn rc_pos_edge<T: Real>(x: T, y: T) -> T {
     let tiny = T::EPS * T::EPS;
     if x <= y * tiny {
         // also x = 0: R_C(0, y) = π/(2√y)
@@ -154,9 +174,6 @@ fn rc_pos<T: Real>(x: T, y: T) -> T {
         return mul_rsqrt_scaled((a, T::ZERO), x);
     }
     let hi = if x > y { x } else { y };
-    if hi <= T::CARLSON_HI_SAFE && hi >= T::CARLSON_LO_SAFE {
-        return rc_pos_in(x, y);
-    }
     let j = hi.frexp().1.div_euclid(2);
     rc_pos_in(x.scalbn(-2 * j), y.scalbn(-2 * j)).scalbn(-j)
 }
@@ -169,18 +186,7 @@ fn mul_rsqrt_scaled<T: Real>(a: (T, T), z: T) -> T {
     mul_rsqrt_dw(a, z.scalbn(-2 * k), T::ZERO).scalbn(-k)
 }
 
-/// atan(k/8) as (hi, lo) `f64` pairs, k = 0…8 (MPFR), and π/2.
-const ATAN_K8: [(f64, f64); 9] = [
-    (0.0, 0.0),
-    (0.12435499454676144, -3.1253241424539383e-18),
-    (0.24497866312686414, 1.0698755618734451e-17),
-    (0.35877067027057225, -2.4623815582638635e-17),
-    (0.4636476090008061, 2.2698777452961687e-17),
-    (0.5585993153435624, -5.4556305485916264e-18),
-    (0.6435011087932844, 1.5834785051444286e-17),
-    (0.7188299996216245, -2.1478388444456983e-17),
-    (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17),
-];
+/// π/2 as an `f64` pair (hi, lo) (MPFR).
 const HALF_PI_DW: (f64, f64) = (core::f64::consts::FRAC_PI_2, 6.123233995736766e-17);
 
 /// An `f64` pair (hi, lo) as a double word of `T` (for `f32`: hi rounded, lo the remainder).
@@ -188,50 +194,6 @@ const HALF_PI_DW: (f64, f64) = (core::f64::consts::FRAC_PI_2, 6.123233995736766e
 fn dw_const<T: Real>(c: (f64, f64)) -> (T, T) {
     let h = T::c(c.0);
     (h, T::c((c.0 - h.to_f64()) + c.1))
-}
-
-/// atan(t) for a double word 0 ≤ t = th + tl ≤ 1 (+ rounding) as a double word, accurate to
-/// about 2^-66 (`f64`) / 2^-36 (`f32`) relative: t = c + δ with c = k/8 the nearest eighth,
-/// atan(t) = atan(c) + atan(u), u = (t − c)/(1 + t c) ∈ [−1/16, 1/16] as a double word (t − c
-/// is exact), and atan(u) = u − u³/3 + … (to u^15 / u^9) with only the terms beyond u in
-/// working precision (they weigh ≤ u²/3 ≤ 2^-9.6). libm's atan (up to 0.83 ulp measured) would
-/// reach R_C with weight 1 (and its result's binade may differ from R_C's: up to 1.7 ulp).
-#[inline]
-fn atan_dw<T: Real>(th: T, tl: T) -> (T, T) {
-    let idx = (th * T::c(8.0) + T::HALF).to_i32_sat().clamp(0, 8);
-    let c = T::from_i32(idx) * T::c(0.125);
-    let idx = idx as usize;
-    let (a0, a1) = dw_const::<T>(ATAN_K8.get(idx).copied().unwrap_or((0.0, 0.0)));
-    // u = (t − c)/(1 + t c): t − c is exact; one reciprocal serves the quotient and its low word
-    let nh = th - c;
-    let (ph, pl) = th.two_prod_in(c);
-    let (dh, de) = T::ONE.two_sum(ph);
-    let dl = de + pl + tl * c;
-    let rd = T::ONE / dh;
-    let uh = nh * rd;
-    let (q, qe) = uh.two_prod_in(dh);
-    let ul = (((nh - q) - qe) + tl - uh * dl) * rd;
-    let u2 = uh * uh;
-    let f = |v: f64| T::c(v);
-    let poly = match T::RC_ATAN_DEGREE {
-        15 => {
-            let p = f(1.0 / 13.0) - u2 * f(1.0 / 15.0);
-            let p = f(1.0 / 11.0) - u2 * p;
-            let p = f(1.0 / 9.0) - u2 * p;
-            let p = f(1.0 / 7.0) - u2 * p;
-            let p = f(1.0 / 5.0) - u2 * p;
-            f(1.0 / 3.0) - u2 * p
-        }
-        _ => {
-            let p = f(1.0 / 7.0) - u2 * f(1.0 / 9.0);
-            let p = f(1.0 / 5.0) - u2 * p;
-            f(1.0 / 3.0) - u2 * p
-        }
-    };
-    let tail = ul - uh * u2 * poly;
-    // atan(c) + u + tail
-    let (s1, e1) = a0.two_sum(uh);
-    s1.two_sum(e1 + (a1 + tail))
 }
 
 /// a·(h + l)^(−1/2) for a double word a and a double word h + l > 0, the roundings of the
@@ -244,80 +206,134 @@ fn mul_rsqrt_dw<T: Real>(a: (T, T), h: T, l: T) -> T {
     p + (pe + (r * a.1 + p * (c - l / (h + h))))
 }
 
-/// √h as a double word (h exact, or h + l with |l| ≪ h) from the exact residual, and 1/√h's
-/// first-order factor: (s, s_l, r, c) with √(h + l) = s + s_l and 1/√(h + l) = r (1 + c).
-#[inline(always)]
-fn sqrt_rsqrt_dw<T: Real>(h: T, l: T) -> (T, T, T, T) {
-    let s = h.sqrt();
-    let r = T::ONE / s;
-    let (ss, se) = s.two_prod_in(s);
-    let res = ((h - ss) - se) + l;
-    let sl = res * (T::HALF * r);
-    let (p, pe) = s.two_prod_in(r);
-    // 1/(s + s_l) = r (1 + ρ)(1 − s_l r), ρ = 1 − s r
-    (s, sl, r, ((T::ONE - p) - pe) - sl * r)
-}
-
 /// R_C(x, y) for y > 0, x > 0 inside the range of [`rc_pos`] (ratios within ε^∓2, both in the
-/// unscaled window). With d = |y − x| an exact double word, √x and √d as double words (exact
-/// residuals), every piece is a double word and the result rounds about once:
-/// - d/x small: the Taylor series of R_C(1, 1 + e) = 1 − e/3 + … times x^(−1/2), compensated;
-/// - x < y: atan(t)/√d, t = √d/√x (DLMF 19.2.17), with t > 1 as π/2 − atan(√x/√d), the ratio
-///   and atan ([`atan_dw`]) as double words;
-/// - x > y: artanh(√d/√x)/√d = ½ ln(1 + w)/√d, w = 2(√d√x + d)/y (DLMF 19.2.18; from
-///   (1 + s)/(1 − s) with s² = d/x, 1 − s² = y/x), w as a double word, so that only libm's
-///   ln_1p (≤ 0.76 ulp measured) and the final rounding remain.
+/// unscaled window), as F · z^(−1/2) with z an exact argument (or exact double word), F a
+/// double word from a table of polynomial pieces whose argument's rounding reaches F with a
+/// weight below 0.4, and z^(−1/2) with the roundings of its root and reciprocal removed:
+/// - x/2 ≤ y ≤ 2x: F = φ(e) = atan(√e)/√e (atanh for e < 0), e = (y − x)/x ∈ [−1/2, 1]
+///   (y − x exact), z = x (DLMF 19.2.18–19.2.19 with R_C(x, y) = x^(−1/2) R_C(1, 1 + e));
+/// - y > 2x: F = G(s) = arccos(s)/√(1 − s²), s = √(x/y) ∈ [0, 2^(−1/2)), z = y (DLMF 19.2.18);
+/// - y < x/2: F = M(r) − ½ ln r, M(r) = ln(1 + √(1 − r)), r = y/x (its rounding removed from
+///   the logarithm by the exact residual y − r·x), z = x − y as a double word (DLMF 19.2.19:
+///   artanh(q) = ln(1 + q) − ½ ln(1 − q²), q² = 1 − r).
+///
+/// The pieces are near-minimax polynomials in v − c on sixteenths of each variable (MPFR
+/// fits, truncation below 2^−58 (`f64`) / 2^−29 (`f32`) relative); their constant terms are
+/// double words, the rest is evaluated in working precision (it weighs ≤ 1/32 · max |F'|/F).
 #[inline]
 fn rc_pos_in<T: Real>(x: T, y: T) -> T {
-    let lt = x < y;
-    let (dh, dl) = if lt { y.two_sum(-x) } else { x.two_sum(-y) };
-    if dh < x * (T::RC_SMALL_E * T::RC_SMALL_E) {
-        // R_C(x, y) = x^(−1/2) R_C(1, 1 ± e), e = d/x (its rounding enters with weight e/3)
-        let e = dh / x;
-        let (p, pe) = e.two_prod_in(x);
-        let el = (((dh - p) - pe) + dl) / x;
-        let (e, el) = if lt { (e, el) } else { (-e, -el) };
-        return rsqrt_mul1p(x, rc1_series_m1(e) - el * T::c(1.0 / 3.0));
-    }
-    let (sx, sxl, _, _) = sqrt_rsqrt_dw(x, T::ZERO);
-    let (sd, sdl, rd, cd) = sqrt_rsqrt_dw(dh, dl);
-    let a = if lt {
-        // t = √d/√x or 1/t = √x/√d, whichever is ≤ 1, as a double word
-        let inv = sd > sx;
-        let (nh, nl, eh, el, r) = if inv {
-            (sx, sxl, sd, sdl, rd)
+    let wide = T::MANTISSA_DIGITS > 24;
+    if y <= x + x && y + y >= x {
+        let e = (y - x) / x;
+        let f = if wide {
+            piece(&RC_A64, e, -0.5)
         } else {
-            (sd, sdl, sx, sxl, T::ONE / sx)
+            piece(&RC_A32, e, -0.5)
         };
-        let wh = nh * r;
-        let (q, qe) = wh.two_prod_in(eh);
-        let wl = (((nh - q) - qe) + nl - wh * el) * r;
-        let (a0, a1) = atan_dw(wh, wl);
-        if inv {
-            let (p0, p1) = dw_const::<T>(HALF_PI_DW);
-            let (h, e) = p0.two_sum(-a0);
-            (h, e + (p1 - a1))
+        return mul_rsqrt_dw2(f, x, T::ZERO);
+    }
+    if y > x {
+        let s = (x / y).sqrt();
+        let f = if wide {
+            piece(&RC_B64, s, 0.0)
         } else {
-            (a0, a1)
-        }
+            piece(&RC_B32, s, 0.0)
+        };
+        return mul_rsqrt_dw2(f, y, T::ZERO);
+    }
+    let r = y / x;
+    let (p, pe) = r.two_prod_in(x);
+    let corr = ((y - p) - pe) / y;
+    let (mut m, mut k) = r.frexp();
+    if m < T::c(core::f64::consts::FRAC_1_SQRT_2) {
+        m = m + m;
+        k -= 1;
+    }
+    let kf = T::from_i32(k);
+    // −½ ln r as lh + ll (k·ln2_hi exact)
+    let lh = T::HALF * (-kf * T::LN_2_HI);
+    let ll = -T::HALF * (m.ln() + (kf * T::LN_2_LO + corr));
+    let (mh, ml) = if wide {
+        piece(&RC_C64, r, 0.0)
     } else {
-        // w = 2(√d√x + d)/y as a double word
-        let (px, pxe) = sd.two_prod_in(sx);
-        let pl = pxe + (sd * sxl + sdl * sx);
-        let (nh, ne) = px.two_sum(dh);
-        let nl = ne + pl + dl;
-        let (nh, nl) = (nh + nh, nl + nl);
-        let ry = T::ONE / y;
-        let wh = nh * ry;
-        let (q, qe) = wh.two_prod_in(y);
-        let wl = (((nh - q) - qe) + nl) * ry;
-        // 1/(1 + w) = y/(√x + √d)²
-        let sq = sx + sd;
-        (T::HALF * wh.ln_1p(), T::HALF * wl * (y / (sq * sq)))
+        piece(&RC_C32, r, 0.0)
     };
-    let (p, pe) = rd.two_prod_in(a.0);
-    p + (pe + (rd * a.1 + p * cd))
+    let (fh, fe) = lh.two_sum(mh);
+    let (dh, dl) = x.two_sum(-y);
+    mul_rsqrt_dw2((fh, fe + (ll + ml)), dh, dl)
 }
+
+/// F(v) as a double word from the table `tab` of pieces on sixteenths from `lo`: row i holds
+/// (c0_hi, c0_lo, c1, …) of F(c + δ) ≈ Σ c_k δ^k, c = lo + (i + ½)/16, |δ| ≤ 1/32.
+#[inline(always)]
+fn piece<T: Real, const K: usize, const N: usize>(tab: &[[f64; K]; N], v: T, lo: f64) -> (T, T) {
+    let n = N as i32 - 1;
+    let i = ((v - T::c(lo)) * T::c(16.0)).to_i32_sat().clamp(0, n);
+    let c = T::c(lo) + (T::from_i32(i) + T::HALF) * T::c(0.0625);
+    let d = v - c;
+    let Some(row) = tab.get(i as usize) else {
+        return (T::ZERO, T::ZERO);
+    };
+    // Estrin's scheme on c1 + c2 δ + … (short dependency chains; the tail weighs ≤ 1/32·|F'|/F,
+    // so its evaluation order does not matter at this precision)
+    let mut b = [T::ZERO; 16];
+    let mut m = 0;
+    let mut k = 2;
+    while k < K && m < 16 {
+        let lo = T::c(row.get(k).copied().unwrap_or(0.0));
+        let hi = if k + 1 < K {
+            T::c(row.get(k + 1).copied().unwrap_or(0.0))
+        } else {
+            T::ZERO
+        };
+        if let Some(slot) = b.get_mut(m) {
+            *slot = lo + hi * d;
+        }
+        m += 1;
+        k += 2;
+    }
+    let mut p = d * d;
+    let mut level = 0;
+    while m > 1 && level < 4 {
+        let mut j = 0;
+        while 2 * j < m {
+            let lo = b.get(2 * j).copied().unwrap_or(T::ZERO);
+            let hi = if 2 * j + 1 < m {
+                b.get(2 * j + 1).copied().unwrap_or(T::ZERO)
+            } else {
+                T::ZERO
+            };
+            if let Some(slot) = b.get_mut(j) {
+                *slot = lo + hi * p;
+            }
+            j += 1;
+        }
+        m = m.div_ceil(2);
+        p = p * p;
+        level += 1;
+    }
+    let (h, l) = dw_const::<T>((
+        row.first().copied().unwrap_or(0.0),
+        row.get(1).copied().unwrap_or(0.0),
+    ));
+    (h, l + b.first().copied().unwrap_or(T::ZERO) * d)
+}
+
+/// (a_h + a_l)·(h + l)^(−1/2) for a double word a and a double word h + l > 0 (|l| ≪ h): with
+/// s = fl(√h) and its exact residual ρ = h + l − s², (h + l)^(−1/2) = s^(−1)(1 − ρ/(2s²)) to
+/// second order, so the result is q + (a_l·s − ½ q ρ)/h with q = fl(a_h/s). The rounding of q
+/// and the final addition are the only ones that weigh 1 (≤ 1 ulp together).
+#[inline(always)]
+fn mul_rsqrt_dw2<T: Real>(a: (T, T), h: T, l: T) -> T {
+    let s = h.sqrt();
+    let (ss, se) = s.two_prod_in(s);
+    let rho = ((h - ss) - se) + l;
+    let q = a.0 / s;
+    let ih = T::ONE / h;
+    q + (a.1 * s - T::HALF * q * rho) * ih
+}
+
+include!("carlson_rc_tables.rs");
 
 /// R_C(1, 1+e) = Σ (−e)^k / (2k+1) for |e| ≤ 0.0081 (`f64`, truncation < ε/8) or 0.04 (`f32`).
 #[inline(always)]
