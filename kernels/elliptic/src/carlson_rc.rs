@@ -1,6 +1,6 @@
-//! Carlson's degenerate integral R_C (DLMF 19.2.17), in closed form through `atan` / `log1p`
-//! (DLMF 19.2.18–19.2.20) in double-word arithmetic, with the Cauchy principal value for
-//! y < 0 (DLMF 19.2.20).
+//! Carlson's degenerate integral R_C (DLMF 19.2.17): for y > 0 from tabulated polynomial pieces
+//! of its closed forms (DLMF 19.2.18–19.2.19) times one compensated reciprocal root; the Cauchy
+//! principal value for y < 0 (DLMF 19.2.20) through `log1p` in double-word arithmetic.
 use crate::carlson_common::rsqrt_parts;
 use crate::compensated::ln_dw;
 use crate::{Error, Result};
@@ -14,16 +14,24 @@ use elastica_real::{Dd, Real};
 /// integrand ~ 1/(t √x) at t = 0) is +∞, returned as a value (the C library's convention,
 /// like log(0) = −∞).
 ///
-/// Method (no iteration): d = |y − x| as an exact double word, √x and √d with their exact
-/// residuals, and every piece a double word so that the result rounds about once: for x < y
-/// R_C = atan(t)/√d, t = √d/√x (DLMF 19.2.17; t > 1 as π/2 − atan(1/t)) with an own
-/// double-word atan (the nearest eighth from a table of atan(k/8), the rest by its series);
-/// for x > y R_C = ½ ln(1 + w)/√d, w = 2(√d√x + d)/y (DLMF 19.2.18 via (1 + s)/(1 − s),
-/// s² = d/x), where libm's ln_1p (≤ 0.76 ulp measured) is the one rounding left besides the
-/// final one; d/x below 0.0081 (`f64`) / 0.04 (`f32`): the Taylor series of R_C(1, 1 ± e);
-/// ratios beyond ε^∓2: (π/2 − √(x/y))/√y and (ln 2 + ½ ln(x/y))/√x. For y < 0 the principal
-/// value R_C(x, y) = artanh(√(x/(x−y)))/√(x−y) = ½ ln_1p(w)/√(x−y), w = 2√x(√x + √(x−y))/(−y)
-/// (DLMF 19.2.20), in double word.
+/// Method (no iteration). For y > 0, R_C = F · z^(−1/2) with F a double word from a table of
+/// polynomial pieces (near-minimax fits to the closed forms on sixteenths of their variable)
+/// and z an exact argument:
+/// - x/2 ≤ y ≤ 2x: F = φ(e) = atan(√e)/√e (artanh for e < 0), e = (y − x)/x (y − x exact),
+///   z = x (DLMF 19.2.18–19.2.19: R_C(x, y) = x^(−1/2) R_C(1, 1 + e));
+/// - y > 2x (x = 0 included): F = arccos(s)/√(1 − s²), s = √(x/y), z = y (DLMF 19.2.18);
+/// - y < x/2: F = ln(1 + √(1 − r)) − ½ ln r, r = y/x, z = x − y as a double word (DLMF
+///   19.2.19, artanh q = ln(1 + q) − ½ ln(1 − q²)); ln r from its exponent and libm's log of a
+///   mantissa in [2^(−1/2), 2^(1/2)), with the rounding of r removed by its exact residual.
+///
+/// The argument of F reaches it with a weight below 0.4 (|v F'(v)/F| ≤ 0.31 for e, 0.28 for s,
+/// 0.24 for r), the pieces' truncation is below 2^−58 (`f64`) / 2^−29 (`f32`), and z^(−1/2)
+/// comes from fl(√z), its exact residual and one quotient, so that the quotient and the final
+/// addition are the only roundings of weight 1 (≤ 1 ulp, plus ≤ 0.4 ulp from F's argument).
+/// Ratios beyond ε^∓2 of y/x < 1 take the limit (ln 2 + ½ ln(x/y))/√x, and arguments outside
+/// 2^(±300) (`f64`) / 2^(±56) (`f32`) are first scaled by an exact power of 4. For y < 0 the
+/// principal value R_C(x, y) = artanh(√(x/(x−y)))/√(x−y) = ½ ln_1p(w)/√(x−y),
+/// w = 2√x(√x + √(x−y))/(−y) (DLMF 19.2.20), in double word.
 ///
 /// Accuracy: the `carlson_rc` rows of `docs/accuracy.md` (host-tests `elliptic_carlson`,
 /// against the MPFR closed form; budget 2 ulp, principal values included).
@@ -209,7 +217,7 @@ fn mul_rsqrt_dw<T: Real>(a: (T, T), h: T, l: T) -> T {
 /// R_C(x, y) for y > 0, x > 0 inside the range of [`rc_pos`] (ratios within ε^∓2, both in the
 /// unscaled window), as F · z^(−1/2) with z an exact argument (or exact double word), F a
 /// double word from a table of polynomial pieces whose argument's rounding reaches F with a
-/// weight below 0.4, and z^(−1/2) with the roundings of its root and reciprocal removed:
+/// weight below 0.4, and z^(−1/2) from fl(√z) and its exact residual ([`mul_rsqrt_dw2`]):
 /// - x/2 ≤ y ≤ 2x: F = φ(e) = atan(√e)/√e (atanh for e < 0), e = (y − x)/x ∈ [−1/2, 1]
 ///   (y − x exact), z = x (DLMF 19.2.18–19.2.19 with R_C(x, y) = x^(−1/2) R_C(1, 1 + e));
 /// - y > 2x: F = G(s) = arccos(s)/√(1 − s²), s = √(x/y) ∈ [0, 2^(−1/2)), z = y (DLMF 19.2.18);
@@ -217,8 +225,8 @@ fn mul_rsqrt_dw<T: Real>(a: (T, T), h: T, l: T) -> T {
 ///   the logarithm by the exact residual y − r·x), z = x − y as a double word (DLMF 19.2.19:
 ///   artanh(q) = ln(1 + q) − ½ ln(1 − q²), q² = 1 − r).
 ///
-/// The pieces are near-minimax polynomials in v − c on sixteenths of each variable (MPFR
-/// fits, truncation below 2^−58 (`f64`) / 2^−29 (`f32`) relative); their constant terms are
+/// The pieces are near-minimax polynomials in v − c on sixteenths of each variable (Chebyshev
+/// fits at 60 digits, `carlson_rc_tables.rs`; truncation below 2^−58 (`f64`) / 2^−29 (`f32`) relative); their constant terms are
 /// double words, the rest is evaluated in working precision (it weighs ≤ 1/32 · max |F'|/F).
 #[inline]
 fn rc_pos_in<T: Real>(x: T, y: T) -> T {

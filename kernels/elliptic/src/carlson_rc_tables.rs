@@ -1,5 +1,5 @@
-// Pieces of R_C's closed forms (see rc_pos_in): MPFR near-minimax fits (mpmath chebyfit,
-// 60 digits) on sixteenths, [c0_hi, c0_lo, c1, c2, …] per row; RC_A: φ(e) from e = −1/2,
+// Pieces of R_C's closed forms (see rc_pos_in): near-minimax Chebyshev fits (mpmath chebyfit,
+// 60 digits; scripts/gen_rc_tables.py) on sixteenths, [c0_hi, c0_lo, c1, c2, …] per row; RC_A: φ(e) from e = −1/2,
 // RC_B: G(s) from s = 0, RC_C: M(r) from r = 0; suffix 64 / 32: the precision's degree.
 const RC_A64: [[f64; 12]; 24] = [
     [1.2237159016190662, 9.117117111314701e-17, -0.7025461755278983, 0.7656608365717424, -1.0102569816668383, 1.462090688342933, -2.234335063507399, 3.538946212259312, -5.749023207052784, 9.517355809756326, -16.113483184240852, 27.38754342682725],
