@@ -46,6 +46,10 @@ use elastica_real::{Dd, Real};
 /// assert_eq!(carlson_rc(1.0f64, 0.0), Ok(f64::INFINITY));
 /// ```
 pub fn carlson_rc<T: Real>(x: T, y: T) -> Result<T> {
+    if x >= T::ZERO && in_window(x, y) {
+        // the common case first: finite, in the domain, y > 0 (NaN fails every comparison)
+        return Ok(rc_pos_in(x, y));
+    }
     if !(x.is_finite() && y.is_finite()) {
         return Err(Error::NotFinite);
     }
@@ -154,11 +158,17 @@ fn rc_neg_dw<T: Real>(x: T, y: T) -> Option<T> {
 /// the rest in [`rc_pos_edge`].
 #[inline]
 fn rc_pos<T: Real>(x: T, y: T) -> T {
-    let hi = if x > y { x } else { y };
-    if hi <= T::CARLSON_HI_SAFE && hi >= T::CARLSON_LO_SAFE && y > x * (T::EPS * T::EPS) {
+    if in_window(x, y) {
         return rc_pos_in(x, y);
     }
     rc_pos_edge(x, y)
+}
+
+/// y > 0 with max(x, y) in [`rc_pos_in`]'s window and y/x > ε² (false for NaN), given x ≥ 0.
+#[inline(always)]
+fn in_window<T: Real>(x: T, y: T) -> bool {
+    let hi = if x > y { x } else { y };
+    hi <= T::CARLSON_HI_SAFE && hi >= T::CARLSON_LO_SAFE && y > x * (T::EPS * T::EPS)
 }
 
 /// R_C(x, y), y > 0, outside [`rc_pos`]'s window. Ratios beyond ε^−2 take the limits (relative
