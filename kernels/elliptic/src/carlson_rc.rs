@@ -276,9 +276,14 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     } else {
         piece(&RC_C32, r, 0.0)
     };
-    let (fh, fe) = lh.two_sum(mh);
+    // F = lh + mh + (ll + ml) renormalized (|ll| ≤ ¼ ln 2 is not a low word: the quotient
+    // by √(x − y) must round at F's scale)
+    let (s1, e1) = lh.two_sum(mh);
+    let t = ll + ml;
+    let fh = s1 + t;
+    let fe = (t - (fh - s1)) + e1;
     let (dh, dl) = x.two_sum(-y);
-    mul_rsqrt_dw2((fh, fe + (ll + ml)), dh, dl)
+    mul_rsqrt_dw2((fh, fe), dh, dl)
 }
 
 /// F(v) as a double word from the table `tab` of pieces on sixteenths from `lo`: row i holds
@@ -334,7 +339,10 @@ fn piece<T: Real, const K: usize, const N: usize>(tab: &[[f64; K]; N], v: T, lo:
         row.first().copied().unwrap_or(0.0),
         row.get(1).copied().unwrap_or(0.0),
     ));
-    (h, l + b.first().copied().unwrap_or(T::ZERO) * d)
+    // renormalized (|tail| ≤ |c0|/32), so that the quotient by √z rounds at F's own scale
+    let t = l + b.first().copied().unwrap_or(T::ZERO) * d;
+    let fh = h + t;
+    (fh, t - (fh - h))
 }
 
 /// (a_h + a_l)·(h + l)^(−1/2) for a double word a and a double word h + l > 0 (|l| ≪ h): with
