@@ -27,7 +27,8 @@ use elastica_real::{Dd, Real};
 /// The argument of F reaches it with a weight below 0.4 (|v F'(v)/F| ≤ 0.31 for e, 0.28 for s,
 /// 0.24 for r), the pieces' truncation is below 2^−58 (`f64`) / 2^−29 (`f32`), and z^(−1/2)
 /// comes from fl(√z), its exact residual and one quotient, so that the quotient and the final
-/// addition are the only roundings of weight 1 (≤ 1 ulp, plus ≤ 0.4 ulp from F's argument).
+/// addition are the only roundings of weight 1 (≤ 1 ulp, plus ≤ 0.42 ulp from F's argument: s
+/// carries up to 1.5 roundings).
 /// Ratios beyond ε^∓2 of y/x < 1 take the limit (ln 2 + ½ ln(x/y))/√x, and arguments outside
 /// 2^(±300) (`f64`) / 2^(±56) (`f32`) are first scaled by an exact power of 4. For y < 0 the
 /// principal value R_C(x, y) = artanh(√(x/(x−y)))/√(x−y) = ½ ln_1p(w)/√(x−y),
