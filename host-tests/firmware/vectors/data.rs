@@ -607,11 +607,11 @@ pub static F32: &[Vector] = &[
     // uniform
     Vector { kind: Kind::Rc, x: &[6.9316816329956055, 0.059551652520895004], hi: &[1.1709055117280618], lo: &[-2.3772547456071393e-17], unit: &[1.1920928955078125e-7], host: &[0x3f95e03b], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[9.39248275756836, 8.055264472961426], hi: &[0.34325365914968275], lo: &[-2.488336923661901e-17], unit: &[2.9802322387695313e-8], host: &[0x3eafbef2], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[9.39248275756836, 8.055264472961426], hi: &[0.34325365914968275], lo: &[-2.488336923661901e-17], unit: &[2.9802322387695313e-8], host: &[0x3eafbef1], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rc, x: &[4.637552738189697, 8.488187789916992], hi: &[0.3765869100735187], lo: &[1.7649968276763123e-17], unit: &[2.9802322387695313e-8], host: &[0x3ec0d000], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[5.59882116317749, 1.9384922981262207], hi: &[0.5868984127033575], lo: &[-1.869379909884052e-17], unit: &[5.960464477539063e-8], host: &[0x3f163efa], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[5.59882116317749, 1.9384922981262207], hi: &[0.5868984127033575], lo: &[-1.869379909884052e-17], unit: &[5.960464477539063e-8], host: &[0x3f163ef9], budget: 2.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rc, x: &[0.003511951770633459, 2.288309921919271e18], hi: &[1.0383946817779562e-9], lo: &[5.0931718640447645e-26], unit: &[1.1102230246251565e-16], host: &[0x308eb744], budget: 2.0, shortfall: false, expect_error: false },
     // wide
@@ -619,9 +619,9 @@ pub static F32: &[Vector] = &[
     // wide
     Vector { kind: Kind::Rc, x: &[3.856734654738285e-24, 1.6637241056161943e-34], hi: &[6429415822645.01], lo: &[-0.000327166837482895], unit: &[524288.0], host: &[0x54bb1ee1], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rc, x: &[1.378014687846576e34, 1.1340306406659948e32], hi: &[2.644117289466587e-17], lo: &[-7.264342401341715e-34], unit: &[1.6543612251060553e-24], host: &[0x23f3e075], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[1.378014687846576e34, 1.1340306406659948e32], hi: &[2.644117289466587e-17], lo: &[-7.264342401341715e-34], unit: &[1.6543612251060553e-24], host: &[0x23f3e074], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 1.2825993115890902e-14], hi: &[13869933.402743412], lo: &[4.96469247575587e-10], unit: &[1.0], host: &[0x4b53a36d], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.0, 1.2825993115890902e-14], hi: &[13869933.402743412], lo: &[4.96469247575587e-10], unit: &[1.0], host: &[0x4b53a36e], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
     Vector { kind: Kind::Rc, x: &[0.0, 139209024.0], hi: &[0.00013313314232246158], lo: &[1.0131780252126616e-20], unit: &[1.4551915228366852e-11], host: &[0x390b99a8], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
@@ -655,7 +655,7 @@ pub static F32: &[Vector] = &[
     // [3&7]:x<y
     Vector { kind: Kind::Rc, x: &[4.615649223327637, 5.775442600250244], hi: &[0.43146916433763716], lo: &[1.0851199449872286e-17], unit: &[2.9802322387695313e-8], host: &[0x3edce987], budget: 2.0, shortfall: false, expect_error: false },
     // [3&7]:x<y
-    Vector { kind: Kind::Rc, x: &[4.687298774719238, 4.701613903045654], hi: &[0.46142078119940416], lo: &[-4.015330730807948e-18], unit: &[2.9802322387695313e-8], host: &[0x3eec3f58], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[4.687298774719238, 4.701613903045654], hi: &[0.46142078119940416], lo: &[-4.015330730807948e-18], unit: &[2.9802322387695313e-8], host: &[0x3eec3f59], budget: 2.0, shortfall: false, expect_error: false },
     // [3&7]:x<y
     Vector { kind: Kind::Rc, x: &[4.258411884307861, 5.998855113983154], hi: &[0.4311648216666896], lo: &[1.469970053462262e-17], unit: &[2.9802322387695313e-8], host: &[0x3edcc1a3], budget: 2.0, shortfall: false, expect_error: false },
     // [3&7]:x<y
@@ -667,7 +667,7 @@ pub static F32: &[Vector] = &[
     // [1&8]^2
     Vector { kind: Kind::Rc, x: &[6.4927897453308105, 4.235374450683594], hi: &[0.45067165360337186], lo: &[-2.175950360583361e-17], unit: &[2.9802322387695313e-8], host: &[0x3ee6be6f], budget: 2.0, shortfall: false, expect_error: false },
     // [1&8]^2
-    Vector { kind: Kind::Rc, x: &[7.454521656036377, 5.7297868728637695], hi: &[0.3992208566919906], lo: &[-1.5485265997249938e-17], unit: &[2.9802322387695313e-8], host: &[0x3ecc66ae], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[7.454521656036377, 5.7297868728637695], hi: &[0.3992208566919906], lo: &[-1.5485265997249938e-17], unit: &[2.9802322387695313e-8], host: &[0x3ecc66ad], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Sncndn, x: &[-4.872814655303955, 0.723452627658844], hi: &[0.5808603991032771, -0.8140031921028207, 0.869429668933853], lo: &[2.8137664557354555e-17, 1.422329707828431e-17, 4.5153499484122947e-17], unit: &[1.1920928955078125e-7, 1.1920928955078125e-7, 1.1920928955078125e-7], host: &[0x3f14b344, 0xbf506284, 0x3f5e92f2], budget: 4.0, shortfall: false, expect_error: false },
     // uniform
@@ -1599,25 +1599,25 @@ pub static F64: &[Vector] = &[
     // pv:x>>y&z&-p
     Vector { kind: Kind::Rj, x: &[11603544.0, 31.32753562927246, 290.0663146972656, -94.22095058441161], hi: &[1.994934082867818e-8], lo: &[-5.785825376182243e-25], unit: &[3.308722450212111e-24], host: &[0x3e556ba20fb07532], budget: 32.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[6.93168158560303, 0.05955165262519942], hi: &[1.170905514129227], lo: &[5.298898508780079e-17], unit: &[2.220446049250313e-16], host: &[0x3ff2bc076b9e41ee], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[6.93168158560303, 0.05955165262519942], hi: &[1.170905514129227], lo: &[5.298898508780079e-17], unit: &[2.220446049250313e-16], host: &[0x3ff2bc076b9e41ef], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rc, x: &[9.39248260456395, 8.055264381755764], hi: &[0.3432536613887942], lo: &[1.6594081403073495e-17], unit: &[5.551115123125783e-17], host: &[0x3fd5f7de34796a90], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rc, x: &[4.637552878006083, 8.488187991882066], hi: &[0.37658690525742555], lo: &[2.3742106534455848e-17], unit: &[5.551115123125783e-17], host: &[0x3fd819fff68badf8], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[5.598821251093059, 1.9384923435693187], hi: &[0.5868984067966154], lo: &[-1.0658693537677565e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe2c7df2ae882cd], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[5.598821251093059, 1.9384923435693187], hi: &[0.5868984067966154], lo: &[-1.0658693537677565e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe2c7df2ae882ce], budget: 2.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rc, x: &[1.256152064396219e-20, 7.259909787798864e148], hi: &[5.82980817576753e-75], lo: &[6.279959107261923e-92], unit: &[9.818186930595453e-91], host: &[0x3085185d8775a78a], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rc, x: &[7.761451351780923e-283, 3.502123552360117e88], hi: &[8.393713572181233e-45], lo: &[6.0858634382497115e-61], unit: &[1.2446030555722283e-60], host: &[0x36c7f5b68b6562c7], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[7.761451351780923e-283, 3.502123552360117e88], hi: &[8.393713572181233e-45], lo: &[6.0858634382497115e-61], unit: &[1.2446030555722283e-60], host: &[0x36c7f5b68b6562c8], budget: 2.0, shortfall: false, expect_error: false },
     // wide
     Vector { kind: Kind::Rc, x: &[1.440584125350346e-190, 1.3088065025199613e-274], hi: &[8.119160727853053e96], lo: &[-4.083054389570121e80], unit: &[9.485687950320943e80], host: &[0x540e68b5f1926899], budget: 2.0, shortfall: false, expect_error: false },
     // wide
-    Vector { kind: Kind::Rc, x: &[6.379124179225336e276, 7.986624756920354e259], hi: &[7.979098513024894e-138], lo: &[6.4925374881904195e-155], unit: &[1.1933345169920331e-153], host: &[0x2377c13c33742dc1], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[6.379124179225336e276, 7.986624756920354e259], hi: &[7.979098513024894e-138], lo: &[6.4925374881904195e-155], unit: &[1.1933345169920331e-153], host: &[0x2377c13c33742dc2], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
     Vector { kind: Kind::Rc, x: &[0.0, 2.3062161693796597e-113], hi: &[3.270919611035594e56], lo: &[-1.6807444829933615e40], unit: &[4.3556142965880123e40], host: &[0x4baaadffb380da47], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
-    Vector { kind: Kind::Rc, x: &[0.0, 1.0708669970707325e66], hi: &[1.5179312776120046e-33], lo: &[8.540385931792434e-50], unit: &[1.7105694144590052e-49], host: &[0x391f86b4fdeb9f18], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.0, 1.0708669970707325e66], hi: &[1.5179312776120046e-33], lo: &[8.540385931792434e-50], unit: &[1.7105694144590052e-49], host: &[0x391f86b4fdeb9f19], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
     Vector { kind: Kind::Rc, x: &[0.0, 1.0552057060993197e-231], hi: &[4.8356104953799295e115], lo: &[-3.264117431559336e99], unit: &[8.749002899132048e99], host: &[0x57f3a2d0b4a8f567], budget: 2.0, shortfall: false, expect_error: false },
     // x=0
@@ -1625,11 +1625,11 @@ pub static F64: &[Vector] = &[
     // x~y
     Vector { kind: Kind::Rc, x: &[3.2253980218047036, 3.2253980218047045], hi: &[0.5568116872648958], lo: &[3.1486868665599055e-19], unit: &[1.1102230246251565e-16], host: &[0x3fe1d166be5aaa74], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
-    Vector { kind: Kind::Rc, x: &[0.006339829651319495, 0.006338078050484703], hi: &[12.560334539123655], lo: &[-6.144690256052163e-16], unit: &[1.7763568394002505e-15], host: &[0x40291ee42b30b5ee], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.006339829651319495, 0.006338078050484703], hi: &[12.560334539123655], lo: &[-6.144690256052163e-16], unit: &[1.7763568394002505e-15], host: &[0x40291ee42b30b5ed], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
-    Vector { kind: Kind::Rc, x: &[0.08672980817081283, 0.08672980817086091], hi: &[3.39559438762433], lo: &[1.0866434763204834e-16], unit: &[4.440892098500626e-16], host: &[0x400b2a2d63ea9f04], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[0.08672980817081283, 0.08672980817086091], hi: &[3.39559438762433], lo: &[1.0866434763204834e-16], unit: &[4.440892098500626e-16], host: &[0x400b2a2d63ea9f05], budget: 2.0, shortfall: false, expect_error: false },
     // x~y
-    Vector { kind: Kind::Rc, x: &[25.959555583305036, 25.962364086187485], hi: &[0.19626177049864593], lo: &[1.1629108546355721e-17], unit: &[2.7755575615628914e-17], host: &[0x3fc91f1b0edf953d], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[25.959555583305036, 25.962364086187485], hi: &[0.19626177049864593], lo: &[1.1629108546355721e-17], unit: &[2.7755575615628914e-17], host: &[0x3fc91f1b0edf953e], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
     Vector { kind: Kind::Rc, x: &[6.203882595989266, -6.0495962610861325], hi: &[0.25433685087438496], lo: &[3.0948933133192747e-18], unit: &[5.551115123125783e-17], host: &[0x3fd0470e122b1446], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
