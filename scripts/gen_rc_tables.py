@@ -1,6 +1,9 @@
-# R_C polynomial pieces (kernels/elliptic/src/carlson_rc_tables.rs): python3 scripts/gen_rc_tables.py > tables
-# (mpmath; prints the constant arrays, the degree per region and precision on stderr)
-import mpmath as mp, sys
+# R_C polynomial pieces: python3 scripts/gen_rc_tables.py > kernels/elliptic/src/carlson_rc_tables.rs
+# (mpmath; prints the whole file, the degree per region and precision on stderr). The f32 tables
+# hold f32 values, so that the f32 kernel reads them without a run-time f64 -> f32 conversion (a
+# library call on a single-precision FPU such as the Cortex-M4F's): each coefficient rounded to
+# nearest, the constant term as the pair (h, l) = (f32(hi), f32((hi - h) + lo)) of the f64 pair.
+import mpmath as mp, struct, sys
 mp.mp.dps = 60
 def phi(e):
     return mp.hyp2f1(mp.mpf(1)/2, 1, mp.mpf(3)/2, -e)
@@ -19,7 +22,21 @@ def fit(f, c, deg):
     poly, err = mp.chebyfit(lambda d: f(c+d), [-h, h], deg+1, error=True)
     return poly[::-1], err  # ascending
 def f64(v): return float(v)
-out = []
+def f32(v):
+    return struct.unpack('f', struct.pack('f', float(v)))[0]
+def lit32(v):
+    # the shortest decimal that reads back as this f32
+    for p in range(1, 18):
+        t = '%.*g' % (p, v)
+        if f32(float(t)) == v:
+            return repr(float(t))
+    return repr(v)
+out = [
+    "// GENERATED FILE, do not edit: python3 scripts/gen_rc_tables.py > kernels/elliptic/src/carlson_rc_tables.rs",
+    "// Pieces of R_C's closed forms (see rc_pos_in): near-minimax Chebyshev fits (mpmath chebyfit,",
+    "// 60 digits) on sixteenths, [c0_hi, c0_lo, c1, c2, …] per row; RC_A: φ(e) from e = −1/2,",
+    "// RC_B: G(s) from s = 0, RC_C: M(r) from r = 0; suffix 64 / 32: the precision's degree and type.",
+]
 for prec, tgt in (('64', mp.mpf(2)**-58), ('32', mp.mpf(2)**-29)):
     for name, (f, lo, n) in regions.items():
         # find min degree meeting target on every interval
@@ -37,7 +54,12 @@ for prec, tgt in (('64', mp.mpf(2)**-58), ('32', mp.mpf(2)**-29)):
         lines = []
         for p in rows:
             hi = f64(p[0]); lo_ = f64(p[0]-hi)
-            cs = [hi, lo_] + [f64(a) for a in p[1:]]
-            lines.append("    [" + ", ".join(repr(x) for x in cs) + "],")
-        out.append(f"const RC_{name}{prec}: [[f64; {deg+2}]; {n}] = [\n" + "\n".join(lines) + "\n];")
+            if prec == '64':
+                cs = [repr(x) for x in [hi, lo_] + [f64(a) for a in p[1:]]]
+            else:
+                h = f32(hi)
+                cs = [lit32(h), lit32(f32((hi - h) + lo_))] + [lit32(f32(f64(a))) for a in p[1:]]
+            lines.append("    [" + ", ".join(cs) + "],")
+        ty = 'f64' if prec == '64' else 'f32'
+        out.append(f"const RC_{name}{prec}: [[{ty}; {deg+2}]; {n}] = [\n" + "\n".join(lines) + "\n];")
 print("\n".join(out))

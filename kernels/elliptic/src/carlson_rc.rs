@@ -287,10 +287,47 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     mul_rsqrt_dw2((fh, fe), dh, dl)
 }
 
+/// A table coefficient: `f64` (read by [`Real::c`], rounded to T) or `f32` (read by
+/// [`Real::from_f32`], exact: the f32 tables need no run-time conversion).
+trait Coef: Copy {
+    const ZERO: Self;
+    fn get<T: Real>(self) -> T;
+    /// The constant term's pair (hi, lo) as a double word of T.
+    fn pair<T: Real>(hi: Self, lo: Self) -> (T, T);
+}
+
+impl Coef for f64 {
+    const ZERO: Self = 0.0;
+    #[inline(always)]
+    fn get<T: Real>(self) -> T {
+        T::c(self)
+    }
+    #[inline(always)]
+    fn pair<T: Real>(hi: Self, lo: Self) -> (T, T) {
+        dw_const::<T>((hi, lo))
+    }
+}
+
+impl Coef for f32 {
+    const ZERO: Self = 0.0;
+    #[inline(always)]
+    fn get<T: Real>(self) -> T {
+        T::from_f32(self)
+    }
+    #[inline(always)]
+    fn pair<T: Real>(hi: Self, lo: Self) -> (T, T) {
+        (T::from_f32(hi), T::from_f32(lo))
+    }
+}
+
 /// F(v) as a double word from the table `tab` of pieces on sixteenths from `lo`: row i holds
 /// (c0_hi, c0_lo, c1, …) of F(c + δ) ≈ Σ c_k δ^k, c = lo + (i + ½)/16, |δ| ≤ 1/32.
 #[inline(always)]
-fn piece<T: Real, const K: usize, const N: usize>(tab: &[[f64; K]; N], v: T, lo: f64) -> (T, T) {
+fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
+    tab: &[[C; K]; N],
+    v: T,
+    lo: f64,
+) -> (T, T) {
     let n = N as i32 - 1;
     let i = ((v - T::c(lo)) * T::c(16.0)).to_i32_sat().clamp(0, n);
     let c = T::c(lo) + (T::from_i32(i) + T::HALF) * T::c(0.0625);
@@ -304,9 +341,9 @@ fn piece<T: Real, const K: usize, const N: usize>(tab: &[[f64; K]; N], v: T, lo:
     let mut m = 0;
     let mut k = 2;
     while k < K && m < 16 {
-        let lo = T::c(row.get(k).copied().unwrap_or(0.0));
+        let lo: T = row.get(k).copied().unwrap_or(C::ZERO).get();
         let hi = if k + 1 < K {
-            T::c(row.get(k + 1).copied().unwrap_or(0.0))
+            row.get(k + 1).copied().unwrap_or(C::ZERO).get()
         } else {
             T::ZERO
         };
@@ -336,10 +373,10 @@ fn piece<T: Real, const K: usize, const N: usize>(tab: &[[f64; K]; N], v: T, lo:
         p = p * p;
         level += 1;
     }
-    let (h, l) = dw_const::<T>((
-        row.first().copied().unwrap_or(0.0),
-        row.get(1).copied().unwrap_or(0.0),
-    ));
+    let (h, l) = C::pair::<T>(
+        row.first().copied().unwrap_or(C::ZERO),
+        row.get(1).copied().unwrap_or(C::ZERO),
+    );
     // renormalized (|tail| ≤ |c0|/32), so that the quotient by √z rounds at F's own scale
     let t = l + b.first().copied().unwrap_or(T::ZERO) * d;
     let fh = h + t;

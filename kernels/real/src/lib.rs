@@ -87,6 +87,9 @@ pub trait Real:
 
     /// The `f64` literal `x` rounded to this precision (exact for `f64`).
     fn c(x: f64) -> Self;
+    /// The `f32` value `x` in this precision (exact; for `f32` the identity, so that tables
+    /// of `f32` constants need no run-time conversion on a single-precision FPU).
+    fn from_f32(x: f32) -> Self;
     /// This value widened to `f64` (exact).
     fn to_f64(self) -> f64;
     /// This value as `i32`, truncated toward zero and saturating (NaN gives 0).
@@ -212,6 +215,10 @@ macro_rules! impl_real {
 
             #[inline(always)]
             fn c(x: f64) -> Self {
+                x as $t
+            }
+            #[inline(always)]
+            fn from_f32(x: f32) -> Self {
                 x as $t
             }
             #[inline(always)]

@@ -187,13 +187,16 @@ fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<(RootData<T>, StateGaps<T>)> 
 /// drops the √(−u1 n_c) term of φ̇ (the in-plane speed came out λρ/2 = 8e-3 instead of 1).
 /// The product form's relative error is 2δq + δu2 + δu3, with δq = ε(2|m⊥||t⊥| + |λ|u0)/|q| and
 /// δu_i = ε(u0 + |v_i|)/u_i; it is taken where its absolute error is the smaller (never where
-/// q, u2 or u3 vanish: the estimate is then infinite or NaN).
+/// q, u2 or u3 vanish: the estimate is then infinite or NaN). |m⊥| and |t⊥| are bounded by their
+/// 1-norms (within √2 each): no `hypot`, which f32's libm forms in f64 (a soft-float call on a
+/// single-precision FPU).
 fn small_root<T: Real>(dl: &Dimless<T>, u1s: T, v1: T, u2: T, v2: T, u3: T, v3: T) -> T {
     let eps = T::EPS;
     let err_s = eps * (dl.u0 + v1.abs());
     let (rx, ry) = dl.r_perp;
     let (tx, ty) = dl.t_perp;
-    let err_q = eps * (T::TWO * rx.hypot(ry) * tx.hypot(ty) + dl.lambda.abs() * dl.u0);
+    let err_q =
+        eps * (T::TWO * (rx.abs() + ry.abs()) * (tx.abs() + ty.abs()) + dl.lambda.abs() * dl.u0);
     let q = dl.q;
     let u1p = -(q / u2) * (q / u3);
     let rel = T::TWO * err_q / q.abs()
