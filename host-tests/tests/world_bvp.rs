@@ -117,22 +117,31 @@ fn clamped_case(
     }
 }
 
+/// A random rod end: K0 ∈ [1e-2, 10] (log-uniform), K3 = K0/U[0.5, 2], L ∈ [0.1, 3]
+/// (log-uniform), a random frame, a position in [−1, 1]³ and a force with |F| L²/K0 log-uniform
+/// in [0.1, `f_max`] (the draws in this order).
+type RodEnd = (f64, f64, f64, [[f64; 3]; 3], [f64; 3], [f64; 3]);
+fn random_end(rng: &mut Rng, f_max: f64) -> RodEnd {
+    let k0 = rng.log_uniform(1e-2, 10.0);
+    let k3 = k0 / rng.uniform(0.5, 2.0);
+    let len = rng.log_uniform(0.1, 3.0);
+    let fr = random_frame(rng);
+    let r = [
+        rng.uniform(-1.0, 1.0),
+        rng.uniform(-1.0, 1.0),
+        rng.uniform(-1.0, 1.0),
+    ];
+    let f = scale(
+        rng.log_uniform(0.1, f_max) * k0 / (len * len),
+        random_unit(rng),
+    );
+    (k0, k3, len, fr, r, f)
+}
+
 fn random_clamped(rng: &mut Rng, n: usize) -> Vec<Case> {
     (0..n)
         .map(|_| {
-            let k0 = rng.log_uniform(1e-2, 10.0);
-            let k3 = k0 / rng.uniform(0.5, 2.0);
-            let len = rng.log_uniform(0.1, 3.0);
-            let fr = random_frame(rng);
-            let r0 = [
-                rng.uniform(-1.0, 1.0),
-                rng.uniform(-1.0, 1.0),
-                rng.uniform(-1.0, 1.0),
-            ];
-            let f = scale(
-                rng.log_uniform(0.1, 10.0) * k0 / (len * len),
-                random_unit(rng),
-            );
+            let (k0, k3, len, fr, r0, f) = random_end(rng, 10.0);
             let m = scale(rng.log_uniform(0.1, 3.0) * k0 / len, random_unit(rng));
             clamped_case(k0, k3, len, fr, r0, f, m, "random")
         })
@@ -406,19 +415,7 @@ fn clamped_round_trips_f32() {
 fn pinned_cases(rng: &mut Rng, n: usize) -> Vec<(Case, [f64; 3])> {
     (0..n)
         .map(|_| {
-            let k0 = rng.log_uniform(1e-2, 10.0);
-            let k3 = k0 / rng.uniform(0.5, 2.0);
-            let len = rng.log_uniform(0.1, 3.0);
-            let fr = random_frame(rng);
-            let r1 = [
-                rng.uniform(-1.0, 1.0),
-                rng.uniform(-1.0, 1.0),
-                rng.uniform(-1.0, 1.0),
-            ];
-            let f = scale(
-                rng.log_uniform(0.1, 8.0) * k0 / (len * len),
-                random_unit(rng),
-            );
+            let (k0, k3, len, fr, r1, f) = random_end(rng, 8.0);
             let (b, m0) = integrate(k0, k3, f, r1, fr[0], fr[2], [0.0; 3], -len);
             let c = Case {
                 k0,
