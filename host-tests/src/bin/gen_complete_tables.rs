@@ -254,70 +254,6 @@ fn neg_pieces() -> Vec<(u32, u32)> {
     out
 }
 
-fn emit_neg_table(
-    out: &mut String,
-    name: &str,
-    f: &dyn Fn(&Float) -> Float,
-    what: &str,
-    stats: &mut String,
-) {
-    let ps = neg_pieces();
-    writeln!(out, "/// {what} on m ∈ [−1, 0): the piece of cell j = ⌊−{GRID} m⌋ (j = {NEG_CELLS} only at m = −1), as a").unwrap();
-    writeln!(out, "/// polynomial in t = m − c (c the dyadic centre: t exact by Sterbenz within the piece, else").unwrap();
-    writeln!(out, "/// rounded by at most ulp(c)/2, harmless as the derivative is bounded); `None` for j outside the table.").unwrap();
-    writeln!(out, "#[inline]").unwrap();
-    writeln!(
-        out,
-        "pub(crate) fn {name}<T: Real>(j: i32, m: T) -> Option<T> {{"
-    )
-    .unwrap();
-    for (bits, label) in [(53u32, "f64"), (24u32, "f32")] {
-        if bits == 53 {
-            writeln!(out, "    if T::FORMAT == Format::Binary64 {{").unwrap();
-        } else {
-            writeln!(out, "    }} else {{").unwrap();
-        }
-        writeln!(out, "        Some(match j {{").unwrap();
-        let mut degs = Vec::new();
-        let mut worst = 0.0f64;
-        for &(cell, w) in &ps {
-            let c = -(cell as f64 + w as f64 / 2.0) / GRID as f64;
-            let h = w as f64 / (2.0 * GRID as f64);
-            let (co, err) = best_fit(f, c, h, bits, None);
-            degs.push(co.len() - 1);
-            worst = worst.max(err * 2f64.powi(bits as i32 - 1));
-            let last = if cell + w == NEG_CELLS {
-                cell + w
-            } else {
-                cell + w - 1
-            };
-            let arm = if last == cell {
-                format!("{cell}")
-            } else {
-                format!("{cell}..={last}")
-            };
-            writeln!(
-                out,
-                "            {arm} => horner(&{}, m - T::c({})),",
-                arr(&co),
-                lit(c)
-            )
-            .unwrap();
-        }
-        writeln!(out, "            _ => return None,").unwrap();
-        writeln!(out, "        }})").unwrap();
-        writeln!(
-            stats,
-            "{name} {label}: {} pieces, degrees {:?}, max fit error {worst:.3} ulp(1)",
-            ps.len(),
-            degs
-        )
-        .unwrap();
-    }
-    writeln!(out, "    }}").unwrap();
-    writeln!(out, "}}\n").unwrap();
-}
-
 fn lit(x: f64) -> String {
     let s = format!("{x:e}");
     // keep the literal obviously an f64
@@ -333,50 +269,75 @@ fn arr(co: &[f64]) -> String {
     format!("[{}]", items.join(", "))
 }
 
+/// Which table [`emit_table`] writes: m ∈ [0, CELLS/GRID) (`Pos`, cells i = ⌊GRID m⌋, pieces
+/// in t from `piece_t`) or m ∈ [−1, 0) (`Neg`, cells j = ⌊−GRID m⌋, t = m − c).
+#[derive(Clone, Copy, PartialEq)]
+enum Side {
+    Pos,
+    Neg,
+}
+
 fn emit_table(
     out: &mut String,
     name: &str,
     f: &dyn Fn(&Float) -> Float,
     what: &str,
     stats: &mut String,
+    side: Side,
 ) {
-    let ps = pieces();
-    writeln!(out, "/// {what} on m ∈ [0, {CELLS}/{GRID}): the piece of cell i = ⌊{GRID} m⌋, as a polynomial in").unwrap();
-    writeln!(out, "/// t = m − c (given by the caller as `m` or `m_c`, see [`piece_t`]); `None` for i outside the table.").unwrap();
+    let (ps, var) = match side {
+        Side::Pos => (pieces(), "i"),
+        Side::Neg => (neg_pieces(), "j"),
+    };
+    match side {
+        Side::Pos => {
+            writeln!(out, "/// {what} on m ∈ [0, {CELLS}/{GRID}): the piece of cell i = ⌊{GRID} m⌋, as a polynomial in").unwrap();
+            writeln!(out, "/// t = m − c (given by the caller as `m` or `m_c`, see [`piece_t`]); `None` for i outside the table.").unwrap();
+        }
+        Side::Neg => {
+            writeln!(out, "/// {what} on m ∈ [−1, 0): the piece of cell j = ⌊−{GRID} m⌋ (j = {NEG_CELLS} only at m = −1), as a").unwrap();
+            writeln!(out, "/// polynomial in t = m − c (c the dyadic centre: t exact by Sterbenz within the piece, else").unwrap();
+            writeln!(out, "/// rounded by at most ulp(c)/2, harmless as the derivative is bounded); `None` for j outside the table.").unwrap();
+        }
+    }
     writeln!(out, "#[inline]").unwrap();
-    writeln!(
-        out,
-        "pub(crate) fn {name}<T: Real>(i: i32, m: T, mc: T) -> Option<T> {{"
-    )
-    .unwrap();
+    let args = match side {
+        Side::Pos => "i: i32, m: T, mc: T",
+        Side::Neg => "j: i32, m: T",
+    };
+    writeln!(out, "pub(crate) fn {name}<T: Real>({args}) -> Option<T> {{").unwrap();
     for (bits, label) in [(53u32, "f64"), (24u32, "f32")] {
         if bits == 53 {
             writeln!(out, "    if T::FORMAT == Format::Binary64 {{").unwrap();
         } else {
             writeln!(out, "    }} else {{").unwrap();
         }
-        writeln!(out, "        Some(match i {{").unwrap();
+        writeln!(out, "        Some(match {var} {{").unwrap();
         let mut degs = Vec::new();
         let mut worst = 0.0f64;
         for &(cell, w) in &ps {
-            let c = (cell as f64 + w as f64 / 2.0) / GRID as f64;
+            let centre = (cell as f64 + w as f64 / 2.0) / GRID as f64;
+            let c = if side == Side::Neg { -centre } else { centre };
             let h = w as f64 / (2.0 * GRID as f64);
             let (co, err) = best_fit(f, c, h, bits, None);
             degs.push(co.len() - 1);
             worst = worst.max(err * 2f64.powi(bits as i32 - 1));
-            let arm = if w == 1 {
+            // the last cell of the negative table also holds m = −1 (j = NEG_CELLS)
+            let last = if side == Side::Neg && cell + w == NEG_CELLS {
+                cell + w
+            } else {
+                cell + w - 1
+            };
+            let arm = if last == cell {
                 format!("{cell}")
             } else {
-                format!("{cell}..={}", cell + w - 1)
+                format!("{cell}..={last}")
             };
-            writeln!(
-                out,
-                "            {arm} => horner(&{}, piece_t(m, mc, {}, {})),",
-                arr(&co),
-                lit(c),
-                cell >= MC_CELL
-            )
-            .unwrap();
+            let t = match side {
+                Side::Pos => format!("piece_t(m, mc, {}, {})", lit(c), cell >= MC_CELL),
+                Side::Neg => format!("m - T::c({})", lit(c)),
+            };
+            writeln!(out, "            {arm} => horner(&{}, {t}),", arr(&co)).unwrap();
         }
         writeln!(out, "            _ => return None,").unwrap();
         writeln!(out, "        }})").unwrap();
@@ -488,8 +449,8 @@ fn main() {
          }}\n"
     )
     .unwrap();
-    emit_table(&mut out, "k_piece", &k_of_m, "K(m)", &mut stats);
-    emit_table(&mut out, "e_piece", &e_of_m, "E(m)", &mut stats);
+    emit_table(&mut out, "k_piece", &k_of_m, "K(m)", &mut stats, Side::Pos);
+    emit_table(&mut out, "e_piece", &e_of_m, "E(m)", &mut stats, Side::Pos);
     emit_log_pair(
         &mut out,
         "k_log",
@@ -508,8 +469,22 @@ fn main() {
         "(S_E, R_E) with E = 1 + m_c (S_E + L R_E), L = −ln m_c (A&S 17.3.36).",
         &mut stats,
     );
-    emit_neg_table(&mut out, "k_neg_piece", &k_of_m, "K(m)", &mut stats);
-    emit_neg_table(&mut out, "e_neg_piece", &e_of_m, "E(m)", &mut stats);
+    emit_table(
+        &mut out,
+        "k_neg_piece",
+        &k_of_m,
+        "K(m)",
+        &mut stats,
+        Side::Neg,
+    );
+    emit_table(
+        &mut out,
+        "e_neg_piece",
+        &e_of_m,
+        "E(m)",
+        &mut stats,
+        Side::Neg,
+    );
     std::fs::write(&path, out).unwrap();
     // the committed file is rustfmt-clean, so regenerating reproduces it byte for byte
     let ok = std::process::Command::new("rustfmt")
