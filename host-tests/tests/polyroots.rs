@@ -915,31 +915,41 @@ fn wide_spread<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
         .collect()
 }
 
-#[test]
-fn quartic_fourfold_cluster_f64() {
-    assert_backward_set(
-        "quartic fourfold cluster f64",
-        &fourfold_clusters::<f64>(21, 2000),
-    );
+/// The f64 and f32 tests of one generated set: `$gen::<T>(seed, n)` through
+/// [`assert_backward_set`], labelled "`$label` f64" / "`$label` f32".
+macro_rules! backward_set_tests {
+    ($f64:ident, $f32:ident, $label:literal, $gen:ident, $s64:literal, $s32:literal, $n:literal) => {
+        #[test]
+        fn $f64() {
+            assert_backward_set(concat!($label, " f64"), &$gen::<f64>($s64, $n));
+        }
+
+        #[test]
+        fn $f32() {
+            assert_backward_set(concat!($label, " f32"), &$gen::<f32>($s32, $n));
+        }
+    };
 }
 
-#[test]
-fn quartic_fourfold_cluster_f32() {
-    assert_backward_set(
-        "quartic fourfold cluster f32",
-        &fourfold_clusters::<f32>(22, 2000),
-    );
-}
+backward_set_tests!(
+    quartic_fourfold_cluster_f64,
+    quartic_fourfold_cluster_f32,
+    "quartic fourfold cluster",
+    fourfold_clusters,
+    21,
+    22,
+    2000
+);
 
-#[test]
-fn quartic_wide_spread_f64() {
-    assert_backward_set("quartic wide spread f64", &wide_spread::<f64>(23, 2000));
-}
-
-#[test]
-fn quartic_wide_spread_f32() {
-    assert_backward_set("quartic wide spread f32", &wide_spread::<f32>(24, 2000));
-}
+backward_set_tests!(
+    quartic_wide_spread_f64,
+    quartic_wide_spread_f32,
+    "quartic wide spread",
+    wide_spread,
+    23,
+    24,
+    2000
+);
 
 /// Three roots clustered at x0 (perturbed as in [`fourfold_clusters`]) and one more root at
 /// x0·k, k log-uniform in ±[2^-6, 2^6]: the cluster off the centroid.
@@ -974,21 +984,15 @@ fn threefold_clusters<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
         .collect()
 }
 
-#[test]
-fn quartic_threefold_cluster_f64() {
-    assert_backward_set(
-        "quartic threefold cluster f64",
-        &threefold_clusters::<f64>(25, 2000),
-    );
-}
-
-#[test]
-fn quartic_threefold_cluster_f32() {
-    assert_backward_set(
-        "quartic threefold cluster f32",
-        &threefold_clusters::<f32>(26, 2000),
-    );
-}
+backward_set_tests!(
+    quartic_threefold_cluster_f64,
+    quartic_threefold_cluster_f32,
+    "quartic threefold cluster",
+    threefold_clusters,
+    25,
+    26,
+    2000
+);
 
 /// Even-dominant quartics: |c4|, |c0| = 2^u, u uniform in [−4, 4], c2 the same or 2^-(e/8)·that
 /// (every other polynomial), and odd coefficients c3, c1 at 2^-u, u uniform in [e/16, e/8]
@@ -1020,15 +1024,15 @@ fn even_dominant<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
         .collect()
 }
 
-#[test]
-fn quartic_even_dominant_f64() {
-    assert_backward_set("quartic even dominant f64", &even_dominant::<f64>(27, 2000));
-}
-
-#[test]
-fn quartic_even_dominant_f32() {
-    assert_backward_set("quartic even dominant f32", &even_dominant::<f32>(28, 2000));
-}
+backward_set_tests!(
+    quartic_even_dominant_f64,
+    quartic_even_dominant_f32,
+    "quartic even dominant",
+    even_dominant,
+    27,
+    28,
+    2000
+);
 
 /// Two pairs far apart (a Newton-polygon vertex at c2): a small real pair x0(1 ± δ), |x0| in
 /// [1/2, 2], δ log-uniform in [eps^(1/2), 2^-4] (or a complex pair x0 ± i·δx0), and a large
@@ -1063,15 +1067,15 @@ fn pairs_apart<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
         .collect()
 }
 
-#[test]
-fn quartic_pairs_apart_f64() {
-    assert_backward_set("quartic pairs apart f64", &pairs_apart::<f64>(29, 2000));
-}
-
-#[test]
-fn quartic_pairs_apart_f32() {
-    assert_backward_set("quartic pairs apart f32", &pairs_apart::<f32>(30, 2000));
-}
+backward_set_tests!(
+    quartic_pairs_apart_f64,
+    quartic_pairs_apart_f32,
+    "quartic pairs apart",
+    pairs_apart,
+    29,
+    30,
+    2000
+);
 
 /// An extreme root beside a near-double pair and a simple root (the fuzz finding
 /// 2x⁴ − 1.1e52x³ − 1.7e52x² + 1.0e38x + 5.7e51, roots 5.7e51, −1 ± 4.2e-9i and 0.5): the pair
