@@ -56,6 +56,7 @@ fn real<T: Real>() {
     let i = black_box(3i32);
     keep!(
         <T as Real>::c(black_box(0.1)),
+        <T as Real>::from_f32(black_box(0.1f32)),
         Real::to_f64(x),
         Real::to_i32_sat(x),
         <T as Real>::from_i32(i)
