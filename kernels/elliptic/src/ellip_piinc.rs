@@ -136,6 +136,14 @@ fn piinc_c<T: Real>(n: T, nc: T, phi: T, m: T, mcd: Dd<T>) -> Result<T> {
         // n = 1, |φ| > π/2: ∫ dθ/(cos²θ Δ) passes the double pole at π/2: +∞ (a value)
         return Ok(T::infinity().copysign(phi));
     }
+    if mc == T::ZERO {
+        // m = 1, |φ| > π/2: the integrand is 1/((1 − n sin²θ)|cos θ|) ~ 1/((1 − n)|cos θ|) at
+        // π/2 (K(1) = ∞): ±∞ with the sign of (1 − n)φ, a value. The sum below would form
+        // 2kΠ(n|1) + Π(n; r|1) = ∞ − ∞ (NaN) where the reduced r is near ∓π/2 (fuzz finding
+        // f64 Π(1.000122; −5.06e14 | 1))
+        let inf = T::infinity().copysign(phi);
+        return Ok(if nc > T::ZERO { inf } else { -inf });
+    }
     Ok(T::TWO * k * pi_c(n, nc, m, mc) + pr)
 }
 

@@ -593,3 +593,32 @@ fn piinc_zero_amplitude() {
         assert!(v == 0.0 && v.is_sign_negative(), "{n} {m} {v}");
     }
 }
+
+/// Π(n; φ|1) for |φ| > π/2 passes the pole of K(1) at π/2: ±∞ with the sign of (1 − n)φ, for
+/// n on both sides of 1 and amplitudes up to the largest reductions (the fuzz finding f64
+/// Π(1.000122; −5.06e14 | 1) was NaN: 2kΠ(n|1) + Π(n; r|1) formed ∞ − ∞). Below π/2 the value
+/// stays finite.
+fn piinc_unit_m_past_the_pole<T: Real>() {
+    let one = T::ONE;
+    for n in [1.0001220703125, 1.5, 3.0, 0.5, 0.0, -2.0, 0.999] {
+        let n = T::c(n);
+        let sign = if n < one { one } else { -one };
+        for phi in [1.6, 2.0, 3.2, 10.0, 1e6, -5.064_499_918_860_507e14, 1e30] {
+            for phi in [T::c(phi), -T::c(phi)] {
+                let v = ellip_piinc(n, phi, one).unwrap();
+                assert!(
+                    v.is_infinite() && v.signum() == sign * phi.signum(),
+                    "Π({n:e}; {phi:e} | 1) = {v:e}"
+                );
+            }
+        }
+        let v = ellip_piinc(n, T::c(1.0), one).unwrap();
+        assert!(v.is_finite(), "Π({n:e}; 1 | 1) = {v:e}");
+    }
+}
+
+#[test]
+fn piinc_unit_m_past_the_pole_f32_f64() {
+    piinc_unit_m_past_the_pole::<f32>();
+    piinc_unit_m_past_the_pole::<f64>();
+}
