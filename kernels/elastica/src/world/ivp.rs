@@ -693,6 +693,31 @@ impl<T: Real> Elastic<T> {
         self.frame.rod().params()
     }
 
+    /// s = s* + σ/μ̃ and the part of σ/μ̃ that the sum lost to rounding, σ/μ̃ − (s − s*)
+    /// (s − s* exact by Sterbenz where |σ/μ̃| ≤ |s*|; beyond, both are of the size of σ/μ̃
+    /// and the loss is its own rounding). Where no anchor applies and |s*| ≫ 1 — a state next
+    /// to the homoclinic's axis, m = 1, where the canonical rod takes s* ~ 1/√ε to leave it
+    /// (fuzz finding aligned-critical-twist-position-steps-f64-1: s* = −9.1e8, the positions
+    /// moving in steps of ulp(s*) μ̃ = 2^-23 μ̃) — the displacement adds the loss back to first
+    /// order along the tangent (the second-order term is below κ·ulp(s*)²); the loss is taken
+    /// as 0 below |s*| = 64 (the anchor's threshold), where it is under 64 ε.
+    fn s_split(&self, sigma: T) -> Result<(T, T), WorldError> {
+        let delta = sigma / self.mu;
+        let s = self.s_star + delta;
+        if s.is_finite() {
+            // below |s*| = 64 the loss is under 64 ε: within the position budget, not added
+            // (the positions there stay those of the plain sum)
+            let lost = if self.s_star.abs() >= T::c(64.0) {
+                delta - (s - self.s_star)
+            } else {
+                T::ZERO
+            };
+            Ok((s, lost))
+        } else {
+            Err(WorldError::Eval(crate::EvalError::NotFinite))
+        }
+    }
+
     /// s* + σ/μ̃
     fn s_of(&self, sigma: T) -> Result<T, WorldError> {
         let s = self.s_star + sigma / self.mu;
@@ -707,11 +732,19 @@ impl<T: Real> Elastic<T> {
         combine(v, self.ei, self.ej, self.ek)
     }
 
-    fn disp_from(&self, sigma: T, rc: [T; 3]) -> [T; 3] {
+    /// μ̃ R (r_c(s) − r_c(s*)) with the loss of [`Elastic::s_split`] added back along the
+    /// canonical unit tangent `tc` at s.
+    fn disp_from(&self, sigma: T, rc: [T; 3], lost: T, tc: [T; 3]) -> [T; 3] {
         if sigma == T::ZERO {
             return [T::ZERO; 3];
         }
-        scale(self.mu, self.rotate(sub(rc, self.rc0)))
+        let d = sub(rc, self.rc0);
+        let d = if lost == T::ZERO {
+            d
+        } else {
+            crate::vec3::add(d, scale(lost, tc))
+        };
+        scale(self.mu, self.rotate(d))
     }
 
     fn frame_from(&self, d: [[T; 3]; 3]) -> [[T; 3]; 3] {
@@ -767,9 +800,17 @@ impl<T: Real> Elastic<T> {
         if let Some(d) = self.disp_direct(sigma) {
             return Ok(d);
         }
-        let s = self.s_of(sigma)?;
-        let rc = self.frame.rod().position(s)?;
-        Ok(self.disp_from(sigma, rc))
+        let (s, lost) = self.s_split(sigma)?;
+        let rod = self.frame.rod();
+        if lost == T::ZERO {
+            let rc = rod.position(s)?;
+            return Ok(self.disp_from(sigma, rc, lost, [T::ZERO; 3]));
+        }
+        let p = rod.sample(s, crate::Want::TANGENT)?;
+        let tc = p
+            .tangent
+            .ok_or(WorldError::Eval(crate::EvalError::NotFinite))?;
+        Ok(self.disp_from(sigma, p.position, lost, tc))
     }
 
     /// The displacement from the anchor s* by the addition theorems
@@ -819,11 +860,15 @@ impl<T: Real> Elastic<T> {
             (Some(d), None) => return Ok((d, self.frame(sigma)?)),
             _ => {}
         }
-        let s = self.s_of(sigma)?;
+        let (s, lost) = self.s_split(sigma)?;
         let (pos, fd) = self.frame.position_frame(s)?;
         let d = match self.disp_direct(sigma) {
             Some(d) => d,
-            None => self.disp_from(sigma, pos),
+            // the frame's d3 is the unit tangent
+            None => {
+                let [_, _, d3] = fd;
+                self.disp_from(sigma, pos, lost, d3)
+            }
         };
         Ok((d, self.frame_from(fd)))
     }

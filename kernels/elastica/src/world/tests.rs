@@ -908,3 +908,49 @@ fn far_from_axis_small_root_kept_in_f32() {
         assert!((norm(*b) - s).abs() <= 1e-4 * s, "σ = {s}: f64 {b:?}");
     }
 }
+
+/// t ∥ F ∥ M at the critical twist |M|² = 4K0|F| to the rounding (fuzz finding
+/// aligned-critical-twist-position-steps-f64-1): the rod is placed on the homoclinic next to its
+/// axis (u1 = u2 = 0, u3 = 8.9e-16), where the canonical rod takes s* = −9.1e8 to leave it, and
+/// s* + σ/μ̃ kept σ/μ̃ only to ulp(s*) = 2^-23: the positions moved in steps of 2^-23 μ̃ (a chord
+/// of h = L/1024 exceeded h by 8 √ε L). Now every chord of h = 1e-3 at 64 points is h within
+/// 64 ε (L + |σ|) (the old kernel: off by up to 4 √ε L).
+#[test]
+fn critical_twist_homoclinic_positions_do_not_step() {
+    let k = Stiffness {
+        k0: 1.0f64,
+        k3: 2.2480027652778233e2,
+    };
+    let r0 = [0.14918329570209607, 0.5, -0.75];
+    let t = [
+        -0.9985916019837369,
+        0.04929852864038613,
+        -0.01960784336552024,
+    ];
+    let f = [
+        -0.3530554466993191,
+        0.017429661952068132,
+        -0.006932419504101509,
+    ];
+    let m = [
+        -1.1875322380610251,
+        0.058626161018312604,
+        -0.02331778684013557,
+    ];
+    let rod = WorldRod::from_state(k, r0, t, None, f, m).unwrap();
+    let l = 1.6817928305074292f64;
+    let h = 1e-3;
+    let eps = f64::EPSILON;
+    for i in 0..64 {
+        let s = 0.69 + f64::from(i) * 3.7e-4;
+        let a = rod.position(s).unwrap();
+        let b = rod.position(s + h).unwrap();
+        let dr = norm(sub(b, a));
+        assert!(
+            (dr - h).abs() <= 64.0 * eps * (l + s),
+            "σ = {s}: |Δr| − h = {:e} ({} √ε L)",
+            dr - h,
+            (dr - h) / (eps.sqrt() * l)
+        );
+    }
+}
