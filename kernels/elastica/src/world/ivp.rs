@@ -806,11 +806,10 @@ impl<T: Real> Elastic<T> {
             let rc = rod.position(s)?;
             return Ok(self.disp_from(sigma, rc, lost, [T::ZERO; 3]));
         }
-        let p = rod.sample(s, crate::Want::TANGENT)?;
-        let tc = p
-            .tangent
-            .ok_or(WorldError::Eval(crate::EvalError::NotFinite))?;
-        Ok(self.disp_from(sigma, p.position, lost, tc))
+        // the frame's d3 as the tangent, as `displacement_frame` takes it: `position` and
+        // `state` then agree bit for bit (the canonical r'(s) differs from d3 by rounding)
+        let (pos, [_, _, d3]) = self.frame.position_frame(s)?;
+        Ok(self.disp_from(sigma, pos, lost, d3))
     }
 
     /// The displacement from the anchor s* by the addition theorems
