@@ -291,7 +291,11 @@ fn solve<T: Real>(c: &BvpCase, p: &Problem, name: &str) -> Result<(), String> {
     // reachability in f64 from the T inputs
     let (r0, r1, l64) = (to64(base.position), to64(target.position), len.to_f64());
     let dist = norm(sub(r1, r0));
-    let unreachable = dist > l64 * (1.0 + 64.0 * eps);
+    // beyond L or not, decided only outside the band |dist − L| ≤ 64 ε max(L, dist) where the
+    // roundings of the two sides can put the kernel's own test either way; the side is the sign
+    // of dist − L itself (a threshold of L (1 + 64 ε) for the side disagreed with the band by a
+    // rounding at its edge: fuzz finding pinned-edge-of-reach-band-f64-1, dist − L = 64.0 ε L)
+    let unreachable = dist > l64;
     let decided = (dist - l64).abs() > 64.0 * eps * l64.max(dist);
     match result {
         Ok(s) => {
