@@ -287,36 +287,23 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     mul_rsqrt_dw2((fh, fe), dh, dl)
 }
 
-/// A table coefficient: `f64` (read by [`Real::c`], rounded to T) or `f32` (read by
-/// [`Real::from_f32`], exact: the f32 tables need no run-time conversion).
-trait Coef: Copy {
-    const ZERO: Self;
+/// A table coefficient: `f64` (the f64 tables, read by [`Real::c`]: exact, they serve f64 only)
+/// or `f32` (the f32 tables, read by [`Real::from_f32`]: exact, no run-time conversion).
+trait Coef: Copy + Default {
     fn get<T: Real>(self) -> T;
-    /// The constant term's pair (hi, lo) as a double word of T.
-    fn pair<T: Real>(hi: Self, lo: Self) -> (T, T);
 }
 
 impl Coef for f64 {
-    const ZERO: Self = 0.0;
     #[inline(always)]
     fn get<T: Real>(self) -> T {
         T::c(self)
     }
-    #[inline(always)]
-    fn pair<T: Real>(hi: Self, lo: Self) -> (T, T) {
-        dw_const::<T>((hi, lo))
-    }
 }
 
 impl Coef for f32 {
-    const ZERO: Self = 0.0;
     #[inline(always)]
     fn get<T: Real>(self) -> T {
         T::from_f32(self)
-    }
-    #[inline(always)]
-    fn pair<T: Real>(hi: Self, lo: Self) -> (T, T) {
-        (T::from_f32(hi), T::from_f32(lo))
     }
 }
 
@@ -341,9 +328,9 @@ fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
     let mut m = 0;
     let mut k = 2;
     while k < K && m < 16 {
-        let lo: T = row.get(k).copied().unwrap_or(C::ZERO).get();
+        let lo: T = row.get(k).copied().unwrap_or_default().get();
         let hi = if k + 1 < K {
-            row.get(k + 1).copied().unwrap_or(C::ZERO).get()
+            row.get(k + 1).copied().unwrap_or_default().get()
         } else {
             T::ZERO
         };
@@ -373,10 +360,9 @@ fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
         p = p * p;
         level += 1;
     }
-    let (h, l) = C::pair::<T>(
-        row.first().copied().unwrap_or(C::ZERO),
-        row.get(1).copied().unwrap_or(C::ZERO),
-    );
+    // the constant term's (hi, lo): each exact in its table's precision, which is T's
+    let h: T = row.first().copied().unwrap_or_default().get();
+    let l: T = row.get(1).copied().unwrap_or_default().get();
     // renormalized (|tail| ≤ |c0|/32), so that the quotient by √z rounds at F's own scale
     let t = l + b.first().copied().unwrap_or(T::ZERO) * d;
     let fh = h + t;

@@ -702,20 +702,15 @@ impl<T: Real> Elastic<T> {
     /// order along the tangent (the second-order term is below κ·ulp(s*)²); the loss is taken
     /// as 0 below |s*| = 64 (the anchor's threshold), where it is under 64 ε.
     fn s_split(&self, sigma: T) -> Result<(T, T), WorldError> {
-        let delta = sigma / self.mu;
-        let s = self.s_star + delta;
-        if s.is_finite() {
-            // below |s*| = 64 the loss is under 64 ε: within the position budget, not added
-            // (the positions there stay those of the plain sum)
-            let lost = if self.s_star.abs() >= T::c(64.0) {
-                delta - (s - self.s_star)
-            } else {
-                T::ZERO
-            };
-            Ok((s, lost))
+        let s = self.s_of(sigma)?;
+        // below |s*| = 64 the loss is under 64 ε: within the position budget, not added
+        // (the positions there stay those of the plain sum)
+        let lost = if self.s_star.abs() >= T::c(64.0) {
+            sigma / self.mu - (s - self.s_star)
         } else {
-            Err(WorldError::Eval(crate::EvalError::NotFinite))
-        }
+            T::ZERO
+        };
+        Ok((s, lost))
     }
 
     /// s* + σ/μ̃
