@@ -74,12 +74,17 @@ const BUDGET: f64 = 64.0;
 ///   |t − e_k|² ≤ ε (was f64 position 1.5e7, frame 8.9e7, tangent 9.0e7: the rounded a = 2 + O(ε)
 ///   fixed the close pair of roots only to √ε and tilted the canonical rod by ~√ε/|λ|).
 /// - "t, F, M tilted, nearly force-free" (F̂, M̂ within τ = 1e-9 … 1e-3 of t, |m| = 10 … 1e7):
-///   not diagnosed. With |t − e_k|² > ε the rod is built on the rounded (λ, tP, a), which have
-///   the same √ε problem, and the state's roots there (tried with |t − e_k|² ≤ √ε and ≤ ε^(1/4))
-///   leave the tangent's norm off by 114 ε at the fuzz regression
-///   past-param-limit-continuity-f32-1 (|m| = 512, |t − e_k|² = 1.9e-6) and frames 2e3 ε off:
-///   the state's roots and the rounded (λ, tP, a) disagree by an absolute ε in u3. Was f64
-///   frame 8.4e7 (the τ = 1e-9 cases now on the state's roots); f32 unchanged.
+///   was f64 position 1.64e4, frame 8.2e5, moment 163, f32 frame 1168. The rounded
+///   (λ, tP, a) fix u3 and u3 − u2 only to ≈ 8ε absolute at large |m| (q = 2tP − λa cancels);
+///   the rods winding next to the force's line, u3 ≤ max(ε^(1/4), 1/64)(u3 − u1), are now built
+///   on the state's roots (`prefer_state_roots` in the world kernel; found by the f32 fuzz
+///   finding moment-along-force-tilted-past-sigma-p-f32-1, whose tilt the set's last two cases
+///   take, τ = 0.03 and 0.01). Now f64 position 5.80, moment 0.35, f32 frame 25.7, tangent 4.2,
+///   position 7.3 (entries removed). Left: f64 frame and tangent 152.6, all from
+///   the τ = 1e-9, |m| = 1e7 case (ε = 1e-14; on the state's roots before the change too): an
+///   offset of 152 ε already at σ = 0.42 that stays the same out to σ = 5.2 (2e-6 μ̃), where the
+///   reference's own floor under relative-ε perturbations of the inputs is 0.9 … 11.7 ε. Not
+///   diagnosed.
 type Shortfall = (&'static str, &'static str, &'static str, f64);
 const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f64", "position", 1.5e6), // measured 1.497e6 (floor 2.739e6)
@@ -92,12 +97,8 @@ const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f32", "tangent", 7.8e5),  // measured 7.759e5
     ("nearly force-free", "f32", "frame", 144.0),  // measured 143.625
     ("nearly force-free", "f32", "tangent", 144.0), // measured 143.625
-    (TILTED, "f64", "position", 1.64e4),           // measured 1.639e4
-    (TILTED, "f64", "frame", 8.2e5),               // measured 8.195e5
-    (TILTED, "f64", "tangent", 8.2e5),             // measured 8.195e5
-    (TILTED, "f64", "moment", 163.0),              // measured 162.175
-    (TILTED, "f32", "frame", 1170.0),              // measured 1167.515
-    (TILTED, "f32", "tangent", 1170.0),            // measured 1167.515
+    (TILTED, "f64", "frame", 153.0),               // measured 152.582
+    (TILTED, "f64", "tangent", 153.0),             // measured 152.316
 ];
 
 /// The set of F̂, M̂ tilted off t at large |m| ([`TILTS`]).
@@ -303,8 +304,9 @@ fn aligned_nearly_force_free(seed: u64) -> Vec<Case> {
 }
 
 /// (ε, τ) of the set "t, F, M tilted, nearly force-free": F̂, M̂ tilted by τ off t at
-/// |m| = 1/√ε ≥ 10.
-const TILTS: [(f64, f64); 7] = [
+/// |m| = 1/√ε ≥ 10. The last two tilt further, as the fuzz finding
+/// moment-along-force-tilted-past-sigma-p-f32-1 does (|m| = 76, τ = 0.032).
+const TILTS: [(f64, f64); 9] = [
     (1e-8, 1e-9),
     (1e-14, 1e-9),
     (1e-8, 1e-5),
@@ -312,6 +314,8 @@ const TILTS: [(f64, f64); 7] = [
     (1e-4, 1e-3),
     (1e-8, 1e-3),
     (1e-2, 1e-3),
+    (1.7e-4, 3e-2),
+    (1e-6, 1e-2),
 ];
 
 /// F̂, M̂ within τ of t (random directions), |F| = ε|M|²/K0, for each (ε, τ).

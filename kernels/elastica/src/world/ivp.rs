@@ -264,19 +264,31 @@ struct StateGaps<T> {
 /// pair (so u0 + v has no cancellation): near a helix (u3 − u2 ≤ ε^(1/4) u3, u0 between them),
 /// near a homoclinic with the point at its bottom, next to the axis (u2 − u1 ≤ ε^(1/4)(u3 − u1)
 /// and u0 ≤ 4(u2 − u1)). Near straight rods (u2, u3, u0 all near 0) see [`near_straight`]
-/// (the state's roots with the θ ≈ 0 frame constants from the state). For large parameters
-/// (λ² + |tP| + u0 > 64: nearly force-free states) only far from the axis, u0 ≥ 64 max(1, u3 − u2).
-/// Elsewhere the roots from (λ, tP, a) are kept: their small u2 comes from
-/// u1 u2 u3 = −(2tP − λa)² with full relative accuracy, which u0 + v2 (absolute error ε u0)
-/// cannot match.
+/// (the state's roots with the θ ≈ 0 frame constants from the state). Elsewhere the roots from
+/// (λ, tP, a) are kept: their small u2 comes from u1 u2 u3 = −(2tP − λa)² with full relative
+/// accuracy, which u0 + v2 (absolute error ε u0) cannot match.
+///
+/// For large parameters (λ² + |tP| + u0 > 64: nearly force-free states, |m| ≫ 1) the rounded
+/// (λ, tP, a) lose the small roots instead: q = 2tP − λa cancels to an absolute error ≈ 4ε|m|,
+/// which ε1 = 2λq + a² − 4 (eq. 2.27) multiplies by 2|λ|, so u3 ≈ −ε1/ε2 and u3 − u2 are fixed
+/// only to ≈ 8ε in absolute terms, however small they are. The state's roots u0 + v are fixed to
+/// ε(u0 + |v|), and its q (from m⊥ and t⊥, [`Dimless::q`]) has full relative accuracy. So they
+/// are taken where u0 + |v| is small or the pair's gap is not needed to better than u0:
+/// - far from the axis, u0 ≥ 64 max(1, u3 − u2) (they keep u3 − u2 and a − u3 to ε·O(1);
+///   host-tests world_ivp, "nearly force-free");
+/// - next to the axis, u3 ≤ max(ε^(1/4), 1/64)(u3 − u1): the rod winds close around the force's
+///   line (M nearly ∥ F; u0 ≤ u3). Fuzz finding moment-along-force-tilted-past-sigma-p-f32-1:
+///   f32, |m| = 76, t 0.032 rad off F̂, u3 = 6.5e-7 next to u1 = −5789; the rounded
+///   (λ, tP, a) put u3 37 % off, and the elastic form's chords past σ_p came out longer than
+///   their arcs. The same rule brought host-tests world_ivp's "t, F, M tilted, nearly
+///   force-free" from f64 position 1.6e4 ε, frame 8.2e5 ε and f32 frame 1.2e3 ε to 5.8, 153 and 26.
 fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
     let q4 = T::EPS.sqrt().sqrt();
     let u0 = dl.u0;
-    // large |m| (nearly force-free): far from the axis (u0 ≥ 64 max(1, u3 − u2)) the state's
-    // roots u0 + v keep u3 − u2 and a − u3 to ε·O(1), while the roots of the rounded (λ, tP, a)
-    // lose them at very large |m| (host-tests world_ivp, "nearly force-free")
     if !(dl.lambda * dl.lambda + dl.tp.abs() + u0 <= T::c(64.0)) {
-        return u0 >= T::c(64.0) * r.d23.max(T::ONE);
+        let far = u0 >= T::c(64.0) * r.d23.max(T::ONE);
+        let near_axis = r.u3 > T::ZERO && r.u3 <= q4.max(T::c(1.0 / 64.0)) * r.d31;
+        return far || near_axis;
     }
     let near_helix = r.u3 > T::ZERO && r.d23 <= q4 * r.u3;
     let near_homoclinic = r.d21 <= q4 * r.d31 && u0 <= T::c(4.0) * r.d21;
@@ -284,33 +296,17 @@ fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
 }
 
 /// Near a straight rod: u3 ≤ max(ε^(1/4), 1/64)(u3 − u1) by both the parameters' and the state's
-/// roots, and the parameters' roots were not preferred (`prefer_state_roots` false). There the
-/// small roots u2 ≤ u3 of the rounded (λ, tP, a) are off by ε (a double root u2 = u3 = 0 at the
-/// straight rod: the radius √u3 off by √ε), while u0 + v of the state's shifted cubic are accurate
-/// to ε u3; so the rod is built on the state's roots, with the θ ≈ 0 frame constants made from
-/// the state too ([`theta_zero_constants`]; the frame constants of [`Rod::with_frame`] come from
-/// (λ, tP, a), whose 2 − a + u2 and λ − tP carry an absolute ε against their size u3;
-/// host-tests world_ivp, "t, F, M aligned, stable").
-///
-/// For large parameters (λ² + |tP| + u0 > 64) only where the tilt is below √ε,
-/// |t − e_k|² ≤ ε (t ∥ F ∥ M and nearly force-free, the sleeping top spun fast; host-tests
-/// world_ivp, "t, F, M aligned, nearly force-free"): there the rounded a = 2 + O(ε) cannot
-/// resolve 1 − cos θ = (2 − a + u)/2 at all; it puts the parameters' close pair at u ~ ε with
-/// a gap fixed only to √ε, or clamps a to a_Min's helix at u ~ |λ − tP| |λ|, and the canonical
-/// tangent r'(s) tilts by ~√u/|λ| off the state's, its norm off 1 (ż = (a − u)/2 does not
-/// follow the tilt). The state's small roots, those of c2 v² − 2ü v − u̇² ≈ 0 with
-/// c2 = u0 + λ² − 4t_z > 0 and the discriminant 4ü² + 4c2 u̇² a sum of positive terms, have
-/// full relative accuracy; the tangent's in-plane part (≤ √ε) then carries the rod's relative
-/// inconsistency between those roots and the rounded (λ, tP, a) only as an ε-sized term. At
-/// larger tilts that inconsistency (an absolute ε in u3) shows in the tangent's norm, and the
-/// parameters' roots are kept.
+/// roots, and the parameters' roots were not preferred (`prefer_state_roots` false; for
+/// λ² + |tP| + u0 > 64 it takes all such states, the sleeping top spun fast of host-tests
+/// world_ivp, "t, F, M aligned, nearly force-free", among them). There the small roots u2 ≤ u3 of the rounded (λ, tP, a) are off by ε (a double root
+/// u2 = u3 = 0 at the straight rod: the radius √u3 off by √ε), while u0 + v of the state's shifted
+/// cubic are accurate to ε u3; so the rod is built on the state's roots, with the θ ≈ 0 frame
+/// constants made from the state too ([`theta_zero_constants`]; the frame constants of
+/// [`Rod::with_frame`] come from (λ, tP, a), whose 2 − a + u2 and λ − tP carry an absolute ε
+/// against their size u3; host-tests world_ivp, "t, F, M aligned, stable").
 fn near_straight<T: Real>(rp: &RootData<T>, rs: &RootData<T>, dl: &Dimless<T>) -> bool {
     let q4 = T::EPS.sqrt().sqrt().max(T::c(1.0 / 64.0));
-    !prefer_state_roots(rs, dl)
-        && rp.u3 <= q4 * rp.d31
-        && rs.u3 <= q4 * rs.d31
-        && rs.u3 > T::ZERO
-        && (dl.lambda * dl.lambda + dl.tp.abs() + dl.u0 <= T::c(64.0) || dl.w2 <= T::EPS)
+    !prefer_state_roots(rs, dl) && rp.u3 <= q4 * rp.d31 && rs.u3 <= q4 * rs.d31 && rs.u3 > T::ZERO
 }
 
 /// Refine the small root δ⁻' of δ (δ + g1)(g2 − δ) = c4 from a direct estimate (the same two
