@@ -81,10 +81,13 @@ const BUDGET: f64 = 64.0;
 ///   finding moment-along-force-tilted-past-sigma-p-f32-1, whose tilt the set's last two cases
 ///   take, τ = 0.03 and 0.01). Now f64 position 5.80, moment 0.35, f32 frame 25.7, tangent 4.2,
 ///   position 7.3 (entries removed). Left: f64 frame and tangent 152.6, all from
-///   the τ = 1e-9, |m| = 1e7 case (ε = 1e-14; on the state's roots before the change too): an
-///   offset of 152 ε already at σ = 0.42 that stays the same out to σ = 5.2 (2e-6 μ̃), where the
-///   reference's own floor under relative-ε perturbations of the inputs is 0.9 … 11.7 ε. Not
-///   diagnosed.
+///   the τ = 1e-9, |m| = 1e7 case (ε = 1e-14; on the state's roots before the change too),
+///   where the reference's own floor under relative-ε perturbations of the inputs is
+///   0.9 … 11.7 ε. On a grid σ = 5.2·2^(-k/2) the frame is within 1.6 ε up to σ = 0.041 and
+///   152 ε off from σ = 0.057 on, constant out to 5.2: the step is at σ_f = μ̃ √(2ε) = 0.054,
+///   where the frames pass from the force-free form to the elastic one. The elastic form's
+///   placement tilts the tangent by 3.4e-14 rad, a relative 3e-5 of its 1.4e-9 tilt off e_k;
+///   which of its constants carries that is not found yet.
 type Shortfall = (&'static str, &'static str, &'static str, f64);
 const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f64", "position", 1.5e6), // measured 1.497e6 (floor 2.739e6)
