@@ -80,14 +80,17 @@ const BUDGET: f64 = 64.0;
 ///   on the state's roots (`prefer_state_roots` in the world kernel; found by the f32 fuzz
 ///   finding moment-along-force-tilted-past-sigma-p-f32-1, whose tilt the set's last two cases
 ///   take, τ = 0.03 and 0.01). Now f64 position 5.80, moment 0.35, f32 frame 25.7, tangent 4.2,
-///   position 7.3 (entries removed). Left: f64 frame and tangent 152.6, all from
-///   the τ = 1e-9, |m| = 1e7 case (ε = 1e-14; on the state's roots before the change too),
-///   where the reference's own floor under relative-ε perturbations of the inputs is
-///   0.9 … 11.7 ε. On a grid σ = 5.2·2^(-k/2) the frame is within 1.6 ε up to σ = 0.041 and
-///   152 ε off from σ = 0.057 on, constant out to 5.2: the step is at σ_f = μ̃ √(2ε) = 0.054,
-///   where the frames pass from the force-free form to the elastic one. The elastic form's
-///   placement tilts the tangent by 3.4e-14 rad, a relative 3e-5 of its 1.4e-9 tilt off e_k;
-///   which of its constants carries that is not found yet.
+///   position 7.3 (entries removed). Then f64 frame and tangent 152.6, all from the τ = 1e-9,
+///   |m| = 1e7 case: an offset from σ_f = μ̃ √(2ε) on, where the frames pass from the
+///   force-free form to the elastic one, whose tangent at σ = 0 was off the state's by 3.4e-14
+///   rad. The cause was s*: sn² = (u3 − u0)/(u3 − u2) from the rounded roots keeps only
+///   ulp(u0) = 5e-20 of the gaps; the state's own gaps are now used wherever the rod is built on
+///   the state's roots (`s_star` in the world kernel), and the elastic form reproduces the
+///   state's frame at σ = 0 to 1.5 ε. Now f64 tangent 1.97 (entry removed), frame 91.1 (f32
+///   frame 25.7 → 33.6, within budget). Left: f64 frame 91.1 at the ε = 1e-8, |m| = 1e4,
+///   τ = 1e-9 case, where d1 and d2 drift off roughly in proportion to σ (2 ε at σ = 0.3, 14 at
+///   6.9, 46 at 19.5; the tangent stays within 1.5) against a floor of 0.3 … 0.6 ε: a twist
+///   phase error, not diagnosed.
 type Shortfall = (&'static str, &'static str, &'static str, f64);
 const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f64", "position", 1.5e6), // measured 1.497e6 (floor 2.739e6)
@@ -100,8 +103,7 @@ const SHORTFALLS: &[Shortfall] = &[
     ("t, F, M aligned", "f32", "tangent", 7.8e5),  // measured 7.759e5
     ("nearly force-free", "f32", "frame", 144.0),  // measured 143.625
     ("nearly force-free", "f32", "tangent", 144.0), // measured 143.625
-    (TILTED, "f64", "frame", 153.0),               // measured 152.582
-    (TILTED, "f64", "tangent", 153.0),             // measured 152.316
+    (TILTED, "f64", "frame", 91.1),                // measured 91.083
 ];
 
 /// The set of F̂, M̂ tilted off t at large |m| ([`TILTS`]).

@@ -394,7 +394,21 @@ fn straight_rod<T: Real>(lambda: T, tp: T, a: T) -> Rod<T> {
 /// s* from the state (module docs of `world`): sn, cn, dn of the reduced phase from u0 and u̇,
 /// then F(Ψ | m) = sn R_F(cn², dn², 1) (DLMF 19.25.5). `None` when it is infinite (the
 /// homoclinic at the axis, cn = dn = 0).
-fn s_star<T: Real>(rod: &Rod<T>, u0: T, udot: T, gaps: Option<StateGaps<T>>) -> Option<T> {
+///
+/// sn² = (u3 − u0)/(u3 − u2) and cn² = (u0 − u2)/(u3 − u2) come from the state's gaps v3, −v2,
+/// u3 − u2 of its shifted cubic ([`StateGaps`]) far from the axis (u0 ≥ 64 max(1, u3 − u2)),
+/// and wherever the rod is built on the state's roots (`on_state`: the gaps are then those of
+/// the rod's own roots, without the rounding of u0 + v): u3 − u0 formed from the rounded u3
+/// keeps only ulp(u0) of a gap that can be far smaller (host-tests world_ivp, "t, F, M tilted,
+/// nearly force-free": |m| = 1e7, tilt 1e-9, u0 = 3.5e-4; s* off by 1.2e-4 of itself tilted the
+/// elastic form's tangent by 3.4e-14 rad, 152 ε). Elsewhere the rod's roots.
+fn s_star<T: Real>(
+    rod: &Rod<T>,
+    u0: T,
+    udot: T,
+    gaps: Option<StateGaps<T>>,
+    on_state: bool,
+) -> Option<T> {
     let z = T::ZERO;
     let one = T::ONE;
     let r = &rod.per.r;
@@ -403,10 +417,13 @@ fn s_star<T: Real>(rod: &Rod<T>, u0: T, udot: T, gaps: Option<StateGaps<T>>) -> 
     }
     let (m, mc) = (rod.per.m, rod.per.mc);
     let clamp01 = |x: T| x.max(z).min(one);
-    // far from the axis (u0 ≫ u3 − u2) the state's gaps, else the rod's roots
+    // far from the axis (u0 ≫ u3 − u2) or on the state's roots: the state's gaps, else the
+    // rod's roots
     let far = u0 >= T::c(64.0) * r.d23.max(one);
     let (s2, c2) = match gaps {
-        Some(g) if far && g.g32 > z => (clamp01(g.v3 / g.g32), clamp01(-g.v2 / g.g32)),
+        Some(g) if (far || on_state) && g.g32 > z => {
+            (clamp01(g.v3 / g.g32), clamp01(-g.v2 / g.g32))
+        }
         _ => (clamp01((r.u3 - u0) / r.d23), clamp01((u0 - r.u2) / r.d23)),
     };
     // p = sn cn dn = −u̇/(2 c_Ψ (u3 − u2))  (u̇ = −2 c_Ψ (u3 − u2) sn cn dn, eq. 2.34a)
@@ -556,7 +573,7 @@ impl<T: Real> Elastic<T> {
         let z = T::ZERO;
         let (b1, b2, ek) = basis;
         let [d1, _, _] = frame0;
-        let s_star = match s_star(&rod, dl.u0, dl.udot, gaps) {
+        let s_star = match s_star(&rod, dl.u0, dl.udot, gaps, theta0.is_some()) {
             Some(s) => s,
             None => {
                 // the homoclinic would need s* = ±∞: the state is on the coexisting straight rod
