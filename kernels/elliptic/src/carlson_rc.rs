@@ -4,7 +4,7 @@
 use crate::carlson_common::rsqrt_parts;
 use crate::compensated::ln_dw;
 use crate::{Error, Result};
-use elastica_real::{Dd, Real};
+use elastica_real::{Dd, Format, Real};
 
 /// Carlson's R_C(x, y) = ½ ∫₀^∞ dt / (√(t+x) (t+y)) (DLMF 19.2.17); Cauchy principal value for
 /// y < 0.
@@ -241,7 +241,8 @@ fn mul_rsqrt_dw<T: Real>(a: (T, T), h: T, l: T) -> T {
 /// double words, the rest is evaluated in working precision (it weighs ≤ 1/32 · max |F'|/F).
 #[inline]
 fn rc_pos_in<T: Real>(x: T, y: T) -> T {
-    let wide = T::MANTISSA_DIGITS > 24;
+    // the tables of this precision (a constant: the other branch is not compiled in)
+    let wide = T::FORMAT == Format::Binary64;
     if y <= x + x && y + y >= x {
         let e = (y - x) / x;
         let f = if wide {
