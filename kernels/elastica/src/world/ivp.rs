@@ -277,11 +277,9 @@ struct StateGaps<T> {
 /// - far from the axis, u0 ≥ 64 max(1, u3 − u2) (they keep u3 − u2 and a − u3 to ε·O(1);
 ///   host-tests world_ivp, "nearly force-free");
 /// - next to the axis, u3 ≤ max(ε^(1/4), 1/64)(u3 − u1): the rod winds close around the force's
-///   line (M nearly ∥ F; u0 ≤ u3). Fuzz finding moment-along-force-tilted-past-sigma-p-f32-1:
-///   f32, |m| = 76, t 0.032 rad off F̂, u3 = 6.5e-7 next to u1 = −5789; the rounded
-///   (λ, tP, a) put u3 37 % off, and the elastic form's chords past σ_p came out longer than
-///   their arcs. The same rule brought host-tests world_ivp's "t, F, M tilted, nearly
-///   force-free" from f64 position 1.6e4 ε, frame 8.2e5 ε and f32 frame 1.2e3 ε to 5.8, 153 and 26.
+///   line (M nearly ∥ F; u0 ≤ u3), where the rounded (λ, tP, a) leave u3 with a relative
+///   error of order 8ε/u3 (fuzz regression moment-along-force-tilted-past-sigma-p-f32-1;
+///   host-tests world_ivp, "t, F, M tilted, nearly force-free").
 fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
     let q4 = T::EPS.sqrt().sqrt();
     let u0 = dl.u0;
@@ -399,9 +397,9 @@ fn straight_rod<T: Real>(lambda: T, tp: T, a: T) -> Rod<T> {
 /// u3 − u2 of its shifted cubic ([`StateGaps`]) far from the axis (u0 ≥ 64 max(1, u3 − u2)),
 /// and wherever the rod is built on the state's roots (`on_state`: the gaps are then those of
 /// the rod's own roots, without the rounding of u0 + v): u3 − u0 formed from the rounded u3
-/// keeps only ulp(u0) of a gap that can be far smaller (host-tests world_ivp, "t, F, M tilted,
-/// nearly force-free": |m| = 1e7, tilt 1e-9, u0 = 3.5e-4; s* off by 1.2e-4 of itself tilted the
-/// elastic form's tangent by 3.4e-14 rad, 152 ε). Elsewhere the rod's roots.
+/// keeps only ulp(u0) of a gap that can be far smaller, and the elastic form's tangent at σ = 0
+/// would miss the state's (host-tests world_ivp, "t, F, M tilted, nearly force-free").
+/// Elsewhere the rod's roots.
 fn s_star<T: Real>(
     rod: &Rod<T>,
     u0: T,
