@@ -154,8 +154,8 @@ pub(crate) fn pi_c<T: Real>(n: T, nc: T, m: T, mc: T) -> T {
 /// there; a caller's n rounded from 1 − n_c is not used): (n/3) R_J = R_J/3 − n_c R_J/3 with
 /// R_J/3 rounded once and its rounding error carried to the final sum, so that the R_J term,
 /// which dominates as n_c → 0, is rounded once beyond R_J itself (`n/3` and the product
-/// `(n/3) R_J` were two more roundings: Π_c n_c, m_c → 0 f64 5.61 ulp). `None` where R_J is
-/// not in the range of a plain product (then [`rj_mul_s3`] scales it).
+/// `(n/3) R_J` would be two more roundings of weight 1). `None` where R_J is not in the range
+/// of a plain product (then [`rj_mul_s3`] scales it).
 #[inline]
 fn pi_near1<T: Real>(nc: T, mc: T) -> Option<T> {
     let r = rj(T::ZERO, mc, T::ONE, nc);
@@ -177,7 +177,8 @@ fn pi_near1<T: Real>(nc: T, mc: T) -> Option<T> {
 /// complete N-transformation), which carries all but O(√(p/y)) of Π; K enters as
 /// K (z − m_c)/((1−n)(z − p)) (the two K parts cancel exactly when m ≤ 0), and the rest is
 /// a small negative R_J correction. R_J with p ≪ y, z converges slowly under duplication and
-/// collected ≈ 4.6 ulp at n = −2.7e6; this form gives ≈ 1.
+/// collects the roundings of its many steps; in this form they enter only the small
+/// correction.
 #[inline]
 #[allow(clippy::too_many_arguments)]
 fn pi_ntrans_pivot<T: Real>(n: T, m: T, mc: T, omn: T, rn: T, p: T, y: T, z: T) -> T {

@@ -322,8 +322,9 @@ impl<T: Real> Rod<T> {
     /// core helix (g = 0, transitional: φ_F never reaches 2π) and c_φ = c_z = 0. Defined on
     /// c_z = 0 (core circle) and c_φ = 0 (core line).
     ///
-    /// Accuracy (host-tests `rod_geometry` `p_g_*`, against L·s_per of the MPFR reference):
-    /// 6.9 ulp (f64), 11.7 ulp (f32) max, from c_φ's cancellation near c_φ = 0.
+    /// Accuracy: the `p_g` rows of docs/accuracy.md (host-tests `rod_geometry` `p_g_*`, against
+    /// L·s_per of the MPFR reference); the largest errors come from c_φ's cancellation near
+    /// c_φ = 0.
     ///
     /// ```
     /// let rod = elastica::Rod::new(0.3f64, 0.2, 1.5)?;
