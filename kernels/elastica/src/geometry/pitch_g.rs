@@ -65,22 +65,15 @@
 //! the representative of w·φ_F(s') in [−π/2, 3π/2) for s' ≥ 0 (odd extension for s' < 0) and
 //! adds 2πk·w. Kernel φ_F agrees with the continuation's unwrapped angle to 2.7e-14 rad.
 //!
-//! # Measured accuracy
+//! # Accuracy
 //!
 //! host-tests `rod_geometry` `p_g_f64` / `p_g_f32` (20 rods incl. near u2 = 0, near a helix,
 //! c_z ≈ 0, c_φ ≈ 0; 10 s each up to 2.5 s_per), against the MPFR root of (r − r_H)·r_H' = 0 on
-//! the MPFR reference rod and core helix (max, f64 / f32):
-//!
-//! | quantity | unit | f64 | f32 |
-//! |---|---|---|---|
-//! | s_H⊥ forward error | eps·max(1, \|s\|, s_per)·\|terms of f\|/\|f'\| | 1.04 | 0.58 |
-//! | B8 residual at the kernel's root | eps·\|terms of f\|·max(1, \|s\|, s_per) | 1.04 | 0.58 |
-//! | φ_F | eps·max(1, \|φ_F\|)·max(1, √u3/ρ_F) | 4.9 | 36.8 (exact axis crossing) |
-//! | p_G | ulp | 6.9 | 11.7 |
-//!
-//! The raw s_H⊥ error in eps·max(1, |s|, s_per) is 30 on average and reaches 3.2e3 (f64) at
-//! the near-axis rods, where the root itself is that ill-conditioned. Cost: about 1.7 µs per
-//! s_H⊥ in f64 (release build, measured ad hoc; there is no criterion bench for it yet).
+//! the MPFR reference rod and core helix: the rows `s_h_perp` (forward error in
+//! eps·max(1, |s|, s_per)·|terms of f|/|f'|, the root's own conditioning), `phi_f`, `p_g` and
+//! `s_h_perp_raw` (the same error without the conditioning factor, large at the near-axis
+//! rods, where the root itself is that ill-conditioned) of docs/accuracy.md, written by
+//! `bash scripts/accuracy.sh`.
 use crate::geometry::SolveError;
 use crate::rod::Rod;
 use elastica_real::Real;
