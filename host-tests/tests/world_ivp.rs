@@ -45,21 +45,24 @@ const BUDGET: f64 = 64.0;
 ///
 /// Measured on 2026-12-21 (after the θ ≈ 0 frame constants from the state, the
 /// cancellation-free ρφ̇ and δ⁻', and the state's roots far from the axis at large |m|), with
-/// the conditioning floor (`world position floor`: the spread of the reference itself under
-/// relative-eps perturbations of the inputs):
+/// the conditioning floor (`world position floor`, `world frame floor`: the spread of the
+/// reference itself under relative ±eps perturbations of the inputs; re-measured on 2026-12-25
+/// with every component moved by exactly ±eps, where the earlier draw 1 + eps·u had rounded to
+/// 1 for most components):
 /// - "t, F, M aligned" (straight twisted rod, a → 2, λ = tP: the straight rod and the homoclinic
 ///   meet, ERRATA C5): the straight rod under tension is unstable for |M|² < 4 K0 |F|, so an
-///   absolute eps in the state moves it to another orbit; the floor is itself up to 2.7e6 (f64) /
-///   9.2e5 (f32) over 20 μ̃ and no working-precision method meets 64. The kernel is now at that
+///   absolute eps in the state moves it to another orbit; the floor is itself up to 3.3e6 (f64) /
+///   1.0e6 (f32) over 20 μ̃ and no working-precision method meets 64. The kernel is now at that
 ///   floor: each state within 1.33× of its own floor (was 1e3–1e8 above it, 6.3e10 f64 at
 ///   commit 0f9e4e5): positions and frames come from one placement on the state's roots of p3,
 ///   with the frame's θ ≈ 0 constants (δ⁻, δ⁻', λ − tP, ψ(0)) made from the state.
-/// - "t, F, M aligned, stable" (|M| = 3√(K0|F|), the sleeping top, floor ≤ 1.5): within budget
+/// - "t, F, M aligned, stable" (|M| = 3√(K0|F|), the sleeping top, floor ≤ 2.1): within budget
 ///   since the same change (f64 position 1.26e7 → 3.7, frame 1.21e8 → 6.6; entries removed).
 /// - "nearly force-free" (|F| = ε|M|²/K0): positions within budget. The frames (were f64
 ///   1.59e8, f32 2806: ρφ̇ = q/(2ρ) + λρ/2 and δ⁻' = 2 − a + u2 cancelled O(|m|²) terms) are
 ///   within budget in f64; f32 at ε ≤ 1e-6 is past `param_limit` (|m|² > 16384) and takes the
-///   force-free form, whose neglect of F is the error (frame and tangent alike).
+///   force-free form, whose neglect of F is the error (frame and tangent alike; 6× the set's
+///   f32 frame floor of 23.3).
 /// - The tangent (`WorldRod::tangent`, the frame's d3) has the frame's shortfalls.
 /// - "fuzz states": the tangents within budget since `WorldRod::tangent` is the frame's d3
 ///   (was f64 770, f32 230: the canonical r'(s) on the state's roots, off |t| = 1). The
@@ -89,14 +92,15 @@ const BUDGET: f64 = 64.0;
 ///   state's frame at σ = 0 to 1.5 ε. Now f64 tangent 1.97 (entry removed), frame 91.1 (f32
 ///   frame 25.7 → 33.6, within budget). Left: f64 frame 91.1 at the ε = 1e-8, |m| = 1e4,
 ///   τ = 1e-9 case, where d1 and d2 drift off roughly in proportion to σ (2 ε at σ = 0.3, 14 at
-///   6.9, 46 at 19.5; the tangent stays within 1.5) against a floor of 0.3 … 0.6 ε: a twist
-///   phase error, not diagnosed.
+///   6.9, 46 at 19.5; the tangent stays within 1.5): a twist phase error, 2.5× the set's frame
+///   floor (36.7 ε: the reference's own d1, d2 move that much under ±ε perturbations of M, whose
+///   size sets the spin rate), not diagnosed further.
 type Shortfall = (&'static str, &'static str, &'static str, f64);
 const SHORTFALLS: &[Shortfall] = &[
-    ("t, F, M aligned", "f64", "position", 1.5e6), // measured 1.497e6 (floor 2.739e6)
+    ("t, F, M aligned", "f64", "position", 1.5e6), // measured 1.497e6 (floor 3.283e6)
     ("t, F, M aligned", "f64", "frame", 1.5e6),    // measured 1.497e6
     ("t, F, M aligned", "f64", "moment", 8.1e5),   // measured 8.059e5
-    ("t, F, M aligned", "f32", "position", 1.07e6), // measured 1.065e6 (floor 9.232e5)
+    ("t, F, M aligned", "f32", "position", 1.07e6), // measured 1.065e6 (floor 1.039e6)
     ("t, F, M aligned", "f32", "frame", 8.3e5),    // measured 8.204e5
     ("t, F, M aligned", "f32", "moment", 3.8e5),   // measured 3.718e5
     ("t, F, M aligned", "f64", "tangent", 1.5e6),  // measured 1.497e6
@@ -468,6 +472,9 @@ struct Errors {
     /// The conditioning floor: |r_ref(perturbed inputs) − r_ref(inputs)| in the position's
     /// units, the inputs perturbed by relative ±eps (what any working-precision method faces).
     cond: Vec<f64>,
+    /// The same floor for the frame: max_i |d_i,ref(perturbed inputs) − d_i,ref(inputs)| in the
+    /// frame's units.
+    cond_frame: Vec<f64>,
     frame: Vec<f64>,
     /// `WorldRod::tangent` against the reference's d3, in eps · g (its own evaluation path:
     /// the frame's d3 without the turn of d1, d2 by φE(0)).
@@ -497,9 +504,19 @@ fn build<T: Real>(c: &Case) -> Result<WorldRod<T>, WorldError> {
     )
 }
 
-/// `x` with each component scaled by (1 + eps·u), u uniform in [−1, 1].
+/// `x` with each component scaled by 1 ± eps, the sign at random. (A factor 1 + eps·u with u
+/// uniform in [−1, 1] rounds to 1 in f64 for most u, |u| < 1/2 at eps = 2^-52, and left many
+/// components, the dominant one among them, unperturbed: the floor then missed the spin's
+/// sensitivity to |M|.)
 fn perturb(x: [f64; 3], eps: f64, rng: &mut Rng) -> [f64; 3] {
-    x.map(|v| v * (1.0 + eps * rng.uniform(-1.0, 1.0)))
+    x.map(|v| {
+        let sign = if rng.uniform(-1.0, 1.0) < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        v * (1.0 + sign * eps)
+    })
 }
 
 /// Measure the cases; `cond`: also integrate from eps-perturbed inputs (the conditioning floor).
@@ -632,6 +649,13 @@ fn measure<T: Real>(cases: &[Case], rng: &mut Rng, cond: bool) -> Errors {
                 let fe = dist_f64(&y.r, r_p) / (eps * g * mu);
                 e.cond.push(fe);
                 case_floor = case_floor.max(fe);
+                let ff = (0..3)
+                    .map(|i| {
+                        let d_p: [f64; 3] = [0, 1, 2].map(|j| fl[k].d[i][j].to_f64());
+                        dist_f64(&y.d[i], d_p)
+                    })
+                    .fold(0.0, f64::max);
+                e.cond_frame.push(ff / (eps * g));
             }
             let df = (0..3)
                 .map(|i| dist_f64(&y.d[i], f3(st.frame[i])))
@@ -696,6 +720,13 @@ fn run_set<T: Real>(set: &str, cases: &[Case], seed: u64, cond: bool) {
     );
     if cond {
         report("world position floor", p, set, scale, &e.cond);
+        report(
+            "world frame floor",
+            p,
+            set,
+            "eps*max(1,|s|/mu)",
+            &e.cond_frame,
+        );
     }
     println!(
         "  {set} {p}: {} Taylor steps, {} force-free fall-backs; worst position: {}",
