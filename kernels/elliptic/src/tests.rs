@@ -35,78 +35,43 @@ fn close32(a: f32, b: f64, ulps: f64) {
 // Carlson (1995) Table 1-style reference values (from MPFR / DLMF examples).
 #[test]
 fn carlson_special_values() {
-    close64(
-        carlson_rf(1.0, 2.0, 0.0).unwrap(),
-        1.3110287771460599052,
-        2.0,
-    );
-    close64(
-        carlson_rf(2.0, 3.0, 4.0).unwrap(),
-        0.58408284167715170570,
-        2.0,
-    );
-    close64(
-        carlson_rf(0.0, 1.0, 1.0).unwrap(),
-        core::f64::consts::FRAC_PI_2,
-        2.0,
-    );
-    close64(carlson_rc(0.0, 0.25).unwrap(), core::f64::consts::PI, 2.0);
-    close64(carlson_rc(2.25, 2.0).unwrap(), core::f64::consts::LN_2, 2.0);
-    close64(
-        carlson_rc(0.25, -2.0).unwrap(),
-        core::f64::consts::LN_2 / 3.0,
-        2.0,
-    );
-    close64(
-        carlson_rd(0.0, 2.0, 1.0).unwrap(),
-        1.7972103521033883112,
-        3.0,
-    );
-    close64(
-        carlson_rd(2.0, 3.0, 4.0).unwrap(),
-        0.16510527294261053349,
-        3.0,
-    );
-    close64(
-        carlson_rj(0.0, 1.0, 2.0, 3.0).unwrap(),
-        0.77688623778582332014,
-        4.0,
-    );
-    close64(
-        carlson_rj(2.0, 3.0, 4.0, 5.0).unwrap(),
-        0.14297579667156753833,
-        4.0,
-    );
-    close64(
-        carlson_rj(2.0, 3.0, 4.0, -0.5).unwrap(),
-        0.24723819703051564902,
-        8.0,
-    );
-    close64(
-        carlson_rj(1.0, 2.0, 3.0, -0.5).unwrap(),
-        0.20722001115871859006,
-        8.0,
-    );
-    close64(
-        carlson_rj(0.2, 1.3, 4.0, -7.0).unwrap(),
-        -0.25547769588562164470,
-        8.0,
-    );
-    close32(
-        carlson_rf(2.0f32, 3.0, 4.0).unwrap(),
-        0.58408284167715170570,
-        2.0,
-    );
-    close32(
-        carlson_rj(2.0f32, 3.0, 4.0, 5.0).unwrap(),
-        0.14297579667156753833,
-        4.0,
-    );
-    close32(
-        carlson_rd(2.0f32, 3.0, 4.0).unwrap(),
-        0.16510527294261053349,
-        3.0,
-    );
+    use core::f64::consts::{FRAC_PI_2, LN_2, PI};
+    // (value, reference, budget in ulps)
+    let f64_cases: [(Result<f64>, f64, f64); 14] = [
+        (carlson_rf(1.0, 2.0, 0.0), 1.3110287771460599052, 2.0),
+        (carlson_rf(2.0, 3.0, 4.0), 0.58408284167715170570, 2.0),
+        (carlson_rf(0.0, 1.0, 1.0), FRAC_PI_2, 2.0),
+        (carlson_rc(0.0, 0.25), PI, 2.0),
+        (carlson_rc(2.25, 2.0), LN_2, 2.0),
+        (carlson_rc(0.25, -2.0), LN_2 / 3.0, 2.0),
+        (carlson_rd(0.0, 2.0, 1.0), 1.7972103521033883112, 3.0),
+        (carlson_rd(2.0, 3.0, 4.0), 0.16510527294261053349, 3.0),
+        (carlson_rj(0.0, 1.0, 2.0, 3.0), 0.77688623778582332014, 4.0),
+        (carlson_rj(2.0, 3.0, 4.0, 5.0), 0.14297579667156753833, 4.0),
+        (carlson_rj(2.0, 3.0, 4.0, -0.5), 0.24723819703051564902, 8.0),
+        (carlson_rj(1.0, 2.0, 3.0, -0.5), 0.20722001115871859006, 8.0),
+        (
+            carlson_rj(0.2, 1.3, 4.0, -7.0),
+            -0.25547769588562164470,
+            8.0,
+        ),
+        (carlson_rf(0.5, 0.5, 0.5), core::f64::consts::SQRT_2, 2.0),
+    ];
+    for (got, want, ulps) in f64_cases {
+        close64(got.unwrap(), want, ulps);
+    }
+    let f32_cases: [(Result<f32>, f64, f64); 3] = [
+        (carlson_rf(2.0f32, 3.0, 4.0), 0.58408284167715170570, 2.0),
+        (
+            carlson_rj(2.0f32, 3.0, 4.0, 5.0),
+            0.14297579667156753833,
+            4.0,
+        ),
+        (carlson_rd(2.0f32, 3.0, 4.0), 0.16510527294261053349, 3.0),
+    ];
+    for (got, want, ulps) in f32_cases {
+        close32(got.unwrap(), want, ulps);
+    }
 }
 
 #[test]
