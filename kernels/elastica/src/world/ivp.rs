@@ -347,11 +347,22 @@ fn theta_zero_constants<T: Real>(fr: &mut RodFrame<T>, dl: &Dimless<T>, g: &Stat
     }
     let dmp = refine_minus(dl.w2 + g.v2, T::c(4.0) * cm * cm, r.d23, r.d21);
     fr.dminus_p = dmp;
-    // ψ(0) = sign(tP − (a − u3)λ/2) π/2, 0 where sin θ(0) = 0 (eq. 2.44, B16)
+    // ψ(0) = sign(g) π/2 with g = tP − (a − u3)λ/2, 0 where sin θ(0) = 0 (eq. 2.44, B16), g
+    // in the form with the smaller terms: λδ⁻/2 − (λ − tP) (θ(0) near 0: δ⁻ and λ − tP small),
+    // or (q + λu3)/2 with the state's q (θ(0) near π, where the first cancels: fuzz regression
+    // moment-along-force-theta-near-pi-f32-1, f32 |m| = 83, whose frame came out turned by π
+    // about e_k against its positions)
     let st0 = fr.dplus * (dmp + r.d23);
+    let ld = rod.lambda * dminus * T::HALF;
+    let lu3 = rod.lambda * r.u3;
+    let g = if dl.q.abs() + lu3.abs() < T::TWO * (ld.abs() + cm.abs()) {
+        (dl.q + lu3) * T::HALF
+    } else {
+        ld - cm
+    };
     fr.psi0 = if !(st0 > z) {
         z
-    } else if rod.lambda * dminus * T::HALF - cm < z {
+    } else if g < z {
         -T::FRAC_PI_2
     } else {
         T::FRAC_PI_2

@@ -954,3 +954,53 @@ fn critical_twist_homoclinic_positions_do_not_step() {
         );
     }
 }
+
+/// The elastic form's positions follow its own tangent where θ(0) is near π (fuzz regression
+/// moment-along-force-theta-near-pi-f32-1: M = −F exactly, t 0.032 rad off −F̂, |m| = 83, the
+/// rod through its axis in f32). ψ(0)'s sign from λδ⁻/2 − (λ − tP) cancelled there (both terms
+/// ≈ 166) and turned the f32 frame by π about e_k against the positions, so the placement
+/// rotated the positions past σ_p: the chord over h = L/1024 beside σ = −1.1e-4 then leaves the
+/// midpoint tangent by 2 sin θ ≈ 0.06 (the curvature allows (κh)²/24 ≈ 3e-4).
+fn theta_near_pi_chord_off_tangent<T: Real>() -> f64 {
+    let k = Stiffness {
+        k0: T::c(5.731275270029195e-2),
+        k3: T::c(4.259795830723663e-3),
+    };
+    let f = [
+        36.474125531291165,
+        -5.335865593528569e-8,
+        393.11753095526564,
+    ];
+    let rod = WorldRod::from_state(
+        k,
+        c3::<T>([-0.06107469499111176, 0.5, -0.75]),
+        c3::<T>([
+            -0.07705863556529999,
+            0.0253709111080812,
+            -0.9967037090100348,
+        ]),
+        None,
+        c3::<T>(f),
+        c3::<T>(f.map(|v| -v)),
+    )
+    .unwrap();
+    let Shape::Elastic(e) = &rod.shape else {
+        panic!("a loaded rod takes the elastic form");
+    };
+    let h = e.mu.to_f64() / 1024.0;
+    let s1 = -1.1e-4;
+    let a = f3(e.displacement_elastic(T::c(s1)).unwrap());
+    let b = f3(e.displacement_elastic(T::c(s1 + h)).unwrap());
+    let t = f3(e.frame_elastic(T::c(s1 + 0.5 * h)).unwrap()[2]);
+    dist(scale(1.0 / h, sub(b, a)), t)
+}
+
+#[test]
+fn theta_near_pi_positions_follow_the_tangent() {
+    for (p, err) in [
+        ("f64", theta_near_pi_chord_off_tangent::<f64>()),
+        ("f32", theta_near_pi_chord_off_tangent::<f32>()),
+    ] {
+        assert!(err <= 1e-2, "{p}: chord/h {err} off the midpoint tangent");
+    }
+}
