@@ -16,9 +16,9 @@
 //! for t ∥ F ∥ M (any kind whose F and M lie along ±t within 1e-3) with |M|² ≤ 4K0|F| the budget is world_ivp's
 //! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor, or 4/√max(dc, ε)
 //! eps at a distance dc = ||M|²/(4K0|F|) − 1| from the critical twist (a double root that a
-//! change δ splits by √δ), if larger; above the critical
-//! twist, F̂ and M̂ within 1e-3 of t, the SHORTFALL of its set "t, F, M tilted, nearly
-//! force-free", 1.64e4 eps in f64). These hold at any
+//! change δ splits by √δ), if larger; above the critical twist, F̂ and M̂ within 1e-3 of t,
+//! the budget, as world_ivp's set "t, F, M tilted, nearly force-free" now meets it). These
+//! hold at any
 //! conditioning: an orthonormal frame and a unit tangent are what the kernel forms, whatever
 //! the rod. The frame's d3 is not compared with the tangent: near t ∥ F ∥ M both are at the
 //! state's conditioning floor (world_ivp's aligned shortfall, 8.2e5 eps f32), not at 64 eps.
@@ -321,7 +321,7 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
         // aligned-critical-twist-nearly-force-free-continuity-f64-1), and one whose F̂, M̂ lie
         // within 1e-3 of t is the tilted one next to it (tilted-critical-twist-continuity-
         // f64-1, 6e-6 off t at |M|² = 4 K0|F|): up to the critical twist the aligned floor,
-        // above it world_ivp's SHORTFALL of the tilted set (f64 1.64e4; f32 within 64)
+        // above it the budget (world_ivp's tilted set is within it since 08c233b)
         let critical = mm2 <= 4.0 * k0 * fm * (1.0 + 8.0 * f64::EPSILON);
         // Next to the critical twist itself the floor is larger: there the straight rod's
         // linearization has a double root, which a relative change δ of the state splits by
@@ -341,8 +341,6 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
                 1.5e6
             };
             f64::max(table, 4.0 / dc.sqrt())
-        } else if tilted && T::MANTISSA_DIGITS > 24 {
-            1.64e4
         } else {
             64.0
         };
