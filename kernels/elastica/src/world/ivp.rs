@@ -147,8 +147,8 @@ fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<(RootData<T>, StateGaps<T>)> 
         v3: v3.max(z),
         g32,
     };
-    if u3 == z {
-        // straight: u2 = u3 = 0
+    if !(u3 >= T::MIN_POSITIVE) {
+        // straight: u2 = u3 = 0 (u3 subnormal included, see `Elastic::new`)
         let u1 = (u0 + v1).min(z);
         return Some((
             RootData {
@@ -530,6 +530,12 @@ impl<T: Real> Elastic<T> {
         // path: host-tests world_ivp, "t, F, M aligned")
         let mut on_state = false;
         let rod = match sr {
+            // the state on the axis with no transverse motion (u3 ≤ 0 or subnormal by its own
+            // cubic): the straight rod through it
+            Some(r) if r.u3 == z => {
+                crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
+                straight_rod(dl.lambda, dl.tp, dl.a)
+            }
             Some(r) if prefer_state_roots(&r, &dl) => {
                 crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
                 on_state = true;

@@ -1004,3 +1004,55 @@ fn theta_near_pi_positions_follow_the_tangent() {
         assert!(err <= 1e-2, "{p}: chord/h {err} off the midpoint tangent");
     }
 }
+
+/// A state on the axis whose shifted cubic puts u3 at a subnormal (fuzz regression
+/// aligned-critical-twist-subnormal-u3-f32-1: f32, t ∥ F ∥ M to the rounding at the critical
+/// twist |M|² = 4K0|F|, K0/K3 = 189, u2 = u3 = 1e-45) is the straight rod through it: as a
+/// helix with those roots its frame was NaN from σ = 4 μ̃ on (the theta quotients' growth
+/// overflowed before it cancelled).
+#[test]
+fn subnormal_radius_is_the_straight_rod() {
+    let k = Stiffness {
+        k0: 1.5422108254079407f32,
+        k3: 8.15838892521417e-3,
+    };
+    let rod = WorldRod::from_state(
+        k,
+        [0.14916856724303215, 0.5, -0.75],
+        [
+            0.007717296100482179,
+            -0.9999702212270436,
+            1.8673017621040344e-7,
+        ],
+        Some([
+            0.02089404142408548,
+            0.0001614370012109878,
+            0.9997816826542998,
+        ]),
+        [
+            0.007076791726749801,
+            -0.9169767359494685,
+            1.7123232657326067e-7,
+        ],
+        [
+            -0.018354926862552322,
+            2.3783434037480906,
+            -4.441217082702472e-7,
+        ],
+    )
+    .unwrap();
+    for s in [-5.2f32, -40.0, 5.2, 40.0] {
+        let st = rod.state(s).unwrap();
+        assert!(
+            st.frame.iter().flatten().all(|v| v.is_finite()),
+            "σ = {s}: {st:?}"
+        );
+        // the straight rod: the tangent stays the state's
+        let t0 = rod.tangent(0.0).unwrap();
+        let d = dist(f3(st.frame[2]), f3(t0));
+        assert!(
+            d <= 64.0 * f64::from(f32::EPSILON),
+            "σ = {s}: d3 moved by {d}"
+        );
+    }
+}
