@@ -296,12 +296,13 @@ fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
 /// Near a straight rod: u3 ≤ max(ε^(1/4), 1/64)(u3 − u1) by both the parameters' and the state's
 /// roots, and the parameters' roots were not preferred (`prefer_state_roots` false; for
 /// λ² + |tP| + u0 > 64 it takes all such states, the sleeping top spun fast of host-tests
-/// world_ivp, "t, F, M aligned, nearly force-free", among them). There the small roots u2 ≤ u3 of the rounded (λ, tP, a) are off by ε (a double root
-/// u2 = u3 = 0 at the straight rod: the radius √u3 off by √ε), while u0 + v of the state's shifted
-/// cubic are accurate to ε u3; so the rod is built on the state's roots, with the θ ≈ 0 frame
-/// constants made from the state too ([`theta_zero_constants`]; the frame constants of
-/// [`Rod::with_frame`] come from (λ, tP, a), whose 2 − a + u2 and λ − tP carry an absolute ε
-/// against their size u3; host-tests world_ivp, "t, F, M aligned, stable").
+/// world_ivp, "t, F, M aligned, nearly force-free", among them). There the small roots
+/// u2 ≤ u3 of the rounded (λ, tP, a) are off by ε (a double root u2 = u3 = 0 at the straight
+/// rod: the radius √u3 off by √ε), while u0 + v of the state's shifted cubic are accurate to
+/// ε u3; so the rod is built on the state's roots, with the θ ≈ 0 frame constants made from the
+/// state too ([`theta_zero_constants`]; the frame constants of [`Rod::with_frame`] come from
+/// (λ, tP, a), whose 2 − a + u2 and λ − tP carry an absolute ε against their size u3;
+/// host-tests world_ivp, "t, F, M aligned, stable").
 fn near_straight<T: Real>(rp: &RootData<T>, rs: &RootData<T>, dl: &Dimless<T>) -> bool {
     let q4 = T::EPS.sqrt().sqrt().max(T::c(1.0 / 64.0));
     !prefer_state_roots(rs, dl) && rp.u3 <= q4 * rp.d31 && rs.u3 <= q4 * rs.d31 && rs.u3 > T::ZERO
