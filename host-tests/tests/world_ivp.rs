@@ -639,6 +639,9 @@ fn measure<T: Real>(cases: &[Case], rng: &mut Rng, cond: bool) -> Errors {
                 }
             };
             let g = (s.abs() / mu).max(1.0);
+            // max_i |d_i − d_i,ref|: the frame's distance from the reference's
+            let frame_dev =
+                |d: [[f64; 3]; 3]| (0..3).map(|i| dist_f64(&y.d[i], d[i])).fold(0.0, f64::max);
             let dr = dist_f64(&y.r, f3(st.position));
             let ep = dr / (eps * g * mu);
             e.pos.push(ep);
@@ -649,17 +652,13 @@ fn measure<T: Real>(cases: &[Case], rng: &mut Rng, cond: bool) -> Errors {
                 let fe = dist_f64(&y.r, r_p) / (eps * g * mu);
                 e.cond.push(fe);
                 case_floor = case_floor.max(fe);
-                let ff = (0..3)
-                    .map(|i| {
-                        let d_p: [f64; 3] = [0, 1, 2].map(|j| fl[k].d[i][j].to_f64());
-                        dist_f64(&y.d[i], d_p)
-                    })
-                    .fold(0.0, f64::max);
-                e.cond_frame.push(ff / (eps * g));
+                let d_p = fl[k]
+                    .d
+                    .each_ref()
+                    .map(|row| row.each_ref().map(|v| v.to_f64()));
+                e.cond_frame.push(frame_dev(d_p) / (eps * g));
             }
-            let df = (0..3)
-                .map(|i| dist_f64(&y.d[i], f3(st.frame[i])))
-                .fold(0.0, f64::max);
+            let df = frame_dev(st.frame.map(f3));
             e.frame.push(df / (eps * g));
             match rod.tangent(T::c(s)) {
                 Ok(t) => e.tangent.push(dist_f64(&y.d[2], f3(t)) / (eps * g)),

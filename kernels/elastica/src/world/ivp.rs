@@ -285,8 +285,7 @@ fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
     let u0 = dl.u0;
     if !(dl.lambda * dl.lambda + dl.tp.abs() + u0 <= T::c(64.0)) {
         let far = u0 >= T::c(64.0) * r.d23.max(T::ONE);
-        let near_axis = r.u3 > T::ZERO && r.u3 <= q4.max(T::c(1.0 / 64.0)) * r.d31;
-        return far || near_axis;
+        return far || next_to_axis(r);
     }
     let near_helix = r.u3 > T::ZERO && r.d23 <= q4 * r.u3;
     let near_homoclinic = r.d21 <= q4 * r.d31 && u0 <= T::c(4.0) * r.d21;
@@ -304,8 +303,19 @@ fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
 /// (λ, tP, a), whose 2 − a + u2 and λ − tP carry an absolute ε against their size u3;
 /// host-tests world_ivp, "t, F, M aligned, stable").
 fn near_straight<T: Real>(rp: &RootData<T>, rs: &RootData<T>, dl: &Dimless<T>) -> bool {
-    let q4 = T::EPS.sqrt().sqrt().max(T::c(1.0 / 64.0));
-    !prefer_state_roots(rs, dl) && rp.u3 <= q4 * rp.d31 && rs.u3 <= q4 * rs.d31 && rs.u3 > T::ZERO
+    !prefer_state_roots(rs, dl) && rp.u3 <= axis_ratio::<T>() * rp.d31 && next_to_axis(rs)
+}
+
+/// max(ε^(1/4), 1/64): the largest u3/(u3 − u1) of a rod "next to the axis" (`next_to_axis`).
+fn axis_ratio<T: Real>() -> T {
+    T::EPS.sqrt().sqrt().max(T::c(1.0 / 64.0))
+}
+
+/// 0 < u3 ≤ max(ε^(1/4), 1/64)(u3 − u1): the rod winds within a small radius of its axis
+/// against the spread of its roots ([`prefer_state_roots`] for large parameters,
+/// [`near_straight`] below them).
+fn next_to_axis<T: Real>(r: &RootData<T>) -> bool {
+    r.u3 > T::ZERO && r.u3 <= axis_ratio::<T>() * r.d31
 }
 
 /// Refine the small root δ⁻' of δ (δ + g1)(g2 − δ) = c4 from a direct estimate (the same two
