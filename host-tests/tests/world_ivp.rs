@@ -58,6 +58,18 @@ const BUDGET: f64 = 64.0;
 ///   with the frame's θ ≈ 0 constants (δ⁻, δ⁻', λ − tP, ψ(0)) made from the state.
 /// - "t, F, M aligned, stable" (|M| = 3√(K0|F|), the sleeping top, floor ≤ 2.1): within budget
 ///   since the same change (f64 position 1.26e7 → 3.7, frame 1.21e8 → 6.6; entries removed).
+/// - "t, F, M tilted, critical twist" (|M|² = 4K0|F| to rounding, F̂ and M̂ within τ ≤ 0.1 of
+///   t): the problem is well conditioned there (floor ≤ 4 f32, 4.8 f64), but the rounded
+///   (λ, tP, a) ≈ (2, 2, 2) put the three roots of p3 at a near-triple root at 0. Since 2026-12-25
+///   the rod is built on the state's roots wherever every root lies within 1/4 of the axis
+///   (`near_straight` in the world kernel): on these ten states f32 position 8875 → 103,
+///   tangent 8187 → 55, moment 2958 → 14, frame 21811 → 9262; f64 position 1.55e8 → 1022,
+///   tangent 1.09e8 → 31, moment 5.2e7 → 13, frame 1.09e8 → 5.1e7. Left: positions at τ = 1e-4
+///   and 1e-6 (f32 103, f64 1022: up to 490× the floor), where the state's own shifted cubic
+///   carries the cancellation of c2 = u0 + λ² − 4 t·e_k (both terms ≈ 4) against roots of size
+///   ~9τ; and the frames at τ ≤ 1e-6, where θ ≈ √u3 ≤ 3e-3 and d1, d2 come out turned about t
+///   (f64 up to 5.1e7 ε = 1.1e-8 rad; the tangents are within budget): not
+///   diagnosed further.
 /// - "nearly force-free" (|F| = ε|M|²/K0): positions within budget. The frames (were f64
 ///   1.59e8, f32 2806: ρφ̇ = q/(2ρ) + λρ/2 and δ⁻' = 2 − a + u2 cancelled O(|m|²) terms) are
 ///   within budget in f64; f32 at ε ≤ 1e-6 is past `param_limit` (|m|² > 16384) and takes the
@@ -108,7 +120,14 @@ const SHORTFALLS: &[Shortfall] = &[
     ("nearly force-free", "f32", "frame", 144.0),  // measured 143.625
     ("nearly force-free", "f32", "tangent", 144.0), // measured 143.625
     (TILTED, "f64", "frame", 91.1),                // measured 91.083
+    (CRITICAL, "f32", "position", 103.0),          // measured 102.880
+    (CRITICAL, "f64", "position", 1022.0),         // measured 1021.944
+    (CRITICAL, "f32", "frame", 9263.0),            // measured 9262.118
+    (CRITICAL, "f64", "frame", 5.08e7),            // measured 5.079e7
 ];
+
+/// The set of F̂, M̂ tilted off t at the critical twist ([`critical_tilted`]).
+const CRITICAL: &str = "t, F, M tilted, critical twist";
 
 /// The set of F̂, M̂ tilted off t at large |m| ([`TILTS`]).
 const TILTED: &str = "t, F, M tilted, nearly force-free";
@@ -286,6 +305,26 @@ fn straight_stable(seed: u64) -> Vec<Case> {
             c
         })
         .collect()
+}
+
+/// The straight rod's critical twist, |M|² = 4 K0 |F| (to the rounding of the inputs), with F̂
+/// and M̂ tilted off t by τ: the double root of the straight rod's linearization, next to which a
+/// relative change δ of the state moves the positions by up to √δ·max(μ̃, |σ|). The tilts reach
+/// 1e-2, past the fuzz finding near-critical-twist-tilted-continuity-f64-1 (τ = 4e-3).
+fn critical_tilted(seed: u64) -> Vec<Case> {
+    tilted(
+        seed,
+        &[0.1, 3e-2, 2e-2, 1e-2, 4e-3, 1e-3, 1e-4, 1e-6, 1e-9, 0.0],
+        |rng, c, e| {
+            let fmag = norm(c.f);
+            let p = random_perp(rng, c.t0);
+            let q = random_perp(rng, c.t0);
+            c.f = scale(fmag, add(scale(e.cos(), c.t0), scale(e.sin(), p)));
+            let target = 2.0 * (c.k0 * fmag).sqrt();
+            c.m = scale(target, add(scale(e.cos(), c.t0), scale(e.sin(), q)));
+            c.note = format!("t∥F∥M critical twist tilt {e:e}");
+        },
+    )
 }
 
 /// Nearly force-free: |F| = ε |M|²/K0 (μ̃ = K0/(|M|√ε)).
@@ -832,6 +871,7 @@ sets! {
     twist_zero, "M.t = 0", zero_twist(94), 7, false;
     straight, "t, F, M aligned", straight_twisted(95), 9, true;
     straight_stable, "t, F, M aligned, stable", straight_stable(98), 15, true;
+    critical, CRITICAL, critical_tilted(102), 23, true;
     nearly_ff, "nearly force-free", nearly_force_free(96), 11, true;
     aligned_nearly_ff, "t, F, M aligned, nearly force-free", aligned_nearly_force_free(99), 17, true;
     tilted_nearly_ff, TILTED, tilted_nearly_force_free(101, &TILTS), 19, true;

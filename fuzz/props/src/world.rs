@@ -15,8 +15,9 @@
 //! h = L/1024 (two positions each within the position budget, each rounded to the output format;
 //! for t ∥ F ∥ M (any kind whose F and M lie along ±t within 1e-3) with |M|² ≤ 4K0|F| the budget is world_ivp's
 //! SHORTFALL of that set, 1.5e6 / 1.07e6 eps, the state's conditioning floor, or 4/√max(dc, ε)
-//! eps at a distance dc = ||M|²/(4K0|F|) − 1| from the critical twist (a double root that a
-//! change δ splits by √δ), if larger; above the critical twist, F̂ and M̂ within 1e-3 of t,
+//! eps at a distance dc = ||M|²/(4K0|F|) − 1| from the critical twist (the kernel's near-triple
+//! root there, which a change δ splits by √δ: world_ivp's critical-twist SHORTFALL, not the
+//! state's conditioning), if larger; above the critical twist, F̂ and M̂ within 1e-3 of t,
 //! the budget, as world_ivp's set "t, F, M tilted, nearly force-free" now meets it). These
 //! hold at any
 //! conditioning: an orthonormal frame and a unit tangent are what the kernel forms, whatever
@@ -323,16 +324,22 @@ fn check_prec<T: Real>(c: &WorldCase) -> Result<(), String> {
         // f64-1, 6e-6 off t at |M|² = 4 K0|F|): up to the critical twist the aligned floor,
         // above it the budget (world_ivp's tilted set is within it since 08c233b)
         let critical = mm2 <= 4.0 * k0 * fm * (1.0 + 8.0 * f64::EPSILON);
-        // Next to the critical twist itself the floor is larger: there the straight rod's
-        // linearization has a double root, which a relative change δ of the state splits by
-        // √δ, moving the positions by about √δ·max(L, |σ|). At a distance dc = ||M|²/(4K0|F|)
-        // − 1| from it a change δ moves them by δ/(2√dc), up to √δ at dc ≤ δ. Measured at
+        // Next to the critical twist itself the kernel is further off: there (λ, tP, a) ≈
+        // (2, 2, 2) put the roots of p3 at a near-triple root, which a relative change δ of
+        // the kernel's intermediate quantities splits by √δ, moving the positions by about
+        // √δ·max(L, |σ|), and by δ/(2√dc) at a distance dc = ||M|²/(4K0|F|) − 1| from it. This
+        // is the kernel's shortfall, not the state's conditioning: host-tests world_ivp's set
+        // "t, F, M tilted, critical twist" measures the reference's floor there at ≤ 4.8 eps
+        // and the kernel at up to 1022 eps f64, 103 f32 (its SHORTFALL entries) since the rod
+        // is built on the state's roots near the axis (it was 1.55e8 f64 before). Measured at
         // |M|² = 4K0|F| to the rounding (fuzz finding aligned-exact-critical-continuity-f64-1):
-        // a change of ε in |F|, |M| or K0 moves r(σ) by 2^26 eps·max(L, |σ|) = √ε·max(L, |σ|)
+        // a change of ε in |F|, |M| or K0 moved r(σ) by 2^26 eps·max(L, |σ|) = √ε·max(L, |σ|)
         // in f64 for σ from L to 1024 L. The state reaches the kernel with δ up to 16ε (the
-        // roundings of t, F, M, K0 and of the ratio as the kernel forms it), so the floor is
-        // 4/√max(dc, ε) eps (aligned-exact-critical-continuity-f64-2: r(σ + h) − r(σ)
-        // exceeded h by 2.8 √ε·L, at least 1.4 √ε·L per point, where 1/√ε was taken).
+        // roundings of t, F, M, K0 and of the ratio as the kernel forms it), so the allowance
+        // is 4/√max(dc, ε) eps (aligned-exact-critical-continuity-f64-2: r(σ + h) − r(σ)
+        // exceeded h by 2.8 √ε·L, at least 1.4 √ε·L per point, where 1/√ε was taken), within
+        // 1e-3 of t; past that tilt the budget (near-critical-twist-tilted-continuity-f64-1,
+        // 4e-3 off t, within it since the state's roots).
         let dc = (mm2 / (4.0 * k0 * fm) - 1.0).abs().max(eps);
         let pos_budget = if tilted && critical {
             let table = if T::MANTISSA_DIGITS == 24 {

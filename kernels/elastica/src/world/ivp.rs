@@ -302,8 +302,19 @@ fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
 /// state too ([`theta_zero_constants`]; the frame constants of [`Rod::with_frame`] come from
 /// (λ, tP, a), whose 2 − a + u2 and λ − tP carry an absolute ε against their size u3;
 /// host-tests world_ivp, "t, F, M aligned, stable").
+///
+/// Also near the straight rod's critical twist (|M|² = 4K0|F|, λ ≈ tP ≈ a ≈ 2), where u1 joins
+/// u2 and u3 at 0 (a triple root at the straight rod) and the rule above, relative to u3 − u1,
+/// does not hold: there every root and u0 are small, u3 − u1 ≤ 1/4 by both sets of roots. The
+/// state's roots are then fixed to ε(u0 + |v|) ≤ ε/2 in absolute terms, where the rounded
+/// (λ, tP, a) of size 2 leave a near-triple root off by far more than ε (host-tests world_ivp,
+/// "t, F, M tilted, critical twist": f32 positions 6328 → 103 eps, f64 1.2e8 → 1022 at the
+/// same states; fuzz regression near-critical-twist-tilted-continuity-f64-1).
 fn near_straight<T: Real>(rp: &RootData<T>, rs: &RootData<T>, dl: &Dimless<T>) -> bool {
-    !prefer_state_roots(rs, dl) && rp.u3 <= axis_ratio::<T>() * rp.d31 && next_to_axis(rs)
+    // every root within 1/4 of the axis: the critical twist's near-triple root
+    let small = |r: &RootData<T>| r.u3 > T::ZERO && r.d31 <= T::c(0.25);
+    !prefer_state_roots(rs, dl)
+        && ((rp.u3 <= axis_ratio::<T>() * rp.d31 && next_to_axis(rs)) || (small(rp) && small(rs)))
 }
 
 /// max(ε^(1/4), 1/64): the largest u3/(u3 − u1) of a rod "next to the axis" (`next_to_axis`).
