@@ -62,13 +62,16 @@ const BUDGET: f64 = 64.0;
 ///   t): the problem is well conditioned there (floor ≤ 4 f32, 4.8 f64), but the rounded
 ///   (λ, tP, a) ≈ (2, 2, 2) put the three roots of p3 at a near-triple root at 0. Since 2026-12-25
 ///   the rod is built on the state's roots wherever every root lies within 1/4 of the axis
-///   (`near_straight` in the world kernel): on these ten states f32 position 8875 → 103,
-///   tangent 8187 → 55, moment 2958 → 14, frame 21811 → 9262; f64 position 1.55e8 → 1022,
-///   tangent 1.09e8 → 31, moment 5.2e7 → 13, frame 1.09e8 → 5.1e7. Left: positions at τ = 1e-4
-///   and 1e-6 (f32 103, f64 1022: up to 490× the floor), where the state's own shifted cubic
-///   carries the cancellation of c2 = u0 + λ² − 4 t·e_k (both terms ≈ 4) against roots of size
-///   ~9τ; and the frames at τ ≤ 1e-6, where θ ≈ √u3 ≤ 3e-3 and d1, d2 come out turned about t
-///   (f64 up to 5.1e7 ε = 1.1e-8 rad; the tangents are within budget): not
+///   (`near_straight` in the world kernel), and a state on the axis to the rounding whose roots
+///   spread no more than c2's rounding is the straight rod (`state_roots`): on these ten states
+///   f32 position 8875 → 103, tangent 8187 → 55, moment 2958 → 14, frame 21811 → 933; f64
+///   position 1.55e8 → 1022, tangent 1.09e8 → 31, moment 5.2e7 → 13, frame 1.09e8 → 5.2e4.
+///   Left: positions at τ = 1e-4 and 1e-6 (f32 103, f64 1022: up to 490× the floor), and frames
+///   at τ ≤ 1e-6, where θ ≈ √u3 ≤ 3e-3 and d1, d2 come out turned about t (the tangents are
+///   within budget). The state's shifted cubic carries the cancellation of
+///   c2 = u0 + λ² − 4 t·e_k (both terms ≈ 4) against roots of size ~9τ: c2 from the inputs in
+///   double words brought f32 positions to 42 but f64 at τ = 1e-9 from 20 to 1.2e4 (the other
+///   coefficients then disagree with it by their own roundings), so it was not kept; not
 ///   diagnosed further.
 /// - "nearly force-free" (|F| = ε|M|²/K0): positions within budget. The frames (were f64
 ///   1.59e8, f32 2806: ρφ̇ = q/(2ρ) + λρ/2 and δ⁻' = 2 − a + u2 cancelled O(|m|²) terms) are
@@ -122,8 +125,8 @@ const SHORTFALLS: &[Shortfall] = &[
     (TILTED, "f64", "frame", 91.1),                // measured 91.083
     (CRITICAL, "f32", "position", 103.0),          // measured 102.880
     (CRITICAL, "f64", "position", 1022.0),         // measured 1021.944
-    (CRITICAL, "f32", "frame", 9263.0),            // measured 9262.118
-    (CRITICAL, "f64", "frame", 5.08e7),            // measured 5.079e7
+    (CRITICAL, "f32", "frame", 933.0),             // measured 932.568
+    (CRITICAL, "f64", "frame", 52000.0),           // measured 51986.627
 ];
 
 /// The set of F̂, M̂ tilted off t at the critical twist ([`critical_tilted`]).

@@ -114,6 +114,12 @@ fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, World
 /// as the state determines them, where the rounded (λ, tP, a) would lose half the digits
 /// (a − a_Min and u2 are quadratic in the distance of the state from those sets).
 /// A complex pair (rounding at an exact helix) is taken as the double root at its real part.
+/// The straight rod (u2 = u3 = 0) where u3 ≤ 0 or subnormal, or where the state lies on the
+/// axis to the rounding (|t − e_k|², u0 ≤ 16ε², so c1 and c0 are of order ε²) and the roots
+/// spread by no more than the rounding of c2 (4ε of its terms): at the critical twist those
+/// roots are rounding noise, an orbit of radius of order √ε whose frame, from Euler angles at
+/// θ of that size, would be turned by about √ε (unit test
+/// `critical_twist_aligned_to_rounding_is_the_twisted_straight_rod`).
 /// `None` when the roots are not ordered u1 ≤ 0 ≤ u2 ≤ u3 beyond rounding.
 fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<(RootData<T>, StateGaps<T>)> {
     let z = T::ZERO;
@@ -147,7 +153,12 @@ fn state_roots<T: Real>(dl: &Dimless<T>) -> Option<(RootData<T>, StateGaps<T>)> 
         v3: v3.max(z),
         g32,
     };
-    if !(u3 >= T::MIN_POSITIVE) {
+    // on the axis to the rounding (|t − e_k|², u0 ≤ 16ε²: c1, c0 of order ε²) with the roots'
+    // spread within the rounding of c2 (4ε of its terms): the straight rod
+    let e2 = T::c(16.0) * T::EPS * T::EPS;
+    let c2_err = T::c(4.0) * T::EPS * (u0 + dl.lambda * dl.lambda + T::c(4.0) * dl.tz.abs());
+    let on_axis = dl.w2 <= e2 && u0 <= e2 && g21 + g32 <= c2_err;
+    if !(u3 >= T::MIN_POSITIVE) || on_axis {
         // straight: u2 = u3 = 0 (u3 subnormal included, see `Elastic::new`)
         let u1 = (u0 + v1).min(z);
         return Some((
@@ -308,8 +319,8 @@ fn prefer_state_roots<T: Real>(r: &RootData<T>, dl: &Dimless<T>) -> bool {
 /// does not hold: there every root and u0 are small, u3 − u1 ≤ 1/4 by both sets of roots. The
 /// state's roots are then fixed to ε(u0 + |v|) ≤ ε/2 in absolute terms, where the rounded
 /// (λ, tP, a) of size 2 leave a near-triple root off by far more than ε (host-tests world_ivp,
-/// "t, F, M tilted, critical twist": f32 positions 6328 → 103 eps, f64 1.2e8 → 1022 at the
-/// same states; fuzz regression near-critical-twist-tilted-continuity-f64-1).
+/// "t, F, M tilted, critical twist"; fuzz regression
+/// near-critical-twist-tilted-continuity-f64-1).
 fn near_straight<T: Real>(rp: &RootData<T>, rs: &RootData<T>, dl: &Dimless<T>) -> bool {
     // every root within 1/4 of the axis: the critical twist's near-triple root
     let small = |r: &RootData<T>| r.u3 > T::ZERO && r.d31 <= T::c(0.25);

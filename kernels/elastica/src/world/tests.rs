@@ -1056,3 +1056,43 @@ fn subnormal_radius_is_the_straight_rod() {
         );
     }
 }
+
+/// t ∥ F ∥ M at the critical twist |M|² = 4K0|F|, aligned to the rounding of random directions:
+/// the state's own cubic has roots of the size of c2's rounding, an orbit of radius of order √ε
+/// that the elastic form would build with its Euler angles at θ of that size, d1 then off by
+/// about √ε from the first σ on. The straight rod twisting at |M|/K3 about t is the
+/// solution there (the tilt is ε, its growth at the critical twist polynomial): d1 and the
+/// position within 64 ε·max(1, σ/μ̃) of it (`on_axis` in `state_roots`).
+#[test]
+fn critical_twist_aligned_to_rounding_is_the_twisted_straight_rod() {
+    let mut rng = Rng(0x1234_5678_9abc_def1);
+    for _ in 0..16 {
+        let (k0, k3, f) = (
+            rng.range(0.5, 2.0),
+            rng.range(0.5, 2.0),
+            rng.range(0.1, 2.0),
+        );
+        let m = 2.0 * (k0 * f).sqrt();
+        let t = rng.unit();
+        let t = scale(1.0 / norm(t), t);
+        let p = rng.unit();
+        let d1 = sub(p, scale(dot(p, t), t));
+        let d1 = scale(1.0 / norm(d1), d1);
+        let d2 = cross(t, d1);
+        let k = Stiffness { k0, k3 };
+        let rod = WorldRod::from_state(k, [0.0; 3], t, Some(d1), scale(f, t), scale(m, t)).unwrap();
+        let mu = (k0 / f).sqrt();
+        for s in [1e-3, 0.1, 1.0, 5.0].map(|s| s * mu) {
+            let st = rod.state(s).unwrap();
+            let ang = m * s / k3;
+            let want = add(scale(ang.cos(), d1), scale(ang.sin(), d2));
+            let tol = 64.0 * f64::EPSILON * (s / mu).max(1.0);
+            let e1 = norm(sub(st.frame[0], want));
+            let ep = norm(sub(st.position, scale(s, t))) / mu;
+            assert!(
+                e1 <= tol && ep <= tol,
+                "σ = {s}: d1 off by {e1:e}, r by {ep:e} μ̃ (tol {tol:e})"
+            );
+        }
+    }
+}
