@@ -70,6 +70,64 @@ struct Case {
     note: &'static str,
 }
 
+impl Case {
+    /// A case from the base pose [`z_base`] with base loads (f, m) to `tip`.
+    fn from_z_base(
+        (k0, k3, len): (f64, f64, f64),
+        tip: &Pose<f64>,
+        f: [f64; 3],
+        m: [f64; 3],
+        note: &'static str,
+    ) -> Case {
+        Case {
+            k0,
+            k3,
+            len,
+            base: [[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            force: f,
+            moment: m,
+            tip: [
+                tip.position,
+                tip.d1,
+                cross(tip.tangent, tip.d1),
+                tip.tangent,
+            ],
+            note,
+        }
+    }
+
+    /// The case's stiffness, length and base pose rounded to T.
+    fn rod_in<T: Real>(&self) -> (Stiffness<T>, T, Pose<T>) {
+        let k = Stiffness {
+            k0: T::c(self.k0),
+            k3: T::c(self.k3),
+        };
+        (k, T::c(self.len), pose::<T>(&self.base))
+    }
+}
+
+/// K0 = 1 and the given K3.
+fn unit_k0(k3: f64) -> Stiffness<f64> {
+    Stiffness { k0: 1.0, k3 }
+}
+
+/// The base pose of the hand-made problems: at the origin, tangent ẑ, d1 x̂.
+fn z_base() -> Pose<f64> {
+    Pose {
+        position: [0.0; 3],
+        tangent: [0.0, 0.0, 1.0],
+        d1: [1.0, 0.0, 0.0],
+    }
+}
+
+/// [`z_base`] moved to the height z on its axis.
+fn on_z_axis(z: f64) -> Pose<f64> {
+    Pose {
+        position: [0.0, 0.0, z],
+        ..z_base()
+    }
+}
+
 fn f64s(v: &[rug::Float; 3]) -> [f64; 3] {
     [v[0].to_f64(), v[1].to_f64(), v[2].to_f64()]
 }
@@ -159,49 +217,22 @@ fn degenerate_clamped(rng: &mut Rng) -> Vec<Case> {
         let fs = k0 / (len * len);
         let ms = k0 / len;
         let m = scale(rng.uniform(0.5, 2.0) * ms, random_unit(rng));
+        let case = |f, m, note| clamped_case(k0, k3, len, fr, r0, f, m, note);
         // nearly force-free
-        v.push(clamped_case(
-            k0,
-            k3,
-            len,
-            fr,
-            r0,
+        v.push(case(
             scale(1e-8 * fs, random_unit(rng)),
             m,
             "nearly force-free",
         ));
         // F ∥ t (tension and compression)
         let sgn = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
-        v.push(clamped_case(
-            k0,
-            k3,
-            len,
-            fr,
-            r0,
-            scale(sgn * rng.uniform(0.5, 5.0) * fs, t),
-            m,
-            "F ∥ t",
-        ));
+        v.push(case(scale(sgn * rng.uniform(0.5, 5.0) * fs, t), m, "F ∥ t"));
         // M ∥ F
         let fdir = random_unit(rng);
-        v.push(clamped_case(
-            k0,
-            k3,
-            len,
-            fr,
-            r0,
-            scale(2.0 * fs, fdir),
-            scale(0.7 * ms, fdir),
-            "M ∥ F",
-        ));
+        v.push(case(scale(2.0 * fs, fdir), scale(0.7 * ms, fdir), "M ∥ F"));
         // nearly straight: F ∥ t ∥ M perturbed by 1e-6
         let p = scale(1e-6, random_unit(rng));
-        v.push(clamped_case(
-            k0,
-            k3,
-            len,
-            fr,
-            r0,
+        v.push(case(
             scale(-2.0 * fs, add(t, p)),
             scale(1.5 * ms, t),
             "nearly straight",
@@ -289,6 +320,24 @@ fn budget<T: Real>() -> f64 {
     }
 }
 
+/// The MPFR tip error max(|Δr|/L, |Δθ|) of the solution's base loads (the `solve` of `set`),
+/// asserted within `budget`.
+fn checked_tip_error<T: Real>(
+    c: &Case,
+    s: &Clamped<T>,
+    budget: f64,
+    set: &str,
+    solve: &str,
+) -> f64 {
+    let (dp, dw) = mp_tip_error(c, to64(s.base.force), to64(s.base.moment));
+    assert!(
+        dp <= budget && dw <= budget,
+        "{set} {} {solve}: tip {dp:e} {dw:e}",
+        c.note
+    );
+    dp.max(dw)
+}
+
 fn round_trips<T: Real>(cases: &[Case], set: &str) {
     let budget = budget::<T>();
     let tol = BvpOptions::<T>::default().tol.to_f64();
@@ -297,12 +346,8 @@ fn round_trips<T: Real>(cases: &[Case], set: &str) {
     let mut cold_fail = Vec::new();
     let mut evals = (0u32, 0u32, 0usize);
     for c in cases {
-        let k = Stiffness {
-            k0: T::c(c.k0),
-            k3: T::c(c.k3),
-        };
-        let (base, tip) = (pose::<T>(&c.base), pose::<T>(&c.tip));
-        let len = T::c(c.len);
+        let (k, len, base) = c.rod_in::<T>();
+        let tip = pose::<T>(&c.tip);
         let fs = c.k0 / (c.len * c.len);
         let ms = c.k0 / c.len;
         // warm start near the true branch
@@ -328,13 +373,7 @@ fn round_trips<T: Real>(cases: &[Case], set: &str) {
             Err(e) => panic!("{set} {}: warm solve failed: {e} ({c:?})", c.note),
         };
         assert!(s.residual.to_f64() <= tol);
-        let (dp, dw) = mp_tip_error(c, to64(s.base.force), to64(s.base.moment));
-        worst_warm = worst_warm.max(dp.max(dw));
-        assert!(
-            dp <= budget && dw <= budget,
-            "{set} {} warm: tip {dp:e} {dw:e}",
-            c.note
-        );
+        worst_warm = worst_warm.max(checked_tip_error(c, &s, budget, set, "warm"));
         // recovered loads against the generating ones (scaled units)
         let dl = (norm(sub(to64(s.base.force), c.force)) / fs)
             .max(norm(sub(to64(s.base.moment), c.moment)) / ms);
@@ -354,13 +393,7 @@ fn round_trips<T: Real>(cases: &[Case], set: &str) {
         // cold: no guess
         match WorldRod::clamped_with(k, len, base, tip, Guess::None, &o) {
             Ok(s) => {
-                let (dp, dw) = mp_tip_error(c, to64(s.base.force), to64(s.base.moment));
-                worst_cold = worst_cold.max(dp.max(dw));
-                assert!(
-                    dp <= budget && dw <= budget,
-                    "{set} {} cold: tip {dp:e} {dw:e}",
-                    c.note
-                );
+                worst_cold = worst_cold.max(checked_tip_error(c, &s, budget, set, "cold"));
                 evals.1 += s.evaluations;
                 evals.2 += 1;
             }
@@ -398,16 +431,14 @@ fn clamped_round_trips_f64() {
 /// guess and reproduces the target in MPFR.
 #[test]
 fn clamped_cold_set_f64_f32() {
-    let mut rng = Rng::new(0xc01d);
-    let cases = random_clamped(&mut rng, 64);
+    let cases = random_clamped(&mut Rng::new(0xc01d), 64);
     round_trips::<f64>(&cases, "random 64");
     round_trips::<f32>(&cases, "random 64");
 }
 
 #[test]
 fn clamped_round_trips_f32() {
-    let mut rng = Rng::new(0xb4b);
-    let cases = random_clamped(&mut rng, 12);
+    let cases = random_clamped(&mut Rng::new(0xb4b), 12);
     round_trips::<f32>(&cases, "random");
 }
 
@@ -438,12 +469,7 @@ fn pinned_round_trips<T: Real>(cases: &[(Case, [f64; 3])]) {
     let mut worst_load = 0.0f64;
     let mut cold_ok = 0;
     for (c, r1) in cases {
-        let k = Stiffness {
-            k0: T::c(c.k0),
-            k3: T::c(c.k3),
-        };
-        let base = pose::<T>(&c.base);
-        let len = T::c(c.len);
+        let (k, len, base) = c.rod_in::<T>();
         let fs = c.k0 / (c.len * c.len);
         let g = Loads {
             force: add(c.force, scale(1e-3 * fs, [0.2, 0.4, -0.3])).map(T::c),
@@ -510,21 +536,9 @@ fn pinned_round_trips_f64_f32() {
 /// Strongly buckled: tip at 0.1 L from the base, solved from no guess; checked in MPFR.
 #[test]
 fn strongly_buckled() {
-    let k = Stiffness {
-        k0: 1.0f64,
-        k3: 0.8,
-    };
-    let base = Pose {
-        position: [0.0; 3],
-        tangent: [0.0, 0.0, 1.0],
-        d1: [1.0, 0.0, 0.0],
-    };
+    let (k, base) = (unit_k0(0.8), z_base());
     let tips = [
-        Pose {
-            position: [0.0, 0.0, 0.1],
-            tangent: [0.0, 0.0, 1.0],
-            d1: [1.0, 0.0, 0.0],
-        },
+        on_z_axis(0.1),
         Pose {
             position: [0.06, 0.0, 0.08],
             tangent: [0.0, 0.0, -1.0],
@@ -540,21 +554,13 @@ fn strongly_buckled() {
     for tip in tips {
         match WorldRod::clamped(k, 1.0, base, tip, Guess::None) {
             Ok(s) => {
-                let c = Case {
-                    k0: 1.0,
-                    k3: 0.8,
-                    len: 1.0,
-                    base: [[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-                    force: s.base.force,
-                    moment: s.base.moment,
-                    tip: [
-                        tip.position,
-                        tip.d1,
-                        cross(tip.tangent, tip.d1),
-                        tip.tangent,
-                    ],
-                    note: "buckled",
-                };
+                let c = Case::from_z_base(
+                    (1.0, 0.8, 1.0),
+                    &tip,
+                    s.base.force,
+                    s.base.moment,
+                    "buckled",
+                );
                 let (dp, dw) = mp_tip_error(&c, s.base.force, s.base.moment);
                 println!(
                     "buckled {:?}: tip {dp:.2e} {dw:.2e}, F {:?}, stable {:?}, evaluations {}",
@@ -572,19 +578,8 @@ fn strongly_buckled() {
 /// Euler and Greenhill: straight rods change stability at the classical loads.
 #[test]
 fn euler_and_greenhill() {
-    let k = Stiffness {
-        k0: 1.0f64,
-        k3: 0.7,
-    };
-    let base = Pose {
-        position: [0.0; 3],
-        tangent: [0.0, 0.0, 1.0],
-        d1: [1.0, 0.0, 0.0],
-    };
-    let tip = Pose {
-        position: [0.0, 0.0, 1.0],
-        ..base
-    };
+    let (k, base) = (unit_k0(0.7), z_base());
+    let tip = on_z_axis(1.0);
     let pi2 = std::f64::consts::PI.powi(2);
     for (crit, pinned) in [(4.0 * pi2, false), (20.190_728_556_4, true)] {
         for f in [0.5, 0.98, 1.02, 1.5] {
@@ -626,20 +621,9 @@ fn euler_and_greenhill() {
 /// second mode (force → 8.18 π² K0/L²) unstable.
 #[test]
 fn buckled_branches() {
-    let k = Stiffness {
-        k0: 1.0f64,
-        k3: 0.7,
-    };
-    let base = Pose {
-        position: [0.0; 3],
-        tangent: [0.0, 0.0, 1.0],
-        d1: [1.0, 0.0, 0.0],
-    };
+    let (k, base) = (unit_k0(0.7), z_base());
     let pi2 = std::f64::consts::PI.powi(2);
-    let tip = Pose {
-        position: [0.0, 0.0, 0.999],
-        ..base
-    };
+    let tip = on_z_axis(0.999);
     // first mode from a guess near the Euler load with a small bending moment
     let g1 = Guess::Loads(Loads {
         force: [0.0, 0.0, -4.0 * pi2],
@@ -675,19 +659,8 @@ fn buckled_branches() {
 /// Typed errors: unreachable, NaN, zero length; the claimed residual is the measured one.
 #[test]
 fn errors_and_claims() {
-    let k = Stiffness {
-        k0: 1.0f64,
-        k3: 1.0,
-    };
-    let base = Pose {
-        position: [0.0; 3],
-        tangent: [0.0, 0.0, 1.0],
-        d1: [1.0, 0.0, 0.0],
-    };
-    let far = Pose {
-        position: [0.0, 0.0, 1.2],
-        ..base
-    };
+    let (k, base) = (unit_k0(1.0), z_base());
+    let far = on_z_axis(1.2);
     assert!(matches!(
         WorldRod::clamped(k, 1.0, base, far, Guess::None),
         Err(BvpError::Unreachable { .. })
@@ -863,21 +836,8 @@ fn frobenius_inverse(j: Vec<Vec<f64>>) -> f64 {
 #[test]
 fn stability_against_mpfr_jacobi() {
     let mut cases: Vec<(Case, Pose<f64>)> = Vec::new();
-    let frame0 = [[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    let mk = |k0: f64, k3: f64, len: f64, tip: Pose<f64>, note| Case {
-        k0,
-        k3,
-        len,
-        base: frame0,
-        force: [0.0; 3],
-        moment: [0.0; 3],
-        tip: [
-            tip.position,
-            tip.d1,
-            cross(tip.tangent, tip.d1),
-            tip.tangent,
-        ],
-        note,
+    let mk = |k0: f64, k3: f64, len: f64, tip: Pose<f64>, note| {
+        Case::from_z_base((k0, k3, len), &tip, [0.0; 3], [0.0; 3], note)
     };
     let readme = Pose {
         position: [0.1, 0.0, 0.25],
@@ -1008,18 +968,7 @@ struct EndRotation {
 
 impl EndRotation {
     fn k() -> Stiffness<f64> {
-        Stiffness {
-            k0: 1.0f64,
-            k3: 0.7,
-        }
-    }
-
-    fn base() -> Pose<f64> {
-        Pose {
-            position: [0.0; 3],
-            tangent: [0.0, 0.0, 1.0],
-            d1: [1.0, 0.0, 0.0],
-        }
+        unit_k0(0.7)
     }
 
     fn pose(&self, d: f64, a: f64) -> Pose<f64> {
@@ -1032,23 +981,13 @@ impl EndRotation {
 
     /// The MPFR case of the solution (base loads f, m) at α.
     fn case(&self, a: f64, f: [f64; 3], m: [f64; 3]) -> Case {
-        let tp = self.pose(self.d, a);
-        Case {
-            k0: 1.0,
-            k3: 0.7,
-            len: 1.0,
-            base: [[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-            force: f,
-            moment: m,
-            tip: [tp.position, tp.d1, cross(tp.tangent, tp.d1), tp.tangent],
-            note: self.note,
-        }
+        Case::from_z_base((1.0, 0.7, 1.0), &self.pose(self.d, a), f, m, self.note)
     }
 
     /// The first mode near the Euler load at the tip height 0.999 (α = 1e-3), then shortened to
     /// d along a path of 50 poses.
     fn start(&self, o: &BvpOptions<f64>) -> Clamped<f64> {
-        let (k, base) = (Self::k(), Self::base());
+        let (k, base) = (Self::k(), z_base());
         let pi2 = std::f64::consts::PI.powi(2);
         let g1 = Guess::Loads(Loads {
             force: [0.0, 0.0, -4.0 * pi2],
@@ -1074,7 +1013,7 @@ impl EndRotation {
         prev: &mut Clamped<f64>,
     ) -> Option<Clamped<f64>> {
         let pose = self.pose(self.d, *a + *step);
-        match WorldRod::clamped_with(Self::k(), 1.0, Self::base(), pose, Guess::Warm(prev), o) {
+        match WorldRod::clamped_with(Self::k(), 1.0, z_base(), pose, Guess::Warm(prev), o) {
             Ok(s) if (0..3).all(|i| (s.base.force[i] - prev.base.force[i]).abs() < 2.0) => {
                 *a += *step;
                 *prev = s;
@@ -1111,7 +1050,7 @@ fn fold_of_end_rotation() {
         turn: 1.0,
         note: "fold",
     };
-    let (k, base) = (EndRotation::k(), EndRotation::base());
+    let (k, base) = (EndRotation::k(), z_base());
     let o = BvpOptions::default();
     let mut prev = fam.start(&o);
     let (mut a, mut step) = (1e-3, 0.02);
