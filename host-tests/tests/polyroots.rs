@@ -188,6 +188,15 @@ fn exact_t<T: Real>(c: &[T]) -> Vec<Float> {
     c.iter().map(|x| fl(Real::to_f64(*x))).collect()
 }
 
+/// −1 or 1 with equal probability.
+fn random_sign(rng: &mut Rng) -> f64 {
+    if rng.unit() < 0.5 {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
 fn round_coeffs<T: Real>(c: &[Float]) -> Vec<T> {
     c.iter().map(|x| to_t::<T>(x)).collect()
 }
@@ -500,17 +509,14 @@ fn no_spurious_real_roots_f32() {
     let mut rng = Rng::new(7);
     let mut out = Outcome::new();
     for _ in 0..2000 {
-        let re = rng.uniform(-3.0, 3.0);
-        let im = rng.log_uniform(1e-3, 1e-1);
+        let (re, im) = (rng.uniform(-3.0, 3.0), rng.log_uniform(1e-3, 1e-1));
         let r1 = rng.uniform(-5.0, 5.0);
         let r2 = rng.uniform(-5.0, 5.0);
         let c = round_coeffs::<f32>(&poly_from_factors(1.0, &[r1, r2], &[(re, im)]));
         let r = solve_t(&c).unwrap();
         out.check("near-axis pair f32", &exact_t(&c), &r);
     }
-    let (_, x) = out.report("near-axis complex pair f32");
-    assert_eq!(out.count_mismatch, 0);
-    assert!(x.max <= 4.0);
+    assert_budget(&out, "near-axis complex pair f32");
 }
 
 /// Discriminant: exact zeros are zero; otherwise compare with MPFR.
@@ -726,9 +732,7 @@ fn elastica_delta_quartic() {
         let r = solve_t(&c).unwrap();
         out.check("delta(a)", &exact_t(&c), &r);
     }
-    let (_, x) = out.report("elastica Δ(a) quartic f64");
-    assert_eq!(out.count_mismatch, 0);
-    assert!(x.max <= 4.0);
+    assert_budget(&out, "elastica Δ(a) quartic f64");
 }
 
 /// `cubic_roots_with_gaps`: exact-coefficient cubics with a close pair r, r(1 + 2^-k) and a third
@@ -857,34 +861,52 @@ fn assert_backward_set<T: Real>(label: &str, polys: &[Vec<T>]) {
 /// from four roots x0(1 + δᵢ), |δᵢ| ≤ ρ, ρ log-uniform in [eps^(1/2), 2^-6].
 fn fourfold_clusters<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
     let mut rng = Rng::new(seed);
-    let eps = T::EPS.to_f64();
     (0..n)
         .map(|i| {
             let x0 = if i % 4 == 0 {
                 4.0
             } else {
-                let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                let s = random_sign(&mut rng);
                 s * rng.log_uniform(1e-3, 1e3)
             };
             let lead = rng.log_uniform(1e-2, 1e2);
-            if i % 2 == 0 {
-                let c = round_coeffs::<T>(&poly_from_factors(lead, &[x0; 4], &[]));
-                c.iter()
-                    .map(|&x| {
-                        let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
-                        let d = s * rng.log_uniform(eps, 1.0 / 64.0);
-                        T::c(Real::to_f64(x) * (1.0 + d))
-                    })
-                    .collect()
-            } else {
-                let rho = rng.log_uniform(eps.sqrt(), 1.0 / 64.0);
-                let r: Vec<f64> = (0..4)
-                    .map(|_| x0 * (1.0 + rng.uniform(-rho, rho)))
-                    .collect();
-                round_coeffs::<T>(&poly_from_factors(lead, &r, &[]))
-            }
+            cluster_poly::<T>(&mut rng, lead, x0, 4, None, i % 2 == 0)
         })
         .collect()
+}
+
+/// A quartic with `k` roots clustered at x0 and the root `far` where given (leading coefficient
+/// `lead`): where `perturb_coefficients`, the coefficients of the exact cluster rounded and
+/// each perturbed by a relative amount ±[eps, 2^-6] (log-uniform, random sign), otherwise the
+/// rounded coefficients of the roots x0(1 + δᵢ), |δᵢ| ≤ ρ, ρ log-uniform in [eps^(1/2), 2^-6].
+fn cluster_poly<T: Real>(
+    rng: &mut Rng,
+    lead: f64,
+    x0: f64,
+    k: usize,
+    far: Option<f64>,
+    perturb_coefficients: bool,
+) -> Vec<T> {
+    let eps = T::EPS.to_f64();
+    if perturb_coefficients {
+        let mut r = vec![x0; k];
+        r.extend(far);
+        let c = round_coeffs::<T>(&poly_from_factors(lead, &r, &[]));
+        c.iter()
+            .map(|&x| {
+                let s = random_sign(rng);
+                let d = s * rng.log_uniform(eps, 1.0 / 64.0);
+                T::c(Real::to_f64(x) * (1.0 + d))
+            })
+            .collect()
+    } else {
+        let rho = rng.log_uniform(eps.sqrt(), 1.0 / 64.0);
+        let mut r: Vec<f64> = (0..k)
+            .map(|_| x0 * (1.0 + rng.uniform(-rho, rho)))
+            .collect();
+        r.extend(far);
+        round_coeffs::<T>(&poly_from_factors(lead, &r, &[]))
+    }
 }
 
 /// Coefficients with random signs and magnitudes 2^u, u uniform in [−e/8, e/8] (e = 1024 f64,
@@ -898,7 +920,7 @@ fn wide_spread<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
         .map(|i| {
             (0..5)
                 .map(|j| {
-                    let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                    let s = random_sign(&mut rng);
                     let u = if i % 4 == 0 {
                         if j % 2 == 1 {
                             rng.uniform(l - 8.0, l)
@@ -915,84 +937,21 @@ fn wide_spread<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
         .collect()
 }
 
-/// The f64 and f32 tests of one generated set: `$gen::<T>(seed, n)` through
-/// [`assert_backward_set`], labelled "`$label` f64" / "`$label` f32".
-macro_rules! backward_set_tests {
-    ($f64:ident, $f32:ident, $label:literal, $gen:ident, $s64:literal, $s32:literal, $n:literal) => {
-        #[test]
-        fn $f64() {
-            assert_backward_set(concat!($label, " f64"), &$gen::<f64>($s64, $n));
-        }
-
-        #[test]
-        fn $f32() {
-            assert_backward_set(concat!($label, " f32"), &$gen::<f32>($s32, $n));
-        }
-    };
-}
-
-backward_set_tests!(
-    quartic_fourfold_cluster_f64,
-    quartic_fourfold_cluster_f32,
-    "quartic fourfold cluster",
-    fourfold_clusters,
-    21,
-    22,
-    2000
-);
-
-backward_set_tests!(
-    quartic_wide_spread_f64,
-    quartic_wide_spread_f32,
-    "quartic wide spread",
-    wide_spread,
-    23,
-    24,
-    2000
-);
-
 /// Three roots clustered at x0 (perturbed as in [`fourfold_clusters`]) and one more root at
 /// x0·k, k log-uniform in ±[2^-6, 2^6]: the cluster off the centroid.
 fn threefold_clusters<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
     let mut rng = Rng::new(seed);
-    let eps = T::EPS.to_f64();
     (0..n)
         .map(|i| {
-            let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let s = random_sign(&mut rng);
             let x0 = s * rng.log_uniform(1e-3, 1e3);
-            let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let s = random_sign(&mut rng);
             let far = x0 * s * rng.log_uniform(1.0 / 64.0, 64.0);
             let lead = rng.log_uniform(1e-2, 1e2);
-            if i % 2 == 0 {
-                let c = round_coeffs::<T>(&poly_from_factors(lead, &[x0, x0, x0, far], &[]));
-                c.iter()
-                    .map(|&x| {
-                        let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
-                        let d = s * rng.log_uniform(eps, 1.0 / 64.0);
-                        T::c(Real::to_f64(x) * (1.0 + d))
-                    })
-                    .collect()
-            } else {
-                let rho = rng.log_uniform(eps.sqrt(), 1.0 / 64.0);
-                let mut r: Vec<f64> = (0..3)
-                    .map(|_| x0 * (1.0 + rng.uniform(-rho, rho)))
-                    .collect();
-                r.push(far);
-                round_coeffs::<T>(&poly_from_factors(lead, &r, &[]))
-            }
+            cluster_poly::<T>(&mut rng, lead, x0, 3, Some(far), i % 2 == 0)
         })
         .collect()
 }
-
-backward_set_tests!(
-    quartic_threefold_cluster_f64,
-    quartic_threefold_cluster_f32,
-    "quartic threefold cluster",
-    threefold_clusters,
-    25,
-    26,
-    2000
-);
 
 /// Even-dominant quartics: |c4|, |c0| = 2^u, u uniform in [−4, 4], c2 the same or 2^-(e/8)·that
 /// (every other polynomial), and odd coefficients c3, c1 at 2^-u, u uniform in [e/16, e/8]
@@ -1003,7 +962,7 @@ fn even_dominant<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
     let l = if T::MANTISSA_DIGITS > 24 { 128.0 } else { 16.0 };
     (0..n)
         .map(|i| {
-            let mut sgn = || if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let mut sgn = || random_sign(&mut rng);
             let (s4, s3, s2, s1, s0) = (sgn(), sgn(), sgn(), sgn(), sgn());
             let c2 = if i % 2 == 0 {
                 rng.uniform(-4.0, 4.0)
@@ -1024,16 +983,6 @@ fn even_dominant<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
         .collect()
 }
 
-backward_set_tests!(
-    quartic_even_dominant_f64,
-    quartic_even_dominant_f32,
-    "quartic even dominant",
-    even_dominant,
-    27,
-    28,
-    2000
-);
-
 /// Two pairs far apart (a Newton-polygon vertex at c2): a small real pair x0(1 ± δ), |x0| in
 /// [1/2, 2], δ log-uniform in [eps^(1/2), 2^-4] (or a complex pair x0 ± i·δx0), and a large
 /// pair at R = 2^u, u uniform in [e/64, e/16] (e = 1024 f64, 128 f32), real ±R·(1, k) or complex
@@ -1044,11 +993,11 @@ fn pairs_apart<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
     let l = if T::MANTISSA_DIGITS > 24 { 128.0 } else { 16.0 };
     (0..n)
         .map(|i| {
-            let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let s = random_sign(&mut rng);
             let x0 = s * rng.log_uniform(0.5, 2.0);
             let d = rng.log_uniform(eps.sqrt(), 1.0 / 16.0);
             let big = rng.uniform(l / 8.0, l / 2.0).exp2();
-            let k = if rng.unit() < 0.5 { -1.0 } else { 1.0 } * rng.log_uniform(0.5, 2.0);
+            let k = random_sign(&mut rng) * rng.log_uniform(0.5, 2.0);
             let mut real = vec![];
             let mut pairs = vec![];
             if i % 3 == 2 {
@@ -1067,16 +1016,6 @@ fn pairs_apart<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
         .collect()
 }
 
-backward_set_tests!(
-    quartic_pairs_apart_f64,
-    quartic_pairs_apart_f32,
-    "quartic pairs apart",
-    pairs_apart,
-    29,
-    30,
-    2000
-);
-
 /// An extreme root beside a near-double pair and a simple root (the fuzz finding
 /// 2x⁴ − 1.1e52x³ − 1.7e52x² + 1.0e38x + 5.7e51, roots 5.7e51, −1 ± 4.2e-9i and 0.5): the pair
 /// x0(1 ± δ) or x0 ± iδx0 (every third polynomial), |x0| in [1/2, 2], δ log-uniform in
@@ -1092,7 +1031,7 @@ fn isolated_near_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
     let eps = T::EPS.to_f64();
     (0..n)
         .map(|i| {
-            let mut sgn = || if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let mut sgn = || random_sign(&mut rng);
             let (s0, s1, s2) = (sgn(), sgn(), sgn());
             let x0 = s0 * rng.log_uniform(0.5, 2.0);
             let d = rng.log_uniform(eps, 16.0 * eps.sqrt());
@@ -1204,7 +1143,7 @@ fn isolated_exact_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
     let mut rng = Rng::new(seed);
     (0..n)
         .map(|i| {
-            let mut sgn = || if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let mut sgn = || random_sign(&mut rng);
             let (s0, s2) = (sgn(), sgn());
             let x0 = s0 * rng.log_uniform(0.5, 2.0);
             let far = extreme_root::<T>(&mut rng, s2, i % 4 == 3);
@@ -1215,38 +1154,49 @@ fn isolated_exact_double<T: Real>(seed: u64, n: usize) -> Vec<Vec<T>> {
         .collect()
 }
 
-#[test]
-fn quartic_isolated_near_double_f64() {
-    let mut polys = isolated_near_double::<f64>(31, 4000);
-    polys.extend(ISOLATED_NEAR_DOUBLE_F64.iter().map(|c| c.to_vec()));
-    assert_backward_set("quartic isolated near-double f64", &polys);
+/// `polys` with the fuzz findings `findings` appended.
+fn with_findings(mut polys: Vec<Vec<f64>>, findings: &[[f64; 5]]) -> Vec<Vec<f64>> {
+    polys.extend(findings.iter().map(|c| c.to_vec()));
+    polys
 }
 
-#[test]
-fn quartic_isolated_near_double_f32() {
-    assert_backward_set(
-        "quartic isolated near-double f32",
-        &isolated_near_double::<f32>(32, 4000),
-    );
+/// The fuzz finding of [`isolated_exact_double`] (f64).
+const ISOLATED_EXACT_DOUBLE_F64: [[f64; 5]; 1] = [[
+    -4.0,
+    -4.2000812356514227e42,
+    12.0,
+    1.2600243706954267e43,
+    8.400162471302845e42,
+]];
+
+/// The f64 and f32 tests of generated sets: `#[test] fn $f64()` and `fn $f32()` run
+/// [`assert_backward_set`] on `$gen::<f64>($s64, $n)` (with the f64 fuzz findings `$findings`
+/// appended where given) and `$gen::<f32>($s32, $n)`, labelled "`$label` f64" / "`$label` f32".
+macro_rules! backward_set_tests {
+    ($($f64:ident, $f32:ident, $label:literal:
+        $gen:ident($s64:literal, $s32:literal, $n:literal) $(+ $findings:expr)?;)*) => {$(
+        #[test]
+        fn $f64() {
+            let polys = $gen::<f64>($s64, $n);
+            $(let polys = with_findings(polys, &$findings);)?
+            assert_backward_set(concat!($label, " f64"), &polys);
+        }
+
+        #[test]
+        fn $f32() {
+            assert_backward_set(concat!($label, " f32"), &$gen::<f32>($s32, $n));
+        }
+    )*};
 }
 
-#[test]
-fn quartic_isolated_exact_double_f64() {
-    let mut polys = isolated_exact_double::<f64>(33, 2000);
-    polys.push(vec![
-        -4.0,
-        -4.2000812356514227e42,
-        12.0,
-        1.2600243706954267e43,
-        8.400162471302845e42,
-    ]);
-    assert_backward_set("quartic isolated exact double f64", &polys);
-}
-
-#[test]
-fn quartic_isolated_exact_double_f32() {
-    assert_backward_set(
-        "quartic isolated exact double f32",
-        &isolated_exact_double::<f32>(34, 2000),
-    );
+backward_set_tests! {
+    quartic_fourfold_cluster_f64, quartic_fourfold_cluster_f32, "quartic fourfold cluster": fourfold_clusters(21, 22, 2000);
+    quartic_wide_spread_f64, quartic_wide_spread_f32, "quartic wide spread": wide_spread(23, 24, 2000);
+    quartic_threefold_cluster_f64, quartic_threefold_cluster_f32, "quartic threefold cluster": threefold_clusters(25, 26, 2000);
+    quartic_even_dominant_f64, quartic_even_dominant_f32, "quartic even dominant": even_dominant(27, 28, 2000);
+    quartic_pairs_apart_f64, quartic_pairs_apart_f32, "quartic pairs apart": pairs_apart(29, 30, 2000);
+    quartic_isolated_near_double_f64, quartic_isolated_near_double_f32, "quartic isolated near-double":
+        isolated_near_double(31, 32, 4000) + ISOLATED_NEAR_DOUBLE_F64;
+    quartic_isolated_exact_double_f64, quartic_isolated_exact_double_f32, "quartic isolated exact double":
+        isolated_exact_double(33, 34, 2000) + ISOLATED_EXACT_DOUBLE_F64;
 }
