@@ -124,8 +124,18 @@ fn exact_ops<T: Real>() {
     assert!(err(h, &pi2, &pi2) <= 4.0, "frac_pi_2");
 }
 
+/// `N` random operand pairs (x, ψx), (y, ψy) (double words and their exact values) from the
+/// generator seeded with `seed`, passed to `f` with the generator for further draws.
+fn for_pairs<T: Real>(seed: u64, mut f: impl FnMut(&mut Rng, (Dd<T>, Float), (Dd<T>, Float))) {
+    let mut r = Rng::new(seed);
+    for _ in 0..N {
+        let (x, y) = (dd::<T>(&mut r), dd::<T>(&mut r));
+        let (ex, ey) = (mp_dd(x), mp_dd(y));
+        f(&mut r, (x, ex), (y, ey));
+    }
+}
+
 fn sums<T: Real>() {
-    let mut r = Rng::new(2);
     let mut acc = Max::new("add_accurate", 3.0);
     let mut acc_c = Max::new("add_accurate (cancelling)", 3.0);
     let mut sub_acc = Max::new("sub_accurate", 3.0);
@@ -133,9 +143,7 @@ fn sums<T: Real>() {
     let mut sloppy_c = Max::new("add cancelling (|x|+|y|)", 3.0);
     let mut sub = Max::new("sub (rel. to |x|+|y|)", 3.0);
     let mut add_t = Max::new("add_t", 2.0);
-    for _ in 0..N {
-        let (x, y) = (dd::<T>(&mut r), dd::<T>(&mut r));
-        let (ex, ey) = (mp_dd(x), mp_dd(y));
+    for_pairs::<T>(2, |r, (x, ex), (y, ey)| {
         let ab = Float::with_val(PREC, ex.clone().abs() + ey.clone().abs());
         let s = Float::with_val(PREC, &ex + &ey);
         let d = Float::with_val(PREC, &ex - &ey);
@@ -143,10 +151,10 @@ fn sums<T: Real>() {
         sub_acc.add(err(x.sub_accurate(y), &d, &d.clone().abs()));
         sloppy.add(err(x.add(y), &s, &ab));
         sub.add(err(x.sub(y), &d, &ab));
-        let a = val::<T>(&mut r);
+        let a = val::<T>(r);
         let sa = Float::with_val(PREC, &ex + mp(a));
         add_t.add(err(x.add_t(a), &sa, &sa.clone().abs()));
-        let z = near_neg(&mut r, x);
+        let z = near_neg(r, x);
         let ez = mp_dd(z);
         let sz = Float::with_val(PREC, &ex + &ez);
         if !sz.is_zero() {
@@ -154,21 +162,18 @@ fn sums<T: Real>() {
         }
         let abz = Float::with_val(PREC, ex.clone().abs() + ez.abs());
         sloppy_c.add(err(x.add(z), &sz, &abz));
-    }
+    });
     for m in [acc, acc_c, sub_acc, sloppy, sloppy_c, sub, add_t] {
         m.check::<T>();
     }
 }
 
 fn products<T: Real>() {
-    let mut r = Rng::new(3);
     let mut mul = Max::new("mul", 7.0);
     let mut mul_in = Max::new("mul_in", 7.0);
     let mut mul_t = Max::new("mul_t", 3.0);
     let mut div = Max::new("div", 15.0);
-    for _ in 0..N {
-        let (x, y) = (dd::<T>(&mut r), dd::<T>(&mut r));
-        let (ex, ey) = (mp_dd(x), mp_dd(y));
+    for_pairs::<T>(3, |r, (x, ex), (y, ey)| {
         let p = Float::with_val(PREC, &ex * &ey);
         let pa = p.clone().abs();
         mul.add(err(x.mul(y), &p, &pa));
@@ -179,12 +184,12 @@ fn products<T: Real>() {
             "mul_in differs from mul inside the split's range"
         );
         mul_in.add(err(got, &p, &pa));
-        let k = val::<T>(&mut r);
+        let k = val::<T>(r);
         let pk = Float::with_val(PREC, &ex * mp(k));
         mul_t.add(err(x.mul_t(k), &pk, &pk.clone().abs()));
         let q = Float::with_val(PREC, &ex / &ey);
         div.add(err(x.div(y), &q, &q.clone().abs()));
-    }
+    });
     for m in [mul, mul_in, mul_t, div] {
         m.check::<T>();
     }
