@@ -86,6 +86,78 @@ fn bits<T: Prec>(v: &[T]) -> Vec<u64> {
     v.iter().map(|x| x.bits()).collect()
 }
 
+/// A case of `op` on the inputs `inp`.
+fn case<T: Prec>(op: &'static str, inp: &[In], res: Result<Vec<u64>, i32>) -> Case {
+    Case {
+        op,
+        inp: enc::<T>(inp),
+        res,
+    }
+}
+
+/// `head` followed by one more float input.
+fn with_arg(head: &[In], x: f64) -> Vec<In> {
+    let mut inp = head.to_vec();
+    inp.push(In::F(x));
+    inp
+}
+
+/// `head` followed by a list: its length, then its values.
+fn with_list(head: &[In], list: &[f64]) -> Vec<In> {
+    let mut inp = head.to_vec();
+    inp.push(In::I(list.len() as u64));
+    inp.extend(list.iter().map(|s| In::F(*s)));
+    inp
+}
+
+/// A batch's result: the concatenated bits of `each` at every element of `list`, or
+/// `not_finite` (nothing evaluated) where an element is not finite in T.
+fn batch_bits<T: Prec>(
+    list: &[f64],
+    not_finite: i32,
+    mut each: impl FnMut(T) -> Result<Vec<u64>, i32>,
+) -> Result<Vec<u64>, i32> {
+    if list.iter().any(|x| !T::of(*x).is_finite()) {
+        return Err(not_finite);
+    }
+    let mut o = vec![];
+    for s in list {
+        o.extend(each(T::of(*s))?);
+    }
+    Ok(o)
+}
+
+/// The cases of each named function of `funcs` at every point of `grid(set, k)`; `call`
+/// evaluates a function at the point's values in T.
+fn grid_cases<T: Prec, F: Copy>(
+    cases: &mut Vec<Case>,
+    funcs: &[(&'static str, F)],
+    set: &[f64],
+    k: usize,
+    call: impl Fn(F, &[T]) -> Result<Vec<u64>, i32>,
+) {
+    for &(op, f) in funcs {
+        for v in grid(set, k) {
+            let a = v.iter().map(|x| T::of(*x)).collect::<Vec<T>>();
+            let inp = v.iter().map(|x| In::F(*x)).collect::<Vec<_>>();
+            cases.push(case::<T>(op, &inp, call(f, &a)));
+        }
+    }
+}
+
+/// A root finder's result as the C side reads it: the count, then the roots padded with 0 to N.
+fn roots_bits<T: Prec, const N: usize>(r: pr::Result<pr::Roots<T, N>>) -> Result<Vec<u64>, i32> {
+    r.map_err(code).map(|r| {
+        let mut v = [T::ZERO; N];
+        for (d, s) in v.iter_mut().zip(r.as_slice()) {
+            *d = *s;
+        }
+        let mut o = vec![r.len() as u64];
+        o.extend(bits(&v));
+        o
+    })
+}
+
 const NAN: f64 = f64::NAN;
 const INF: f64 = f64::INFINITY;
 
@@ -159,74 +231,26 @@ fn elliptic<T: Prec>(cases: &mut Vec<Case>) {
         ("carlson_rj", el::carlson_rj),
     ];
     let res = |r: el::Result<T>| r.map(|v| vec![v.bits()]).map_err(code);
-    for (op, f) in one {
-        for v in grid(&s1, 1) {
-            let a = v.iter().map(|x| T::of(*x)).collect::<Vec<T>>();
-            let inp = v.iter().map(|x| In::F(*x)).collect::<Vec<_>>();
-            cases.push(Case {
-                op,
-                inp: enc::<T>(&inp),
-                res: res(f(a[0])),
-            });
-        }
-    }
-    for (op, f) in two {
-        for v in grid(&s2, 2) {
-            let a = v.iter().map(|x| T::of(*x)).collect::<Vec<T>>();
-            let inp = v.iter().map(|x| In::F(*x)).collect::<Vec<_>>();
-            cases.push(Case {
-                op,
-                inp: enc::<T>(&inp),
-                res: res(f(a[0], a[1])),
-            });
-        }
-    }
-    for (op, f) in three {
-        for v in grid(&s3, 3) {
-            let a = v.iter().map(|x| T::of(*x)).collect::<Vec<T>>();
-            let inp = v.iter().map(|x| In::F(*x)).collect::<Vec<_>>();
-            cases.push(Case {
-                op,
-                inp: enc::<T>(&inp),
-                res: res(f(a[0], a[1], a[2])),
-            });
-        }
-    }
-    for (op, f) in four {
-        for v in grid(&s4, 4) {
-            let a = v.iter().map(|x| T::of(*x)).collect::<Vec<T>>();
-            let inp = v.iter().map(|x| In::F(*x)).collect::<Vec<_>>();
-            cases.push(Case {
-                op,
-                inp: enc::<T>(&inp),
-                res: res(f(a[0], a[1], a[2], a[3])),
-            });
-        }
-    }
+    grid_cases(cases, &one, &s1, 1, |f, a| res(f(a[0])));
+    grid_cases(cases, &two, &s2, 2, |f, a| res(f(a[0], a[1])));
+    grid_cases(cases, &three, &s3, 3, |f, a| res(f(a[0], a[1], a[2])));
+    grid_cases(cases, &four, &s4, 4, |f, a| res(f(a[0], a[1], a[2], a[3])));
     type J<T> = fn(T, T) -> el::Result<el::SnCnDn<T>>;
     let jac: [(&str, J<T>); 2] = [
         ("jacobi_sncndn", el::jacobi_sncndn),
         ("jacobi_sncndn_mc", el::jacobi_sncndn_mc),
     ];
-    for (op, f) in jac {
-        for v in grid(&s2, 2) {
-            let (u, m) = (T::of(v[0]), T::of(v[1]));
-            let inp = enc::<T>(&[In::F(v[0]), In::F(v[1])]);
-            let r = f(u, m).map(|j| bits(&[j.sn, j.cn, j.dn])).map_err(code);
-            cases.push(Case { op, inp, res: r });
-        }
-    }
+    grid_cases(cases, &jac, &s2, 2, |f, a| {
+        f(a[0], a[1])
+            .map(|j| bits(&[j.sn, j.cn, j.dn]))
+            .map_err(code)
+    });
     // a_min and param_limit
     for v in grid(&[0.3, -1.2, 0.0, 1.0, 2.0e19, NAN], 2) {
         let r = elastica::a_min(T::of(v[0]), T::of(v[1]))
             .map(|x| vec![x.bits()])
             .map_err(code);
-        let inp = enc::<T>(&[In::F(v[0]), In::F(v[1])]);
-        cases.push(Case {
-            op: "a_min",
-            inp,
-            res: r,
-        });
+        cases.push(case::<T>("a_min", &[In::F(v[0]), In::F(v[1])], r));
     }
     cases.push(Case {
         op: "param_limit",
@@ -248,22 +272,8 @@ fn roots<T: Prec>(cases: &mut Vec<Case>) {
     ];
     for c in cubic {
         let t = c.map(T::of);
-        let r = pr::cubic_roots(t[0], t[1], t[2], t[3])
-            .map_err(code)
-            .map(|r| {
-                let mut v = [T::ZERO; 3];
-                for (d, s) in v.iter_mut().zip(r.as_slice()) {
-                    *d = *s;
-                }
-                let mut o = vec![r.len() as u64];
-                o.extend(bits(&v));
-                o
-            });
-        cases.push(Case {
-            op: "cubic_roots",
-            inp: enc::<T>(&c.map(In::F)),
-            res: r,
-        });
+        let r = roots_bits(pr::cubic_roots(t[0], t[1], t[2], t[3]));
+        cases.push(case::<T>("cubic_roots", &c.map(In::F), r));
     }
     let quartic: [[f64; 5]; 7] = [
         [1.0, -10.0, 35.0, -50.0, 24.0],
@@ -276,22 +286,8 @@ fn roots<T: Prec>(cases: &mut Vec<Case>) {
     ];
     for c in quartic {
         let t = c.map(T::of);
-        let r = pr::quartic_roots(t[0], t[1], t[2], t[3], t[4])
-            .map_err(code)
-            .map(|r| {
-                let mut v = [T::ZERO; 4];
-                for (d, s) in v.iter_mut().zip(r.as_slice()) {
-                    *d = *s;
-                }
-                let mut o = vec![r.len() as u64];
-                o.extend(bits(&v));
-                o
-            });
-        cases.push(Case {
-            op: "quartic_roots",
-            inp: enc::<T>(&c.map(In::F)),
-            res: r,
-        });
+        let r = roots_bits(pr::quartic_roots(t[0], t[1], t[2], t[3], t[4]));
+        cases.push(case::<T>("quartic_roots", &c.map(In::F), r));
     }
 }
 
@@ -400,59 +396,32 @@ fn rod_cases<T: Prec>(cases: &mut Vec<Case>) {
             v.push(b(c.phi_per.is_some()));
             v
         });
-        cases.push(Case {
-            op: "rod_constants",
-            inp: enc::<T>(&head),
-            res: r,
-        });
+        cases.push(case::<T>("rod_constants", &head, r));
         for s in svals {
-            let mut inp = head.clone();
-            inp.push(In::F(s));
+            let inp = with_arg(&head, s);
             let st = T::of(s);
             let r = rod.and_then(|rod| rod.position(st).map(|p| bits(&p)).map_err(code));
-            cases.push(Case {
-                op: "rod_position",
-                inp: enc::<T>(&inp),
-                res: r,
-            });
+            cases.push(case::<T>("rod_position", &inp, r));
             let r = rod.and_then(|rod| rod.sample(st, Want::ALL).map(sample_bits).map_err(code));
-            cases.push(Case {
-                op: "rod_sample",
-                inp: enc::<T>(&inp),
-                res: r,
-            });
+            cases.push(case::<T>("rod_sample", &inp, r));
         }
         // batches: the finite values, then one list with a NaN
         for list in [&svals[..5], &svals[..], &[][..]] {
-            let mut inp = head.clone();
-            inp.push(In::I(list.len() as u64));
-            inp.extend(list.iter().map(|s| In::F(*s)));
+            let inp = with_list(&head, list);
             let s: Vec<T> = list.iter().map(|x| T::of(*x)).collect();
             let r = rod.and_then(|rod| {
                 let mut out = vec![[T::ZERO; 3]; s.len()];
                 rod.positions_into(&s, &mut out).map_err(code)?;
                 Ok(out.iter().flat_map(|p| bits(p)).collect())
             });
-            cases.push(Case {
-                op: "rod_positions",
-                inp: enc::<T>(&inp),
-                res: r,
-            });
+            cases.push(case::<T>("rod_positions", &inp, r));
+            let not_finite = code(elastica::EvalError::NotFinite);
             let r = rod.and_then(|rod| {
-                if s.iter().any(|x| !x.is_finite()) {
-                    return Err(code(elastica::EvalError::NotFinite));
-                }
-                let mut o = vec![];
-                for si in &s {
-                    o.extend(sample_bits(rod.sample(*si, Want::ALL).map_err(code)?));
-                }
-                Ok(o)
+                batch_bits(list, not_finite, |s| {
+                    rod.sample(s, Want::ALL).map(sample_bits).map_err(code)
+                })
             });
-            cases.push(Case {
-                op: "rod_samples",
-                inp: enc::<T>(&inp),
-                res: r,
-            });
+            cases.push(case::<T>("rod_samples", &inp, r));
         }
         for (s0, h, n) in [
             (-2.0, 0.05, 40u64),
@@ -468,11 +437,7 @@ fn rod_cases<T: Prec>(cases: &mut Vec<Case>) {
                     .map_err(code)?;
                 Ok(out.iter().flat_map(|p| bits(p)).collect())
             });
-            cases.push(Case {
-                op: "rod_grid",
-                inp: enc::<T>(&inp),
-                res: r,
-            });
+            cases.push(case::<T>("rod_grid", &inp, r));
         }
     }
     // the branch list of from_roots
@@ -527,6 +492,7 @@ fn loading_bits<T: Prec>(l: elastica::Loading<T>) -> Vec<u64> {
 }
 
 fn frame_cases<T: Prec>(cases: &mut Vec<Case>) {
+    let not_finite = code(elastica::EvalError::NotFinite);
     let rods = [
         Ctor::New(0.3, 0.2, 1.5),
         Ctor::New(0.25, 0.5, 1.1875),
@@ -543,21 +509,12 @@ fn frame_cases<T: Prec>(cases: &mut Vec<Case>) {
             let mut head = ctor.enc();
             head.extend([In::F(k0k3), In::F(phi0)]);
             for s in [0.0, 2.0, -3.25, 40.0, NAN] {
-                let mut inp = head.clone();
-                inp.push(In::F(s));
+                let inp = with_arg(&head, s);
                 let st = T::of(s);
                 let r = fr.and_then(|f| f.orientation(st).map(orientation_bits).map_err(code));
-                cases.push(Case {
-                    op: "frame_orientation",
-                    inp: enc::<T>(&inp),
-                    res: r,
-                });
+                cases.push(case::<T>("frame_orientation", &inp, r));
                 let r = fr.and_then(|f| f.loading(st).map(loading_bits).map_err(code));
-                cases.push(Case {
-                    op: "frame_loading",
-                    inp: enc::<T>(&inp),
-                    res: r,
-                });
+                cases.push(case::<T>("frame_loading", &inp, r));
                 let r = fr.and_then(|f| {
                     let p = f.sample(st, FrameWant::ALL).map_err(code)?;
                     let z = T::ZERO;
@@ -572,31 +529,16 @@ fn frame_cases<T: Prec>(cases: &mut Vec<Case>) {
                     v.push(b(p.zeta.is_some() && p.frenet.is_some()));
                     Ok(v)
                 });
-                cases.push(Case {
-                    op: "frame_sample",
-                    inp: enc::<T>(&inp),
-                    res: r,
-                });
+                cases.push(case::<T>("frame_sample", &inp, r));
             }
             for list in [&[0.0, 2.0, -3.25][..], &[1.0, NAN][..]] {
-                let mut inp = head.clone();
-                inp.push(In::I(list.len() as u64));
-                inp.extend(list.iter().map(|s| In::F(*s)));
+                let inp = with_list(&head, list);
                 let r = fr.and_then(|f| {
-                    if list.iter().any(|x| !T::of(*x).is_finite()) {
-                        return Err(code(elastica::EvalError::NotFinite));
-                    }
-                    let mut o = vec![];
-                    for s in list {
-                        o.extend(orientation_bits(f.orientation(T::of(*s)).map_err(code)?));
-                    }
-                    Ok(o)
+                    batch_bits(list, not_finite, |s| {
+                        f.orientation(s).map(orientation_bits).map_err(code)
+                    })
                 });
-                cases.push(Case {
-                    op: "frame_orientations",
-                    inp: enc::<T>(&inp),
-                    res: r,
-                });
+                cases.push(case::<T>("frame_orientations", &inp, r));
             }
         }
     }
@@ -622,6 +564,7 @@ fn state_bits<T: Prec>(s: WorldState<T>) -> Vec<u64> {
 }
 
 fn world_cases<T: Prec>(cases: &mut Vec<Case>) {
+    let not_finite = code(elastica::WorldError::NotFinite);
     let w = |k: [f64; 2], p, t, d1, f, m| World { k, p, t, d1, f, m };
     let states = [
         w(
@@ -731,62 +674,28 @@ fn world_cases<T: Prec>(cases: &mut Vec<Case>) {
             v.push(b(r.params().is_some()));
             v
         });
-        cases.push(Case {
-            op: "world_params",
-            inp: enc::<T>(&head),
-            res: r,
-        });
+        cases.push(case::<T>("world_params", &head, r));
         for s in [0.0, 0.15, -0.3, 2.5, NAN] {
-            let mut inp = head.clone();
-            inp.push(In::F(s));
+            let inp = with_arg(&head, s);
             let r = rod.and_then(|r| r.position(T::of(s)).map(|p| bits(&p)).map_err(code));
-            cases.push(Case {
-                op: "world_position",
-                inp: enc::<T>(&inp),
-                res: r,
-            });
+            cases.push(case::<T>("world_position", &inp, r));
             let r = rod.and_then(|r| r.state(T::of(s)).map(state_bits).map_err(code));
-            cases.push(Case {
-                op: "world_state",
-                inp: enc::<T>(&inp),
-                res: r,
-            });
+            cases.push(case::<T>("world_state", &inp, r));
         }
         for list in [&[0.0, 0.15, -0.3][..], &[0.1, INF][..]] {
-            let mut inp = head.clone();
-            inp.push(In::I(list.len() as u64));
-            inp.extend(list.iter().map(|s| In::F(*s)));
-            let finite = list.iter().all(|x| T::of(*x).is_finite());
+            let inp = with_list(&head, list);
             let r = rod.and_then(|r| {
-                if !finite {
-                    return Err(code(elastica::WorldError::NotFinite));
-                }
-                let mut o = vec![];
-                for s in list {
-                    o.extend(bits(&r.position(T::of(*s)).map_err(code)?));
-                }
-                Ok(o)
+                batch_bits(list, not_finite, |s| {
+                    r.position(s).map(|p| bits(&p)).map_err(code)
+                })
             });
-            cases.push(Case {
-                op: "world_positions",
-                inp: enc::<T>(&inp),
-                res: r,
-            });
+            cases.push(case::<T>("world_positions", &inp, r));
             let r = rod.and_then(|r| {
-                if !finite {
-                    return Err(code(elastica::WorldError::NotFinite));
-                }
-                let mut o = vec![];
-                for s in list {
-                    o.extend(state_bits(r.state(T::of(*s)).map_err(code)?));
-                }
-                Ok(o)
+                batch_bits(list, not_finite, |s| {
+                    r.state(s).map(state_bits).map_err(code)
+                })
             });
-            cases.push(Case {
-                op: "world_states",
-                inp: enc::<T>(&inp),
-                res: r,
-            });
+            cases.push(case::<T>("world_states", &inp, r));
         }
     }
 }

@@ -45,27 +45,20 @@ static int untouched(const void *p, size_t n) {
     return 1;
 }
 
-static double f64_of(uint64_t b) {
-    double v;
-    memcpy(&v, &b, sizeof v);
-    return v;
-}
-static uint64_t bits_f64(double v) {
-    uint64_t b;
-    memcpy(&b, &v, sizeof b);
-    return b;
-}
-static float f32_of(uint64_t b) {
-    uint32_t w = (uint32_t)b;
-    float v;
-    memcpy(&v, &w, sizeof v);
-    return v;
-}
-static uint64_t bits_f32(float v) {
-    uint32_t w;
-    memcpy(&w, &v, sizeof w);
-    return w;
-}
+/* `static To name(From x)`: the bits of x as a To (of the same size). */
+#define BIT_CAST(name, To, From)  \
+    static To name(From x) {      \
+        To v;                     \
+        memcpy(&v, &x, sizeof v); \
+        return v;                 \
+    }
+BIT_CAST(f64_of, double, uint64_t)
+BIT_CAST(bits_f64, uint64_t, double)
+BIT_CAST(f32_of_word, float, uint32_t)
+BIT_CAST(f32_word, uint32_t, float)
+/* A pool word holds a float in its low 32 bits. */
+static float f32_of(uint64_t b) { return f32_of_word((uint32_t)b); }
+static uint64_t bits_f32(float v) { return f32_word(v); }
 
 #define PASTE(a, b) a##b
 #define XPASTE(a, b) PASTE(a, b)
