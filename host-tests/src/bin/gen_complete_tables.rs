@@ -209,21 +209,15 @@ fn best_fit(
     panic!("no fit for c = {c}, h = {h}");
 }
 
-/// The pieces: (first cell, cells) aligned groups of the 1/64 grid.
-fn pieces() -> Vec<(u32, u32)> {
+/// Consecutive aligned groups of the `cells` cells of the 1/64 grid, as (first cell, cells):
+/// from each first cell the widest power of two w ≤ 32 such that the group is aligned, within
+/// the cells and `fits(first cell, w)`, else w = 1.
+fn aligned_pieces(cells: u32, fits: impl Fn(u32, u32) -> bool) -> Vec<(u32, u32)> {
     let mut out = Vec::new();
     let mut cell = 0;
-    while cell < CELLS {
+    while cell < cells {
         let mut w = 32;
-        loop {
-            let aligned = cell % w == 0 && cell + w <= CELLS;
-            // do not straddle the m = 1/2 switch of the t formula
-            let no_straddle = cell >= MC_CELL || cell + w <= MC_CELL;
-            let c = (cell as f64 + w as f64 / 2.0) / GRID as f64;
-            let h = w as f64 / (2.0 * GRID as f64);
-            if w == 1 || (aligned && no_straddle && (1.0 - c) >= RATIO * h) {
-                break;
-            }
+        while !(w == 1 || (cell % w == 0 && cell + w <= cells && fits(cell, w))) {
             w /= 2;
         }
         out.push((cell, w));
@@ -232,26 +226,25 @@ fn pieces() -> Vec<(u32, u32)> {
     out
 }
 
+/// The pieces: (first cell, cells) aligned groups of the 1/64 grid.
+fn pieces() -> Vec<(u32, u32)> {
+    aligned_pieces(CELLS, |cell, w| {
+        // do not straddle the m = 1/2 switch of the t formula
+        let no_straddle = cell >= MC_CELL || cell + w <= MC_CELL;
+        let c = (cell as f64 + w as f64 / 2.0) / GRID as f64;
+        let h = w as f64 / (2.0 * GRID as f64);
+        no_straddle && (1.0 - c) >= RATIO * h
+    })
+}
+
 /// The pieces of the negative side m ∈ [−1, 0): (first cell, cells) aligned groups of the
 /// 1/64 grid of u = −m.
 fn neg_pieces() -> Vec<(u32, u32)> {
-    let mut out = Vec::new();
-    let mut cell = 0;
-    while cell < NEG_CELLS {
-        let mut w = 32;
-        loop {
-            let aligned = cell % w == 0 && cell + w <= NEG_CELLS;
-            let c = -(cell as f64 + w as f64 / 2.0) / GRID as f64;
-            let h = w as f64 / (2.0 * GRID as f64);
-            if w == 1 || (aligned && (1.0 - c) >= RATIO_NEG * h) {
-                break;
-            }
-            w /= 2;
-        }
-        out.push((cell, w));
-        cell += w;
-    }
-    out
+    aligned_pieces(NEG_CELLS, |cell, w| {
+        let c = -(cell as f64 + w as f64 / 2.0) / GRID as f64;
+        let h = w as f64 / (2.0 * GRID as f64);
+        (1.0 - c) >= RATIO_NEG * h
+    })
 }
 
 fn lit(x: f64) -> String {
