@@ -284,6 +284,23 @@ def breakdown(path, CATS=CATS):
     return acc, totals
 
 
+def breakdown_table(rows, cats, rest, case):
+    """The lines of a breakdown table: instructions per point, share and × sin_cos in f32 and
+    f64, one row per category of `cats` (from `breakdown`), then `rest`, then the total of
+    `case`; `rows` are (precision, per-category costs, total, calls)."""
+    L = ["| part | f32 | share | × sin_cos | f64 | share | × sin_cos |", "|---|---:|---:|---:|---:|---:|---:|"]
+    for i, lab in enumerate([c[0] for c in cats] + [rest]):
+        key = i if i < len(cats) else None
+        cells = []
+        for p, acc, tot, calls in rows:
+            v = acc[key] / calls
+            cells.append(f"{v:,.0f} | {100 * acc[key] / tot:.1f} % | {v / unit[p]:.2f}")
+        L.append(f"| {lab} | " + " | ".join(cells) + " |")
+    cells = [f"**{tot / calls:,.0f}** | 100 % | **{tot / calls / unit[p]:.2f}**" for p, acc, tot, calls in rows]
+    L.append(f"| **total ({case})** | " + " | ".join(cells) + " |")
+    return L
+
+
 def section():
     rows = []
     for p in ("f32", "f64"):
@@ -303,20 +320,7 @@ def section():
         "assigned to its part; code inlined from `theta.rs` counts for the series). "
         "Instructions per point; × is the ratio to one libm sin_cos of the same precision.\n"
     )
-    L.append("| part | f32 | share | × sin_cos | f64 | share | × sin_cos |")
-    L.append("|---|---:|---:|---:|---:|---:|---:|")
-    labels = [c[0] for c in CATS] + [REST]
-    for i, lab in enumerate(labels):
-        key = i if i < len(CATS) else None
-        cells = []
-        for p, acc, tot, calls in rows:
-            v = acc[key] / calls
-            cells.append(f"{v:,.0f} | {100 * acc[key] / tot:.1f} % | {v / unit[p]:.2f}")
-        L.append(f"| {lab} | " + " | ".join(cells) + " |")
-    cells = []
-    for p, acc, tot, calls in rows:
-        cells.append(f"**{tot / calls:,.0f}** | 100 % | **{tot / calls / unit[p]:.2f}**")
-    L.append("| **total (rod_position)** | " + " | ".join(cells) + " |")
+    L.extend(breakdown_table(rows, CATS, REST, "rod_position"))
     L.append("")
 
     def ns(p, c):
@@ -387,18 +391,8 @@ def frame_section():
         "`RodFrame::sample(s, FrameWant::ALL)` on the same rod and arcs (position, tangent, "
         "frame, ζ, Frenet, loading), split the same way:\n"
     )
-    L.append("| part | f32 | share | × sin_cos | f64 | share | × sin_cos |")
-    L.append("|---|---:|---:|---:|---:|---:|---:|")
-    labels = [c[0] for c in FRAME_CATS] + ["rest: quaternion → frame, tangent, loading, loop"]
-    for i, lab in enumerate(labels):
-        key = i if i < len(FRAME_CATS) else None
-        cells = []
-        for p, acc, tot, calls in rows:
-            v = acc[key] / calls
-            cells.append(f"{v:,.0f} | {100 * acc[key] / tot:.1f} % | {v / unit[p]:.2f}")
-        L.append(f"| {lab} | " + " | ".join(cells) + " |")
-    cells = [f"**{tot / calls:,.0f}** | 100 % | **{tot / calls / unit[p]:.2f}**" for p, acc, tot, calls in rows]
-    L.append("| **total (frame_sample_all)** | " + " | ".join(cells) + " |")
+    rest = "rest: quaternion → frame, tangent, loading, loop"
+    L.extend(breakdown_table(rows, FRAME_CATS, rest, "frame_sample_all"))
     L.append("")
     for p, acc, tot, calls in rows:
         L.append(f"- {p}: Carlson calls per point (callgrind call counts): "
