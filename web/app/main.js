@@ -106,6 +106,79 @@ function parseNum(s) {
   return Number.isFinite(x) ? x : null;
 }
 
+// The result of the kernel call `call()` (an object, never null), or null after showing its
+// KernelError, with `note` appended, in the message line.
+function orKernelError(call, note = '') {
+  try {
+    return call();
+  } catch (err) {
+    if (!(err instanceof KernelError)) throw err;
+    message(`${err.message}${note}`, 'error');
+    return null;
+  }
+}
+
+// K0, K3 and the length L ∈ [lmin, lmax] of a rod panel: [key, label, min, max, step].
+const rodScalars = (lmin, lmax) => [
+  ['k0', 'K0 bending stiffness (N·m²)', 0.001, 0.2, 0.001],
+  ['k3', 'K3 twisting stiffness (N·m²)', 0.001, 0.2, 0.001],
+  ['length', 'length L (m)', lmin, lmax, 0.001],
+];
+
+// The vectors of the world and bvp panels: [key, label, slider range].
+const WORLD_VECTORS = [
+  ['position', 'base position (m)'],
+  ['tangent', 'base tangent (normalized)'],
+  ['d1', 'base d1 (made ⟂ tangent, unit)'],
+  ['force', 'internal force F (N)', 1],
+  ['moment', 'internal moment M at the base (N·m)', 0.1],
+];
+const BVP_VECTORS = [
+  ['position', 'base position (m)'],
+  ['tangent', 'base tangent'],
+  ['d1', 'base d1'],
+  ['tip', 'tip position (m)', 0.4],
+  ['tipTangent', 'tip tangent (clamped)'],
+  ['tipD1', 'tip d1 (clamped)'],
+];
+
+// The fields of a panel, in order: the `scalars` ([key, label, min, max, step]), then the
+// `vectors` ([key, label, slider range]). `fields[key]` is the field of `current()[key]`, with
+// id `${prefix}-${key}` in `parent`; an edit tries `apply({ ...current(), [key]: v })` (false: the
+// candidate was refused, the field is marked invalid); `explain`: an unparsable entry also says
+// why in the message line.
+function panelFields(parent, prefix, fields, current, apply, explain, scalars, vectors) {
+  const scalar = (key, label, min, max, step) => {
+    fields[key] = new Scalar(parent, {
+      id: `${prefix}-${key}`, label, min, max, step, value: current()[key],
+      onInput: (v) => apply({ ...current(), [key]: v }),
+      onCommit: (s) => {
+        const v = parseNum(s);
+        if (v === null || !apply({ ...current(), [key]: v })) {
+          fields[key].invalid();
+          if (v === null && explain) message(`${label}: not a finite number`, 'error');
+        }
+      },
+    });
+  };
+  const vector = (key, label, slider) => {
+    fields[key] = new Vector(parent, {
+      id: `${prefix}-${key}`, label, value: current()[key], slider,
+      onInput: (v) => apply({ ...current(), [key]: v }),
+      onCommit: (s) => {
+        const v = s.map(parseNum);
+        const unparsed = v.some((x) => x === null);
+        if (unparsed || !apply({ ...current(), [key]: v })) {
+          fields[key].invalid();
+          if (unparsed && explain) message(`${label}: three finite numbers`, 'error');
+        }
+      },
+    });
+  };
+  for (const spec of scalars) scalar(...spec);
+  for (const spec of vectors) vector(...spec);
+}
+
 function message(text, kind = 'error') {
   const m = $('message');
   m.textContent = text;
@@ -153,14 +226,8 @@ async function main() {
   const cf = $('canonical-fields');
   const C = {};
   const tryCanonical = (cand, note = '') => {
-    let info;
-    try {
-      info = k.rod(cand.lambda, cand.tp, cand.a, cand.k0k3, cand.phiE0, cand.f32);
-    } catch (err) {
-      if (!(err instanceof KernelError)) throw err;
-      message(err.message, 'error');
-      return false;
-    }
+    const info = orKernelError(() => k.rod(cand.lambda, cand.tp, cand.a, cand.k0k3, cand.phiE0, cand.f32));
+    if (info === null) return false;
     Object.assign(state.canonical, cand);
     state.info = info;
     message(note, 'note');
@@ -326,14 +393,9 @@ async function main() {
       message('the length must be > 0', 'error');
       return false;
     }
-    let info;
-    try {
-      info = k.world(cand.k0, cand.k3, cand.position, fr.tangent, fr.d1, cand.force, cand.moment);
-    } catch (err) {
-      if (!(err instanceof KernelError)) throw err;
-      message(err.message, 'error');
-      return false;
-    }
+    const info = orKernelError(
+      () => k.world(cand.k0, cand.k3, cand.position, fr.tangent, fr.d1, cand.force, cand.moment));
+    if (info === null) return false;
     Object.assign(state.world, cand);
     state.worldInfo = info;
     message('');
@@ -341,40 +403,7 @@ async function main() {
     drawWorld();
     return true;
   };
-  const worldScalar = (key, label, min, max, step) => {
-    W[key] = new Scalar(wf, {
-      id: `w-${key}`, label, min, max, step, value: state.world[key],
-      onInput: (v) => tryWorld({ ...state.world, [key]: v }),
-      onCommit: (s) => {
-        const v = parseNum(s);
-        if (v === null || !tryWorld({ ...state.world, [key]: v })) {
-          W[key].invalid();
-          if (v === null) message(`${label}: not a finite number`, 'error');
-        }
-      },
-    });
-  };
-  const worldVector = (key, label, slider) => {
-    W[key] = new Vector(wf, {
-      id: `w-${key}`, label, value: state.world[key], slider,
-      onInput: (v) => tryWorld({ ...state.world, [key]: v }),
-      onCommit: (s) => {
-        const v = s.map(parseNum);
-        if (v.some((x) => x === null)) {
-          W[key].invalid();
-          message(`${label}: three finite numbers`, 'error');
-        } else if (!tryWorld({ ...state.world, [key]: v })) W[key].invalid();
-      },
-    });
-  };
-  worldScalar('k0', 'K0 bending stiffness (N·m²)', 0.001, 0.2, 0.001);
-  worldScalar('k3', 'K3 twisting stiffness (N·m²)', 0.001, 0.2, 0.001);
-  worldScalar('length', 'length L (m)', 0.01, 2, 0.001);
-  worldVector('position', 'base position (m)');
-  worldVector('tangent', 'base tangent (normalized)');
-  worldVector('d1', 'base d1 (made ⟂ tangent, unit)');
-  worldVector('force', 'internal force F (N)', 1);
-  worldVector('moment', 'internal moment M at the base (N·m)', 0.1);
+  panelFields(wf, 'w', W, () => state.world, tryWorld, true, rodScalars(0.01, 2), WORLD_VECTORS);
 
   function drawWorldRod(L, withHandle) {
     const n = 400;
@@ -434,15 +463,10 @@ async function main() {
       message('tangents must be non-zero and each d1 not parallel to its tangent', 'error');
       return false;
     }
-    let info;
-    try {
-      info = k.bvp(cand.k0, cand.k3, cand.length,
-        { position: cand.position, ...b }, { position: cand.tip, ...t }, cand.pinned);
-    } catch (err) {
-      if (!(err instanceof KernelError)) throw err;
-      message(`${err.message} (the last solved rod is kept)`, 'error');
-      return false;
-    }
+    const info = orKernelError(() => k.bvp(cand.k0, cand.k3, cand.length,
+      { position: cand.position, ...b }, { position: cand.tip, ...t }, cand.pinned),
+    ' (the last solved rod is kept)');
+    if (info === null) return false;
     Object.assign(state.bvp, cand);
     state.bvpInfo = info;
     lastGoodTip = [...cand.tip];
@@ -451,35 +475,7 @@ async function main() {
     drawBvp();
     return true;
   };
-  const bvpScalar = (key, label, min, max, step) => {
-    B[key] = new Scalar(bf, {
-      id: `b-${key}`, label, min, max, step, value: state.bvp[key],
-      onInput: (v) => tryBvp({ ...state.bvp, [key]: v }),
-      onCommit: (s) => {
-        const v = parseNum(s);
-        if (v === null || !tryBvp({ ...state.bvp, [key]: v })) B[key].invalid();
-      },
-    });
-  };
-  const bvpVector = (key, label, slider) => {
-    B[key] = new Vector(bf, {
-      id: `b-${key}`, label, value: state.bvp[key], slider,
-      onInput: (v) => tryBvp({ ...state.bvp, [key]: v }),
-      onCommit: (s) => {
-        const v = s.map(parseNum);
-        if (v.some((x) => x === null) || !tryBvp({ ...state.bvp, [key]: v })) B[key].invalid();
-      },
-    });
-  };
-  bvpScalar('k0', 'K0 bending stiffness (N·m²)', 0.001, 0.2, 0.001);
-  bvpScalar('k3', 'K3 twisting stiffness (N·m²)', 0.001, 0.2, 0.001);
-  bvpScalar('length', 'length L (m)', 0.05, 1, 0.001);
-  bvpVector('position', 'base position (m)');
-  bvpVector('tangent', 'base tangent');
-  bvpVector('d1', 'base d1');
-  bvpVector('tip', 'tip position (m)', 0.4);
-  bvpVector('tipTangent', 'tip tangent (clamped)');
-  bvpVector('tipD1', 'tip d1 (clamped)');
+  panelFields(bf, 'b', B, () => state.bvp, tryBvp, false, rodScalars(0.05, 1), BVP_VECTORS);
   {
     const lab = document.createElement('label');
     lab.innerHTML = '<input type="checkbox" id="b-pinned"> pinned tip (free to turn, zero tip moment)';
