@@ -55,15 +55,21 @@ fn grid(rod: &Rod<f64>, periods: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// [`residuals`] of `rod` at `ss` asserted below `tol` (equations, finite differences) and
+/// `unit_tol` (||t| − 1|); `what` names the rod in the message.
+fn assert_residuals(rod: &Rod<f64>, ss: &[f64], tol: f64, unit_tol: f64, what: &str) {
+    let (eq, fd, unit) = residuals(rod, ss);
+    assert!(
+        eq < tol && fd < tol && unit < unit_tol,
+        "{what}: residual {eq:e}, fd {fd:e}, unit {unit:e}"
+    );
+}
+
 fn check_residual(l: f64, t: f64, a: f64) {
     let rod = Rod::new(l, t, a).unwrap_or_else(|e| panic!("({l},{t},{a}): {e}"));
     let ss = grid(&rod, 2.5, 97);
-    let (eq, fd, unit) = residuals(&rod, &ss);
-    assert!(
-        eq < 1e-7 && fd < 1e-7 && unit < 1e-13,
-        "({l},{t},{a}): residual {eq:e}, fd {fd:e}, unit {unit:e}, consts {:?}",
-        rod.constants()
-    );
+    let what = format!("({l},{t},{a}) consts {:?}", rod.constants());
+    assert_residuals(&rod, &ss, 1e-7, 1e-13, &what);
 }
 
 #[test]
@@ -113,11 +119,7 @@ fn homoclinic_exact() {
     assert!((c.u3 - (4.0 - 0.25)).abs() < 1e-15);
     assert_eq!(c.s_per, None);
     let ss: Vec<f64> = (0..50).map(|i| -30.0 + 1.2 * i as f64).collect();
-    let (eq, fd, unit) = residuals(&rod, &ss);
-    assert!(
-        eq < 1e-7 && fd < 1e-7 && unit < 1e-13,
-        "{eq:e} {fd:e} {unit:e}"
-    );
+    assert_residuals(&rod, &ss, 1e-7, 1e-13, "homoclinic");
     // φ̇ ≡ λ/2 (ERRATA B5)
     let p = rod.cylindrical(3.0).unwrap();
     assert!((p.phi.unwrap() - 0.75).abs() < 1e-15);
@@ -161,11 +163,7 @@ fn circles_and_helices() {
         let z = rod.position(s_turn).unwrap()[2];
         assert!((z.abs() - pz.abs()).abs() < 1e-12, "pitch {z} vs {pz}");
         let ss: Vec<f64> = (0..20).map(|i| 0.7 * i as f64 - 5.0).collect();
-        let (eq, fd, unit) = residuals(&rod, &ss);
-        assert!(
-            eq < 1e-7 && fd < 1e-7 && unit < 1e-13,
-            "{eq:e} {fd:e} {unit:e}"
-        );
+        assert_residuals(&rod, &ss, 1e-7, 1e-13, &format!("helix ({r0}, {pz}, {sg})"));
     }
 }
 
@@ -190,11 +188,7 @@ fn straight_rods() {
         let c = rod.constants();
         assert!(c.u3 < 1e-2, "{c:?}");
         let ss = grid(&rod, 2.0, 31);
-        let (eq, fd, unit) = residuals(&rod, &ss);
-        assert!(
-            eq < 1e-6 && fd < 1e-6 && unit < 1e-12,
-            "{e}: {eq:e} {fd:e} {unit:e} {c:?}"
-        );
+        assert_residuals(&rod, &ss, 1e-6, 1e-12, &format!("{e} {c:?}"));
     }
 }
 
@@ -212,11 +206,7 @@ fn planar_elastica() {
             assert!(p[1].abs() < 1e-12, "{a} {s} {p:?}");
         }
         let ss = grid(&rod, 2.5, 41);
-        let (eq, fd, unit) = residuals(&rod, &ss);
-        assert!(
-            eq < 1e-6 && fd < 1e-6 && unit < 1e-13,
-            "{a}: {eq:e} {fd:e} {unit:e}"
-        );
+        assert_residuals(&rod, &ss, 1e-6, 1e-13, &format!("{a}"));
     }
     // non-inflexional: a > 2: roots (0, a−2, a+2), m = 4/(2+a), φ ≡ 0 (ERRATA B12)
     for a in [2.5f64, 4.0] {

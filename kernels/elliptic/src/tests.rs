@@ -126,6 +126,23 @@ fn carlson_symmetry_homogeneity() {
     close64(carlson_rf(z, y, y).unwrap(), carlson_rc(z, y).unwrap(), 3.0);
 }
 
+/// The triples (a, b, c) of `set`, in order, with at most one zero and c ≠ 0 (the arguments
+/// of finite R_F, R_D).
+fn carlson_triples<T: Real>(set: &[T]) -> std::vec::Vec<(T, T, T)> {
+    let mut v = std::vec::Vec::new();
+    for &a in set {
+        for &b in set {
+            for &c in set {
+                let zeros = [a, b, c].iter().filter(|&&x| x == T::ZERO).count();
+                if zeros <= 1 && c != T::ZERO {
+                    v.push((a, b, c));
+                }
+            }
+        }
+    }
+    v
+}
+
 #[test]
 fn carlson_extremes_and_iteration_caps() {
     // widely different magnitudes: R_F(0, y, z), z ≫ y: ln(16 z/y)/(2√z)
@@ -155,40 +172,32 @@ fn carlson_extremes_and_iteration_caps() {
         f64::MAX / 8.0,
     ];
     let mut worst = [0u32; 3];
-    for &a in &big {
-        for &b in &big {
-            for &c in &big {
-                let zeros = (a == 0.0) as u8 + (b == 0.0) as u8 + (c == 0.0) as u8;
-                if zeros > 1 || c == 0.0 {
-                    continue;
-                }
-                let w = [
-                    crate::carlson_rf::rf_n(a, b, c).1,
-                    crate::carlson_rd::rd_n(a, b, c).1,
-                    crate::carlson_rj::rj_pos_n(a, b, c, b.max(1e-300))
-                        .1
-                        .max(crate::carlson_rj::rj_pos_n(b, c, 1.0, a.max(1e-300)).1),
-                ];
-                // R_D, R_J with two arguments ≪ 2^-2000 × the largest are outside the
-                // documented range (no scaling holds them); only R_F has a limit form there.
-                let hopeless = (a == 0.0 || a == 5e-324 || b == 0.0 || b == 5e-324)
-                    && (c == 0.0 || c == 5e-324 || a == 5e-324 || b == 5e-324)
-                    && (a.max(b).max(c) > 1e200);
-                let w = if hopeless { [w[0], 0, 0] } else { w };
-                if w.iter().any(|&v| v > 16) {
-                    std::println!("slow: {a:e} {b:e} {c:e}: {w:?}");
-                }
-                for i in 0..3 {
-                    worst[i] = worst[i].max(w[i]);
-                }
-                let v = crate::raw::carlson_rf(a, b, c);
-                assert!(!v.is_nan(), "rf({a:e},{b:e},{c:e})");
-                assert!(
-                    !crate::raw::carlson_rd(a, b, c).is_nan(),
-                    "rd({a:e},{b:e},{c:e})"
-                );
-            }
+    for (a, b, c) in carlson_triples(&big) {
+        let w = [
+            crate::carlson_rf::rf_n(a, b, c).1,
+            crate::carlson_rd::rd_n(a, b, c).1,
+            crate::carlson_rj::rj_pos_n(a, b, c, b.max(1e-300))
+                .1
+                .max(crate::carlson_rj::rj_pos_n(b, c, 1.0, a.max(1e-300)).1),
+        ];
+        // R_D, R_J with two arguments ≪ 2^-2000 × the largest are outside the
+        // documented range (no scaling holds them); only R_F has a limit form there.
+        let hopeless = (a == 0.0 || a == 5e-324 || b == 0.0 || b == 5e-324)
+            && (c == 0.0 || c == 5e-324 || a == 5e-324 || b == 5e-324)
+            && (a.max(b).max(c) > 1e200);
+        let w = if hopeless { [w[0], 0, 0] } else { w };
+        if w.iter().any(|&v| v > 16) {
+            std::println!("slow: {a:e} {b:e} {c:e}: {w:?}");
         }
+        for i in 0..3 {
+            worst[i] = worst[i].max(w[i]);
+        }
+        let v = crate::raw::carlson_rf(a, b, c);
+        assert!(!v.is_nan(), "rf({a:e},{b:e},{c:e})");
+        assert!(
+            !crate::raw::carlson_rd(a, b, c).is_nan(),
+            "rd({a:e},{b:e},{c:e})"
+        );
     }
     let lin64 = crate::carlson_rj::rj_pos_n(1.0f64, 1.0, 1.0, 1.15e18).1;
     let lin64b = crate::carlson_rj::rj_pos_n(0.0f64, 1e-300, 1.0, 1.15e18).1;
@@ -197,28 +206,20 @@ fn carlson_extremes_and_iteration_caps() {
     assert!(worst.iter().all(|&w| w < f64::CARLSON_ITERS), "{worst:?}");
     let big32 = [0.0f32, 1e-45, 1e-38, 1e-20, 1.0, 1e20, f32::MAX / 8.0];
     let mut worst = [0u32; 3];
-    for &a in &big32 {
-        for &b in &big32 {
-            for &c in &big32 {
-                let zeros = (a == 0.0) as u8 + (b == 0.0) as u8 + (c == 0.0) as u8;
-                if zeros > 1 || c == 0.0 {
-                    continue;
-                }
-                worst[0] = worst[0].max(crate::carlson_rf::rf_n(a, b, c).1);
-                let tiny = |v: f32| v == 0.0 || v == 1e-45;
-                let hopeless =
-                    (tiny(a) as u8 + tiny(b) as u8 + tiny(c) as u8) >= 2 && a.max(b).max(c) >= 1e20;
-                if hopeless {
-                    continue;
-                }
-                worst[1] = worst[1].max(crate::carlson_rd::rd_n(a, b, c).1);
-                worst[2] = worst[2].max(
-                    crate::carlson_rj::rj_pos_n(a, b, c, b.max(1e-38))
-                        .1
-                        .max(crate::carlson_rj::rj_pos_n(b, c, 1.0, a.max(1e-38)).1),
-                );
-            }
+    for (a, b, c) in carlson_triples(&big32) {
+        worst[0] = worst[0].max(crate::carlson_rf::rf_n(a, b, c).1);
+        let tiny = |v: f32| v == 0.0 || v == 1e-45;
+        let hopeless =
+            (tiny(a) as u8 + tiny(b) as u8 + tiny(c) as u8) >= 2 && a.max(b).max(c) >= 1e20;
+        if hopeless {
+            continue;
         }
+        worst[1] = worst[1].max(crate::carlson_rd::rd_n(a, b, c).1);
+        worst[2] = worst[2].max(
+            crate::carlson_rj::rj_pos_n(a, b, c, b.max(1e-38))
+                .1
+                .max(crate::carlson_rj::rj_pos_n(b, c, 1.0, a.max(1e-38)).1),
+        );
     }
     // p ≫ x, y, z just below the asymptotic threshold: the linear worst case of R_J
     let lin32 = crate::carlson_rj::rj_pos_n(1.0f32, 1.0, 1.0, 2.6e8).1;

@@ -69,6 +69,12 @@ fn random_state(g: &mut Rng) -> State {
     (k, g.vec(1.0), t, d1, g.vec(2.0), g.vec(2.0))
 }
 
+/// A random state ([`random_state`]) and its world rod.
+fn random_rod(g: &mut Rng) -> (WorldRod<f64>, State) {
+    let st @ (k, r0, t, d1, f, m) = random_state(g);
+    (WorldRod::from_state(k, r0, t, Some(d1), f, m).unwrap(), st)
+}
+
 /// state(0) gives back the input, in f64 and f32 (position and loads exactly, the frame to a
 /// few ε).
 fn state0_reproduces<T: Real>() -> f64 {
@@ -136,8 +142,7 @@ fn kirchhoff_residual(rod: &WorldRod<f64>, k: Stiffness<f64>, span: f64) -> f64 
 fn kirchhoff_equations_hold_along_random_rods() {
     let mut g = Rng(0x1234_5678_9ABC_DEF1);
     for i in 0..60 {
-        let (k, r0, t, d1, f, m) = random_state(&mut g);
-        let rod = WorldRod::from_state(k, r0, t, Some(d1), f, m).unwrap();
+        let (rod, (k, ..)) = random_rod(&mut g);
         // residual O(h²) with h = 1e-4·span: curvature scale |M|/K0 ≲ 7
         let res = kirchhoff_residual(&rod, k, 3.0);
         assert!(
@@ -495,8 +500,7 @@ fn typed_errors() {
 fn s_star_matches_u_and_sign() {
     let mut g = Rng(7);
     for _ in 0..200 {
-        let (k, r0, t, d1, f, m) = random_state(&mut g);
-        let rod = WorldRod::from_state(k, r0, t, Some(d1), f, m).unwrap();
+        let (rod, (k, _, t, _, f, m)) = random_rod(&mut g);
         let (l, tp, a) = rod.params().unwrap();
         let s = rod.s_offset().unwrap();
         let c = Rod::new(l, tp, a).unwrap();

@@ -227,6 +227,23 @@ fn outside_unit_f32() {
     outside_unit::<f32>();
 }
 
+/// The largest difference (ulps of the full value) between `p.sncndn` and `full`, the same fast
+/// path with all its terms, at 50 points of u over two periods.
+fn ulps_from_full<T: Real>(p: &JacobiParam<T>, full: fn(&JacobiParam<T>, T) -> SnCnDn<T>) -> f64 {
+    let k = p.quarter_period().to_f64();
+    let mut worst = 0.0f64;
+    for j in 0..50 {
+        let u = T::c(-2.0 * k + 4.0 * k * j as f64 / 49.0 + 1e-3);
+        let a = p.sncndn(u);
+        let b = full(p, u);
+        for (x, y) in [(a.sn, b.sn), (a.cn, b.cn), (a.dn, b.dn)] {
+            let d = (x - y).abs().to_f64() / (y.abs().to_f64() * T::EPS.to_f64());
+            worst = worst.max(d);
+        }
+    }
+    worst
+}
+
 /// The per-m term count of the hyperbolic fast path drops only terms below ε/32: the
 /// truncated evaluation agrees with all three terms to within a fraction of an ulp.
 fn truncation_harmless<T: Real>() {
@@ -248,16 +265,7 @@ fn truncation_harmless<T: Real>() {
             continue;
         }
         levels[usize::from(p.nterms)] = true;
-        let k = p.quarter_period().to_f64();
-        for j in 0..50 {
-            let u = T::c(-2.0 * k + 4.0 * k * j as f64 / 49.0 + 1e-3);
-            let a = p.sncndn(u);
-            let b = fast::hyp::<T, 3>(&p, u);
-            for (x, y) in [(a.sn, b.sn), (a.cn, b.cn), (a.dn, b.dn)] {
-                let d = (x - y).abs().to_f64() / (y.abs().to_f64() * T::EPS.to_f64());
-                worst = worst.max(d);
-            }
-        }
+        worst = worst.max(ulps_from_full(&p, fast::hyp::<T, 3>));
     }
     // f32 never needs the y³ terms (p^7.5 ≤ e^(−7.5π) is below its ε/32).
     let f64p = T::FORMAT == Format::Binary64;
@@ -274,16 +282,7 @@ fn trig_truncation_harmless<T: Real>() {
         let m = 0.5 * 10f64.powf(-12.0 * i as f64 / 59.0);
         let p = JacobiParam::from_m(T::c(m)).unwrap();
         levels[usize::from(p.nterms)] = true;
-        let k = p.quarter_period().to_f64();
-        for j in 0..50 {
-            let u = T::c(-2.0 * k + 4.0 * k * j as f64 / 49.0 + 1e-3);
-            let a = p.sncndn(u);
-            let b = fast::trig::<T, 6>(&p, u);
-            for (x, y) in [(a.sn, b.sn), (a.cn, b.cn), (a.dn, b.dn)] {
-                let d = (x - y).abs().to_f64() / (y.abs().to_f64() * T::EPS.to_f64());
-                worst = worst.max(d);
-            }
-        }
+        worst = worst.max(ulps_from_full(&p, fast::trig::<T, 6>));
     }
     assert!(levels[2] && levels[3], "{levels:?}");
     assert!(worst <= 1.0, "truncated vs full: {worst} ulp");
