@@ -98,44 +98,34 @@ const TAB: [RGBColor; 6] = [
 ];
 const BLACK_: RGBColor = RGBColor(40, 40, 40);
 
-fn lerp(c: &[(f64, [f64; 3])], t: f64) -> RGBColor {
+fn lerp(stops: &[u32], t: f64) -> RGBColor {
+    let rgb = |c: u32| [16, 8, 0].map(|k| f64::from((c >> k) & 0xff));
     let t = if t.is_nan() { 0.0 } else { t.clamp(0.0, 1.0) };
-    for w in c.windows(2) {
-        let (t0, a) = w[0];
-        let (t1, b) = w[1];
+    let last = (stops.len() - 1) as f64;
+    for (i, w) in stops.windows(2).enumerate() {
+        let (t0, a) = (i as f64 / last, rgb(w[0]));
+        let (t1, b) = ((i + 1) as f64 / last, rgb(w[1]));
         if t <= t1 {
             let u = if t1 > t0 { (t - t0) / (t1 - t0) } else { 0.0 };
             let f = |i: usize| (a[i] + u * (b[i] - a[i])).round() as u8;
             return RGBColor(f(0), f(1), f(2));
         }
     }
-    let l = c[c.len() - 1].1;
+    let l = rgb(stops[stops.len() - 1]);
     RGBColor(l[0] as u8, l[1] as u8, l[2] as u8)
 }
 
-/// Sequential map (viridis control points), t ∈ [0, 1].
+/// Sequential map (viridis), t ∈ [0, 1].
 fn viridis(t: f64) -> RGBColor {
-    const C: [(f64, [f64; 3]); 6] = [
-        (0.0, [68.0, 1.0, 84.0]),
-        (0.2, [65.0, 68.0, 135.0]),
-        (0.4, [42.0, 120.0, 142.0]),
-        (0.6, [34.0, 168.0, 132.0]),
-        (0.8, [122.0, 209.0, 81.0]),
-        (1.0, [253.0, 231.0, 37.0]),
-    ];
-    lerp(&C, t)
+    lerp(
+        &[0x440154, 0x414487, 0x2a788e, 0x22a884, 0x7ad151, 0xfde725],
+        t,
+    )
 }
 
-/// Diverging map blue – white – red, t ∈ [0, 1] (0.5 = white).
+/// Diverging map blue – white – red (RdBu), t ∈ [0, 1] (0.5 = white).
 fn diverging(t: f64) -> RGBColor {
-    const C: [(f64, [f64; 3]); 5] = [
-        (0.0, [5.0, 48.0, 97.0]),
-        (0.25, [67.0, 147.0, 195.0]),
-        (0.5, [247.0, 247.0, 247.0]),
-        (0.75, [214.0, 96.0, 77.0]),
-        (1.0, [103.0, 0.0, 31.0]),
-    ];
-    lerp(&C, t)
+    lerp(&[0x053061, 0x4393c3, 0xf7f7f7, 0xd6604d, 0x67001f], t)
 }
 
 /// A white SVG canvas of `size` pixels at `path`.

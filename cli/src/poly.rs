@@ -136,22 +136,30 @@ mod tests {
 
     #[test]
     fn rows() {
-        assert_eq!(solve_line::<f64>("1,-6,11,-6", 3).0, "1.0,2.0,3.0");
-        assert_eq!(solve_line::<f64>("1, -6, 9, -4", 3).0, "1.0,1.0,4.0");
-        assert_eq!(solve_line::<f64>("1,0,1,0", 3).0, "0.0");
-        assert_eq!(solve_line::<f64>("1,0,0,0,1", 4).0, "");
-        assert_eq!(solve_line::<f64>("1,-10,35,-50,24", 4).0, "1.0,2.0,3.0,4.0");
+        for (row, degree, roots) in [
+            ("1,-6,11,-6", 3, "1.0,2.0,3.0"),
+            ("1, -6, 9, -4", 3, "1.0,1.0,4.0"),
+            ("1,0,1,0", 3, "0.0"),
+            ("1,0,0,0,1", 4, ""),
+            ("1,-10,35,-50,24", 4, "1.0,2.0,3.0,4.0"),
+        ] {
+            assert_eq!(solve_line::<f64>(row, degree).0, roots, "{row}");
+        }
         assert_eq!(solve_line::<f32>("1,-6,11,-6", 3).0, "1.0,2.0,3.0");
     }
 
     #[test]
     fn rejected_rows() {
-        assert_eq!(solve_line::<f64>("0,0,0,0", 3).0, "nan");
-        assert_eq!(solve_line::<f64>("1,2,3", 3).0, "nan");
-        assert_eq!(solve_line::<f64>("1,2,3,4,5", 3).0, "nan");
-        assert_eq!(solve_line::<f64>("1,x,3,4", 3).0, "nan");
-        assert_eq!(solve_line::<f64>("1,inf,3,4", 3).0, "nan");
-        assert_eq!(solve_line::<f64>("nan,1,3,4,5", 4).0, "nan");
+        for (row, degree) in [
+            ("0,0,0,0", 3),
+            ("1,2,3", 3),
+            ("1,2,3,4,5", 3),
+            ("1,x,3,4", 3),
+            ("1,inf,3,4", 3),
+            ("nan,1,3,4,5", 4),
+        ] {
+            assert_eq!(solve_line::<f64>(row, degree).0, "nan", "{row}");
+        }
         // malformed rows carry a reason, rejected coefficients do not
         assert!(solve_line::<f64>("1,x,3,4", 3).1.is_some());
         assert!(solve_line::<f64>("1,2,3", 3).1.is_some());

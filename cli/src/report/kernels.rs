@@ -10,6 +10,7 @@ use elastica_elliptic::{
 use elastica_polyroots::{cubic_roots, quartic_roots};
 use elastica_real::Real;
 
+use super::timing::Timing;
 use super::vectors::{prec_name, ulp_err, Ref, Stats, Table};
 use super::{rejected_note, Ctx, Row};
 
@@ -279,30 +280,10 @@ pub const HELDOUT: [(&str, &str, &str, &[&str]); 8] = [
 ];
 
 fn heldout_t<T: Peer>(ctx: &Ctx, rows: &mut Vec<Row>) -> Result<(), String> {
-    for (i, &(file, lu, lh, cols)) in HELDOUT.iter().enumerate() {
+    for &(file, lu, lh, cols) in &HELDOUT {
         let groups: [Group; 2] = [(lu, |s| s == "uniform"), (lh, |s| s == "hard")];
-        let (o, p): (Call<T>, Call<T>) = match i {
-            0 => (
-                |p| carlson_rf(p[0], p[1], p[2]).ok(),
-                |p| T::p_rf(p[0], p[1], p[2]),
-            ),
-            1 => (
-                |p| carlson_rd(p[0], p[1], p[2]).ok(),
-                |p| T::p_rd(p[0], p[1], p[2]),
-            ),
-            2 => (
-                |p| carlson_rj(p[0], p[1], p[2], p[3]).ok(),
-                |p| T::p_rj(p[0], p[1], p[2], p[3]),
-            ),
-            3 => (|p| carlson_rc(p[0], p[1]).ok(), |p| T::p_rc(p[0], p[1])),
-            4 => (|p| ellip_pi(p[0], p[1]).ok(), |p| T::p_pi(p[0], p[1])),
-            5 => (|p| ellip_f(p[0], p[1]).ok(), |p| T::p_f(p[0], p[1])),
-            6 => (|p| ellip_einc(p[0], p[1]).ok(), |p| T::p_einc(p[0], p[1])),
-            _ => (
-                |p| ellip_piinc(p[0], p[1], p[2]).ok(),
-                |p| T::p_piinc(p[0], p[1], p[2]),
-            ),
-        };
+        let kernel = file.trim_start_matches("heldout_");
+        let (o, p) = calls::<T>(kernel).ok_or_else(|| format!("no calls for {kernel}"))?;
         scalar_sets::<T>(ctx, rows, file, &groups, cols, o, p)?;
     }
     Ok(())
@@ -315,110 +296,62 @@ pub fn heldout(ctx: &Ctx, rows: &mut Vec<Row>) -> Result<(), String> {
     heldout_t::<f64>(ctx, rows)
 }
 
-fn all_scalar<T: Peer>(ctx: &Ctx, rows: &mut Vec<Row>, which: &str) -> Result<(), String> {
-    match which {
-        "K" => scalar::<T>(
-            ctx,
-            rows,
-            "ellipk",
-            "K(m)",
-            "K(m)",
-            &["m"],
-            |p| ellip_k(p[0]).ok(),
-            |p| T::p_k(p[0]),
-        ),
-        "E" => scalar::<T>(
-            ctx,
-            rows,
-            "ellipe",
-            "E(m)",
-            "E(m)",
-            &["m"],
-            |p| ellip_e(p[0]).ok(),
-            |p| T::p_e(p[0]),
-        ),
-        "Pi" => scalar::<T>(
-            ctx,
-            rows,
-            "ellippi",
-            "Π(n|m)",
-            "Π(n|m) p.v.",
-            &["n", "m"],
-            |p| ellip_pi(p[0], p[1]).ok(),
-            |p| T::p_pi(p[0], p[1]),
-        ),
-        "F" => scalar::<T>(
-            ctx,
-            rows,
-            "ellipf",
-            "F(φ|m)",
-            "F(φ|m)",
-            &["phi", "m"],
-            |p| ellip_f(p[0], p[1]).ok(),
-            |p| T::p_f(p[0], p[1]),
-        ),
-        "Einc" => scalar::<T>(
-            ctx,
-            rows,
-            "ellipeinc",
-            "E(φ|m)",
-            "E(φ|m)",
-            &["phi", "m"],
-            |p| ellip_einc(p[0], p[1]).ok(),
-            |p| T::p_einc(p[0], p[1]),
-        ),
-        "Piinc" => scalar::<T>(
-            ctx,
-            rows,
-            "ellippiinc",
-            "Π(n;φ|m)",
-            "Π(n;φ|m) p.v.",
-            &["n", "phi", "m"],
+/// Our kernel and the peer's on a point, by the kernel's vector file ("ellipk" … "elliprc").
+fn calls<T: Peer>(file: &str) -> Option<(Call<T>, Call<T>)> {
+    Some(match file {
+        "ellipk" => (|p| ellip_k(p[0]).ok(), |p| T::p_k(p[0])),
+        "ellipe" => (|p| ellip_e(p[0]).ok(), |p| T::p_e(p[0])),
+        "ellippi" => (|p| ellip_pi(p[0], p[1]).ok(), |p| T::p_pi(p[0], p[1])),
+        "ellipf" => (|p| ellip_f(p[0], p[1]).ok(), |p| T::p_f(p[0], p[1])),
+        "ellipeinc" => (|p| ellip_einc(p[0], p[1]).ok(), |p| T::p_einc(p[0], p[1])),
+        "ellippiinc" => (
             |p| ellip_piinc(p[0], p[1], p[2]).ok(),
             |p| T::p_piinc(p[0], p[1], p[2]),
         ),
-        "RF" => scalar::<T>(
-            ctx,
-            rows,
-            "elliprf",
-            "R_F",
-            "R_F",
-            &["x", "y", "z"],
+        "elliprf" => (
             |p| carlson_rf(p[0], p[1], p[2]).ok(),
             |p| T::p_rf(p[0], p[1], p[2]),
         ),
-        "RD" => scalar::<T>(
-            ctx,
-            rows,
-            "elliprd",
-            "R_D",
-            "R_D",
-            &["x", "y", "z"],
+        "elliprd" => (
             |p| carlson_rd(p[0], p[1], p[2]).ok(),
             |p| T::p_rd(p[0], p[1], p[2]),
         ),
-        "RJ" => scalar::<T>(
-            ctx,
-            rows,
-            "elliprj",
-            "R_J",
-            "R_J p.v.",
-            &["x", "y", "z", "p"],
+        "elliprj" => (
             |p| carlson_rj(p[0], p[1], p[2], p[3]).ok(),
             |p| T::p_rj(p[0], p[1], p[2], p[3]),
         ),
-        "RC" => scalar::<T>(
-            ctx,
-            rows,
-            "elliprc",
-            "R_C",
-            "R_C p.v.",
-            &["x", "y"],
-            |p| carlson_rc(p[0], p[1]).ok(),
-            |p| T::p_rc(p[0], p[1]),
-        ),
-        _ => Err(format!("unknown scalar kernel {which}")),
-    }
+        "elliprc" => (|p| carlson_rc(p[0], p[1]).ok(), |p| T::p_rc(p[0], p[1])),
+        _ => return None,
+    })
+}
+
+/// The elliptic-integral and Carlson kernels of [`elliptic`]: (name, vector file, row label,
+/// principal-value row label, input columns).
+const SCALARS: [(&str, &str, &str, &str, &[&str]); 10] = [
+    ("K", "ellipk", "K(m)", "K(m)", &["m"]),
+    ("E", "ellipe", "E(m)", "E(m)", &["m"]),
+    ("Pi", "ellippi", "Π(n|m)", "Π(n|m) p.v.", &["n", "m"]),
+    ("F", "ellipf", "F(φ|m)", "F(φ|m)", &["phi", "m"]),
+    ("Einc", "ellipeinc", "E(φ|m)", "E(φ|m)", &["phi", "m"]),
+    (
+        "Piinc",
+        "ellippiinc",
+        "Π(n;φ|m)",
+        "Π(n;φ|m) p.v.",
+        &["n", "phi", "m"],
+    ),
+    ("RF", "elliprf", "R_F", "R_F", &["x", "y", "z"]),
+    ("RD", "elliprd", "R_D", "R_D", &["x", "y", "z"]),
+    ("RJ", "elliprj", "R_J", "R_J p.v.", &["x", "y", "z", "p"]),
+    ("RC", "elliprc", "R_C", "R_C p.v.", &["x", "y"]),
+];
+
+fn all_scalar<T: Peer>(ctx: &Ctx, rows: &mut Vec<Row>, which: &str) -> Result<(), String> {
+    let unknown = || format!("unknown scalar kernel {which}");
+    let &(_, file, label, pv_label, cols) =
+        SCALARS.iter().find(|k| k.0 == which).ok_or_else(unknown)?;
+    let (ours, peer) = calls::<T>(file).ok_or_else(unknown)?;
+    scalar::<T>(ctx, rows, file, label, pv_label, cols, ours, peer)
 }
 
 /// The elliptic-integral and Carlson rows, f32 then f64 for each kernel.
@@ -644,41 +577,41 @@ fn poly_t<T: Peer, const D: usize>(ctx: &Ctx, rows: &mut Vec<Row>) -> Result<(),
             T::p_quartic(*c, out)
         }
     };
-    let n = coeffs.len();
-    let (e, w) = root_errors::<T, D>(&coeffs, &nref, &refs, &ours);
-    let timing = ctx.time::<T>(n, || {
-        for c in &coeffs {
-            let mut out = [T::ZERO; 4];
-            black_box(ours(black_box(c), &mut out));
-            black_box(out);
-        }
-    });
-    let nt = |w: usize| {
-        if w == 0 {
-            String::new()
-        } else {
-            format!("{w}/{n} wrong root count")
-        }
-    };
-    rows.push(
-        Row::ours(label, prec, timing)
-            .with_err(e, "ulp rel/root")
-            .with_note(nt(w)),
-    );
-    let (e, w) = root_errors::<T, D>(&coeffs, &nref, &refs, &peer);
-    let timing = ctx.time::<T>(n, || {
-        for c in &coeffs {
-            let mut out = [T::ZERO; 4];
-            black_box(peer(black_box(c), &mut out));
-            black_box(out);
-        }
-    });
-    rows.push(
-        Row::new(label, prec, "roots", false, timing)
-            .with_err(e, "ulp rel/root")
-            .with_note(nt(w)),
-    );
+    let ours_row = |time| Row::ours(label, prec, time);
+    rows.push(solver_row::<T, D>(
+        ctx, &coeffs, &nref, &refs, ours, ours_row,
+    ));
+    let peer_row = |time| Row::new(label, prec, "roots", false, time);
+    rows.push(solver_row::<T, D>(
+        ctx, &coeffs, &nref, &refs, peer, peer_row,
+    ));
     Ok(())
+}
+
+/// The row (`row` of the timing) of `solve` on `coeffs`: its timing, errors and wrong root counts.
+fn solver_row<T: Real, const D: usize>(
+    ctx: &Ctx,
+    coeffs: &[[T; 5]],
+    nref: &[f64],
+    refs: &[Vec<Ref>],
+    solve: impl Fn(&[T; 5], &mut [T; 4]) -> usize,
+    row: impl FnOnce(Timing) -> Row,
+) -> Row {
+    let n = coeffs.len();
+    let (e, w) = root_errors::<T, D>(coeffs, nref, refs, &solve);
+    let time = ctx.time::<T>(n, || {
+        for c in coeffs {
+            let mut out = [T::ZERO; 4];
+            black_box(solve(black_box(c), &mut out));
+            black_box(out);
+        }
+    });
+    let note = if w == 0 {
+        String::new()
+    } else {
+        format!("{w}/{n} wrong root count")
+    };
+    row(time).with_err(e, "ulp rel/root").with_note(note)
 }
 
 /// Cubic and quartic rows with the `roots` peer.
