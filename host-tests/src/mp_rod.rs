@@ -32,7 +32,7 @@ pub mod roots;
 pub use closed::{RefPoint, RefRod, RodKind};
 pub use from_roots::{roots_branches, RootsBranch};
 pub use ode::{integrate, residual, OdeState};
-pub use roots::{a_min, p3_roots, p3_roots_mp, P3Roots, RefError};
+pub use roots::{a_min, p3_roots, p3_roots_mp, random_params, P3Roots, RefError};
 
 use rug::Float;
 

@@ -12,7 +12,7 @@
 use elastica::{FrameWant, Rod};
 use elastica_real::Real;
 use host_tests::mp_frame::{angle_diff, FrameRef};
-use host_tests::mp_rod::{a_min, RefRod, RodKind, RP};
+use host_tests::mp_rod::{a_min, random_params, RefRod, RodKind, RP};
 use host_tests::rng::{log_space, Rng};
 use host_tests::stats::report;
 use host_tests::{prec_name, rt};
@@ -336,9 +336,7 @@ fn generic_cases(seed: u64, n: usize) -> Vec<FCase> {
     let mut rng = Rng::new(seed);
     let mut v = Vec::new();
     while v.len() < n {
-        let l = rng.uniform(-2.5, 2.5);
-        let t = rng.uniform(-2.5, 2.5);
-        let a = a_min(l, t).to_f64() + rng.uniform(0.05, 4.0);
+        let (l, t, a) = random_params(&mut rng, 2.5, (0.05, 4.0));
         let k = rng.uniform(0.5, 2.0);
         let phi = rng.uniform(0.0, 6.0);
         v.push(fc(l, t, a, k, phi));
@@ -378,58 +376,51 @@ fn kphi(i: usize) -> (f64, f64) {
     (ks[i % ks.len()], 0.4 * (i % 7) as f64)
 }
 
-/// u3 = a + 2 (λ = −tP, θ reaches π at s = k s_per): exactly and at tP = −λ ± ε.
-fn theta_pi_cases(exact: bool) -> Vec<FCase> {
+/// The cases at the points (λ, tP, a) of `base` where `exact`, else at (λ, tP ± ε, a) for every ε
+/// of [`eps_list`]; (k, φ) from [`kphi`] in turn.
+fn exact_or_tp_perturbed(base: impl Iterator<Item = (f64, f64, f64)>, exact: bool) -> Vec<FCase> {
     let mut v = Vec::new();
     let mut i = 0;
-    for &(l, da) in if exact {
-        &[(0.5, 0.75), (-1.25, 1.5), (0.75, 0.25), (2.5, 2.0)][..]
-    } else {
-        &[(0.5, 0.75), (-1.25, 1.5)][..]
-    } {
-        let t0 = -l;
-        let a = a_min(l, t0).to_f64() + da;
+    let mut push = |l, t, a| {
+        let (k, p) = kphi(i);
+        i += 1;
+        v.push(fc(l, t, a, k, p));
+    };
+    for (l, t, a) in base {
         if exact {
-            let (k, p) = kphi(i);
-            i += 1;
-            v.push(fc(l, t0, a, k, p));
+            push(l, t, a);
             continue;
         }
         for e in eps_list() {
             for sg in [1.0, -1.0] {
-                let (k, p) = kphi(i);
-                i += 1;
-                v.push(fc(l, t0 + sg * e, a, k, p));
+                push(l, t + sg * e, a);
             }
         }
     }
     v
 }
 
+/// u3 = a + 2 (λ = −tP, θ reaches π at s = k s_per): exactly and at tP = −λ ± ε.
+fn theta_pi_cases(exact: bool) -> Vec<FCase> {
+    let la: &[(f64, f64)] = if exact {
+        &[(0.5, 0.75), (-1.25, 1.5), (0.75, 0.25), (2.5, 2.0)]
+    } else {
+        &[(0.5, 0.75), (-1.25, 1.5)]
+    };
+    let base = la
+        .iter()
+        .map(|&(l, da)| (l, -l, a_min(l, -l).to_f64() + da));
+    exact_or_tp_perturbed(base, exact)
+}
+
 /// u2 = a − 2 (λ = tP with a − 2 the middle root, θ reaches 0 at s = s_per/2 + k s_per).
 fn theta_zero_cases(exact: bool) -> Vec<FCase> {
-    let mut v = Vec::new();
-    let mut i = 0;
-    for &(l, a) in if exact {
-        &[(0.5, 2.5), (-1.25, 3.0), (1.0, 2.25), (0.75, 4.0)][..]
+    let la: &[(f64, f64)] = if exact {
+        &[(0.5, 2.5), (-1.25, 3.0), (1.0, 2.25), (0.75, 4.0)]
     } else {
-        &[(0.5, 2.5), (-1.25, 3.0)][..]
-    } {
-        if exact {
-            let (k, p) = kphi(i);
-            i += 1;
-            v.push(fc(l, l, a, k, p));
-            continue;
-        }
-        for e in eps_list() {
-            for sg in [1.0, -1.0] {
-                let (k, p) = kphi(i);
-                i += 1;
-                v.push(fc(l, l + sg * e, a, k, p));
-            }
-        }
-    }
-    v
+        &[(0.5, 2.5), (-1.25, 3.0)]
+    };
+    exact_or_tp_perturbed(la.iter().map(|&(l, a)| (l, l, a)), exact)
 }
 
 /// The inflexion family B = 0, u2 = tP² − λ² (κ reaches 0, ERRATA B13): a = 2λ/tP − λ² + tP²
@@ -473,34 +464,23 @@ fn both(set: &str, cases: &[FCase], nrand: usize) {
     check(&format!("{set} f32"), &e, BUDGET);
 }
 
-#[test]
-fn frame_theta_pi_exact() {
-    both("u3=a+2 exact", &theta_pi_cases(true), 6);
+/// One `#[test]` per frame set: `$name` checks `$cases` in both precisions ([`both`]).
+macro_rules! frame_set_tests {
+    ($($name:ident: $label:literal, $cases:expr, $nrand:literal;)*) => {$(
+        #[test]
+        fn $name() {
+            both($label, &$cases, $nrand);
+        }
+    )*};
 }
 
-#[test]
-fn frame_theta_pi_near() {
-    both("u3=a+2 eps", &theta_pi_cases(false), 2);
-}
-
-#[test]
-fn frame_theta_zero_exact() {
-    both("u2=a-2 exact", &theta_zero_cases(true), 6);
-}
-
-#[test]
-fn frame_theta_zero_near() {
-    both("u2=a-2 eps", &theta_zero_cases(false), 2);
-}
-
-#[test]
-fn frame_kappa_zero_exact() {
-    both("inflexion exact", &kappa_zero_cases(true), 6);
-}
-
-#[test]
-fn frame_kappa_zero_near() {
-    both("inflexion eps", &kappa_zero_cases(false), 1);
+frame_set_tests! {
+    frame_theta_pi_exact: "u3=a+2 exact", theta_pi_cases(true), 6;
+    frame_theta_pi_near: "u3=a+2 eps", theta_pi_cases(false), 2;
+    frame_theta_zero_exact: "u2=a-2 exact", theta_zero_cases(true), 6;
+    frame_theta_zero_near: "u2=a-2 eps", theta_zero_cases(false), 2;
+    frame_kappa_zero_exact: "inflexion exact", kappa_zero_cases(true), 6;
+    frame_kappa_zero_near: "inflexion eps", kappa_zero_cases(false), 1;
 }
 
 /// The trajectory issue's singular sets, for the frame: n = 1 (axis crossing), m = 1

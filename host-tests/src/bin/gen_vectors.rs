@@ -80,6 +80,34 @@ impl Out {
     }
 }
 
+impl Out {
+    /// The file `name` ([`Out::write`]) of the reference on the points `pts` ([`rows_of`]).
+    fn refs<T: Real, P: Inputs>(
+        &mut self,
+        name: &str,
+        what: &str,
+        header: &str,
+        pts: &[(&str, P)],
+        reference: impl Fn(&P) -> (Float, f64),
+    ) {
+        self.write(name, what, header, &rows_of::<T, P>(pts, reference));
+    }
+}
+
+/// `n` points "uniform" then `n` points "hard" (the `i`-th from `hard(i, g)`) from one
+/// generator seeded with `seed`.
+fn held_out<P>(
+    seed: u64,
+    n: usize,
+    mut uniform: impl FnMut(&mut Rng) -> P,
+    mut hard: impl FnMut(usize, &mut Rng) -> P,
+) -> Vec<(&'static str, P)> {
+    let mut g = Rng::new(seed);
+    let mut pts: Vec<(&str, P)> = (0..n).map(|_| ("uniform", uniform(&mut g))).collect();
+    pts.extend((0..n).map(|i| ("hard", hard(i, &mut g))));
+    pts
+}
+
 /// Thin a list of sets to at most `max` points, keeping every set (evenly strided).
 fn thin<P: Clone>(sets: Vec<Set<P>>, max: usize) -> Vec<(&'static str, P)> {
     let total: usize = sets.iter().map(|s| s.pts.len()).sum();
@@ -95,11 +123,39 @@ fn thin<P: Clone>(sets: Vec<Set<P>>, max: usize) -> Vec<(&'static str, P)> {
     out
 }
 
+/// A point's inputs as CSV fields: round-trip decimals, in order.
+trait Inputs {
+    fn csv(&self) -> String;
+}
+
+impl Inputs for f64 {
+    fn csv(&self) -> String {
+        format!("{self:?}")
+    }
+}
+
+impl Inputs for (f64, f64) {
+    fn csv(&self) -> String {
+        [self.0, self.1].csv()
+    }
+}
+
+impl Inputs for (f64, f64, f64) {
+    fn csv(&self) -> String {
+        [self.0, self.1, self.2].csv()
+    }
+}
+
+impl<const K: usize> Inputs for [f64; K] {
+    fn csv(&self) -> String {
+        self.map(|x| format!("{x:?}")).join(",")
+    }
+}
+
 /// Rows for a function of P with reference (value, κ); skips references outside T's normal
 /// range and principal values with κ > KAPPA_MAX (as the precision tests do).
-fn rows_of<T: Real, P>(
+fn rows_of<T: Real, P: Inputs>(
     pts: &[(&str, P)],
-    inputs: impl Fn(&P) -> String,
     reference: impl Fn(&P) -> (Float, f64),
 ) -> Vec<String> {
     let mut rows = Vec::new();
@@ -110,7 +166,7 @@ fn rows_of<T: Real, P>(
         }
         // Set names may contain commas ("n,m->1,..."): keep the CSV one field per column.
         let set = set.replace(',', "&");
-        rows.push(format!("{set},{},{}", inputs(p), hilo(&r)));
+        rows.push(format!("{set},{},{}", p.csv(), hilo(&r)));
     }
     rows
 }
@@ -123,133 +179,97 @@ fn elliptic<T: Real>(out: &mut Out) {
     };
 
     let pts = thin(pe::complete_m::<T>(n), MAX_PTS);
-    let rows = rows_of::<T, f64>(&pts, |m| format!("{m:?}"), |&m| (me::ellip_k(m), 1.0));
-    out.write(
-        &format!("ellipk_{p}"),
-        &what("K(m)", "MPFR AGM"),
-        "set,m,ref_hi,ref_lo",
-        &rows,
-    );
-    let rows = rows_of::<T, f64>(&pts, |m| format!("{m:?}"), |&m| (me::ellip_e(m), 1.0));
-    out.write(
-        &format!("ellipe_{p}"),
-        &what("E(m)", "MPFR AGM"),
-        "set,m,ref_hi,ref_lo",
-        &rows,
-    );
+    for (name, f, reference) in [
+        ("ellipk", "K(m)", me::ellip_k as fn(f64) -> Float),
+        ("ellipe", "E(m)", me::ellip_e),
+    ] {
+        out.refs::<T, _>(
+            &format!("{name}_{p}"),
+            &what(f, "MPFR AGM"),
+            "set,m,ref_hi,ref_lo",
+            &pts,
+            |&m| (reference(m), 1.0),
+        );
+    }
 
     let pts = thin(pe::complete_pi::<T>(n), MAX_PTS);
-    let rows = rows_of::<T, (f64, f64)>(
-        &pts,
-        |(n, m)| format!("{n:?},{m:?}"),
-        |&(n, m)| me::ellip_pi_cond(n, m),
-    );
-    out.write(
+    out.refs::<T, _>(
         &format!("ellippi_{p}"),
         &what(
             "Pi(n|m)",
             "log-variable trapezoid of R_F, R_J (principal value for n > 1)",
         ),
         "set,n,m,ref_hi,ref_lo",
-        &rows,
+        &pts,
+        |&(n, m)| me::ellip_pi_cond(n, m),
     );
 
     let pts = thin(pe::incomplete_phi_m::<T>(n), MAX_PTS);
-    let rows = rows_of::<T, (f64, f64)>(
-        &pts,
-        |(ph, m)| format!("{ph:?},{m:?}"),
-        |&(ph, m)| (me::ellip_f(ph, m), 1.0),
-    );
-    out.write(
-        &format!("ellipf_{p}"),
-        &what(
-            "F(phi|m)",
-            "exact reduction by pi, R_F by log-variable trapezoid",
-        ),
-        "set,phi,m,ref_hi,ref_lo",
-        &rows,
-    );
-    let rows = rows_of::<T, (f64, f64)>(
-        &pts,
-        |(ph, m)| format!("{ph:?},{m:?}"),
-        |&(ph, m)| (me::ellip_einc(ph, m), 1.0),
-    );
-    out.write(
-        &format!("ellipeinc_{p}"),
-        &what(
-            "E(phi|m)",
-            "exact reduction by pi, R_F/R_D by log-variable trapezoid",
-        ),
-        "set,phi,m,ref_hi,ref_lo",
-        &rows,
-    );
+    type PhiM = fn(f64, f64) -> Float;
+    for (name, f, method, reference) in [
+        ("ellipf", "F(phi|m)", "R_F", me::ellip_f as PhiM),
+        ("ellipeinc", "E(phi|m)", "R_F/R_D", me::ellip_einc),
+    ] {
+        out.refs::<T, _>(
+            &format!("{name}_{p}"),
+            &what(
+                f,
+                &format!("exact reduction by pi, {method} by log-variable trapezoid"),
+            ),
+            "set,phi,m,ref_hi,ref_lo",
+            &pts,
+            |&(ph, m)| (reference(ph, m), 1.0),
+        );
+    }
 
     let pts = thin(pe::incomplete_pi::<T>(n), MAX_PTS);
-    let rows = rows_of::<T, (f64, f64, f64)>(
-        &pts,
-        |(nn, ph, m)| format!("{nn:?},{ph:?},{m:?}"),
-        |&(nn, ph, m)| me::ellip_piinc_cond(nn, ph, m),
-    );
-    out.write(
+    out.refs::<T, _>(
         &format!("ellippiinc_{p}"),
         &what(
             "Pi(n;phi|m)",
             "exact reduction by pi, R_F/R_J by log-variable trapezoid",
         ),
         "set,n,phi,m,ref_hi,ref_lo",
-        &rows,
+        &pts,
+        |&(nn, ph, m)| me::ellip_piinc_cond(nn, ph, m),
     );
 
-    let pts = thin(pe::carlson_rf::<T>(n), MAX_PTS);
-    let rows = rows_of::<T, [f64; 3]>(
-        &pts,
-        |[x, y, z]| format!("{x:?},{y:?},{z:?}"),
-        |&[x, y, z]| (me::rf(x, y, z), 1.0),
-    );
-    out.write(
-        &format!("elliprf_{p}"),
-        &what("R_F(x,y,z)", "log-variable trapezoid"),
-        "set,x,y,z,ref_hi,ref_lo",
-        &rows,
-    );
-    let pts = thin(pe::carlson_rd::<T>(n), MAX_PTS);
-    let rows = rows_of::<T, [f64; 3]>(
-        &pts,
-        |[x, y, z]| format!("{x:?},{y:?},{z:?}"),
-        |&[x, y, z]| (me::rd(x, y, z), 1.0),
-    );
-    out.write(
-        &format!("elliprd_{p}"),
-        &what("R_D(x,y,z)", "log-variable trapezoid"),
-        "set,x,y,z,ref_hi,ref_lo",
-        &rows,
-    );
+    type Xyz = fn(f64, f64, f64) -> Float;
+    for (name, f, sets, reference) in [
+        (
+            "elliprf",
+            "R_F(x,y,z)",
+            pe::carlson_rf::<T>(n),
+            me::rf as Xyz,
+        ),
+        ("elliprd", "R_D(x,y,z)", pe::carlson_rd::<T>(n), me::rd),
+    ] {
+        out.refs::<T, _>(
+            &format!("{name}_{p}"),
+            &what(f, "log-variable trapezoid"),
+            "set,x,y,z,ref_hi,ref_lo",
+            &thin(sets, MAX_PTS),
+            |&[x, y, z]| (reference(x, y, z), 1.0),
+        );
+    }
     let pts = thin(pe::carlson_rj::<T>(n), MAX_PTS);
-    let rows = rows_of::<T, [f64; 4]>(
-        &pts,
-        |[x, y, z, q]| format!("{x:?},{y:?},{z:?},{q:?}"),
-        |&[x, y, z, q]| me::rj_cond(x, y, z, q),
-    );
-    out.write(
+    out.refs::<T, _>(
         &format!("elliprj_{p}"),
         &what(
             "R_J(x,y,z,p)",
             "log-variable trapezoid (principal value for p < 0)",
         ),
         "set,x,y,z,p,ref_hi,ref_lo",
-        &rows,
+        &pts,
+        |&[x, y, z, q]| me::rj_cond(x, y, z, q),
     );
     let pts = thin(pe::carlson_rc::<T>(n), MAX_PTS);
-    let rows = rows_of::<T, [f64; 2]>(
-        &pts,
-        |[x, y]| format!("{x:?},{y:?}"),
-        |&[x, y]| (me::rc(x, y), 1.0),
-    );
-    out.write(
+    out.refs::<T, _>(
         &format!("elliprc_{p}"),
         &what("R_C(x,y)", "closed form (DLMF 19.2.17-19)"),
         "set,x,y,ref_hi,ref_lo",
-        &rows,
+        &pts,
+        |&[x, y]| (me::rc(x, y), 1.0),
     );
 }
 
@@ -448,9 +468,7 @@ fn rod_cases() -> Vec<(&'static str, f64, f64, f64)> {
     let mut v = Vec::new();
     let mut g = Rng::new(0x70d5);
     for _ in 0..40 {
-        let l = g.uniform(-3.0, 3.0);
-        let t = g.uniform(-3.0, 3.0);
-        let a = mp_rod::a_min(l, t).to_f64() + g.uniform(0.01, 5.0);
+        let (l, t, a) = mp_rod::random_params(&mut g, 3.0, (0.01, 5.0));
         v.push(("generic", l, t, a));
     }
     let eps = [1e-3, 1e-7, 1e-11, 1e-15];
@@ -487,6 +505,15 @@ fn rod_cases() -> Vec<(&'static str, f64, f64, f64)> {
     v
 }
 
+/// The rod's period (10 for the aperiodic rods), at most `max`.
+fn period_span(rod: &RefRod, max: f64) -> f64 {
+    rod.s_per
+        .as_ref()
+        .map(|x| x.to_f64())
+        .unwrap_or(10.0)
+        .min(max)
+}
+
 fn rod_point_cols(p: &mp_rod::RefPoint) -> String {
     format!(
         "{},{},{},{},{},{}",
@@ -514,12 +541,7 @@ fn rods<T: Real>(out: &mut Out) {
             eprintln!("skip rod ({l:e},{t:e},{a:e}) outside the reference domain");
             continue;
         };
-        let span = rod
-            .s_per
-            .as_ref()
-            .map(|x| x.to_f64())
-            .unwrap_or(10.0)
-            .min(1e3);
+        let span = period_span(&rod, 1e3);
         let mut ss = vec![0.0, span / 2.0];
         let nrand = if set == "generic" { 4 } else { 2 };
         for _ in 0..nrand {
@@ -610,12 +632,7 @@ fn frames<T: Real>(out: &mut Out) {
         };
         let k0k3 = if i % 2 == 0 { 1.0 } else { 1.375 };
         let fr = mp_frame::FrameRef::new(&rod, k0k3, 0.0);
-        let span = rod
-            .s_per
-            .as_ref()
-            .map(|x| x.to_f64())
-            .unwrap_or(10.0)
-            .min(20.0);
+        let span = period_span(&rod, 20.0);
         let mut ss = vec![0.0, span / 2.0];
         for _ in 0..3 {
             ss.push(g.uniform(-3.0, 3.0) * span);
@@ -682,131 +699,104 @@ fn heldout<T: Real>(out: &mut Out) {
         ("elliprf", "R_F(x,y,z)", 0xe1u64),
         ("elliprd", "R_D(x,y,z)", 0xe2),
     ] {
-        let mut g = Rng::new(seed);
-        let mut pts: Vec<(&str, [f64; 3])> = (0..n)
-            .map(|_| ("uniform", [0; 3].map(|_| u01(&mut g))))
-            .collect();
-        for i in 0..n {
-            let mut v = [0; 3].map(|_| lw(&mut g));
-            if i % 4 == 0 {
-                v[i % 8 / 4] = 0.0;
-            }
-            pts.push(("hard", v));
-        }
-        let rows = rows_of::<T, [f64; 3]>(
-            &pts,
-            |[x, y, z]| format!("{x:?},{y:?},{z:?}"),
-            |&[x, y, z]| {
-                let r = if name == "elliprf" {
-                    me::rf(x, y, z)
-                } else {
-                    me::rd(x, y, z)
-                };
-                (r, 1.0)
+        let pts = held_out(
+            seed,
+            n,
+            |g| [0; 3].map(|_| u01(g)),
+            |i, g| {
+                let mut v = [0; 3].map(|_| lw(g));
+                if i % 4 == 0 {
+                    v[i % 8 / 4] = 0.0;
+                }
+                v
             },
         );
-        out.write(
+        let reference: fn(f64, f64, f64) -> Float = if name == "elliprf" { me::rf } else { me::rd };
+        out.refs::<T, _>(
             &format!("heldout_{name}_{p}"),
             &what(f),
             "set,x,y,z,ref_hi,ref_lo",
-            &rows,
+            &pts,
+            |&[x, y, z]| (reference(x, y, z), 1.0),
         );
     }
     // R_J (p > 0)
-    let mut g = Rng::new(0xe3);
-    let mut pts: Vec<(&str, [f64; 4])> = (0..n)
-        .map(|_| ("uniform", [0; 4].map(|_| u01(&mut g))))
-        .collect();
-    for i in 0..n {
-        let mut v = [0; 4].map(|_| lw(&mut g));
-        if i % 4 == 0 {
-            v[i % 12 / 4] = 0.0;
-        }
-        pts.push(("hard", v));
-    }
-    let rows = rows_of::<T, [f64; 4]>(
-        &pts,
-        |[x, y, z, q]| format!("{x:?},{y:?},{z:?},{q:?}"),
-        |&[x, y, z, q]| me::rj_cond(x, y, z, q),
+    let pts = held_out(
+        0xe3,
+        n,
+        |g| [0; 4].map(|_| u01(g)),
+        |i, g| {
+            let mut v = [0; 4].map(|_| lw(g));
+            if i % 4 == 0 {
+                v[i % 12 / 4] = 0.0;
+            }
+            v
+        },
     );
-    out.write(
+    out.refs::<T, _>(
         &format!("heldout_elliprj_{p}"),
         &what("R_J(x,y,z,p), p > 0"),
         "set,x,y,z,p,ref_hi,ref_lo",
-        &rows,
+        &pts,
+        |&[x, y, z, q]| me::rj_cond(x, y, z, q),
     );
     // R_C (y > 0)
-    let mut g = Rng::new(0xe4);
-    let mut pts: Vec<(&str, [f64; 2])> = (0..n)
-        .map(|_| ("uniform", [u01(&mut g), u01(&mut g)]))
-        .collect();
-    for i in 0..n {
-        let x = if i % 8 == 0 { 0.0 } else { lw(&mut g) };
-        pts.push(("hard", [x, lw(&mut g)]));
-    }
-    let rows = rows_of::<T, [f64; 2]>(
-        &pts,
-        |[x, y]| format!("{x:?},{y:?}"),
-        |&[x, y]| (me::rc(x, y), 1.0),
+    let pts = held_out(
+        0xe4,
+        n,
+        |g| [u01(g), u01(g)],
+        |i, g| {
+            let x = if i % 8 == 0 { 0.0 } else { lw(g) };
+            [x, lw(g)]
+        },
     );
-    out.write(
+    out.refs::<T, _>(
         &format!("heldout_elliprc_{p}"),
         &what("R_C(x,y), y > 0"),
         "set,x,y,ref_hi,ref_lo",
-        &rows,
+        &pts,
+        |&[x, y]| (me::rc(x, y), 1.0),
     );
     // Π(n|m), n < 1
-    let mut g = Rng::new(0xe5);
-    let mut pts: Vec<(&str, (f64, f64))> = (0..n)
-        .map(|_| {
-            (
-                "uniform",
-                (rt::<T>(g.uniform(-1.0, 1.0)), rt::<T>(g.unit())),
-            )
-        })
-        .collect();
-    for i in 0..n {
-        let nn = match i % 4 {
-            0 | 1 => near1(&mut g),
-            2 => rt::<T>(-g.log_uniform(1.0, 1e6)),
-            _ => rt::<T>(g.uniform(-1.0, 1.0)),
-        };
-        let m = if i % 2 == 0 {
-            near1(&mut g)
-        } else {
-            rt::<T>(g.uniform(-5.0, 1.0))
-        };
-        pts.push(("hard", (nn, m)));
-    }
-    let rows = rows_of::<T, (f64, f64)>(
-        &pts,
-        |(a, b)| format!("{a:?},{b:?}"),
-        |&(a, b)| me::ellip_pi_cond(a, b),
+    let pts = held_out(
+        0xe5,
+        n,
+        |g| (rt::<T>(g.uniform(-1.0, 1.0)), rt::<T>(g.unit())),
+        |i, g| {
+            let nn = match i % 4 {
+                0 | 1 => near1(g),
+                2 => rt::<T>(-g.log_uniform(1.0, 1e6)),
+                _ => rt::<T>(g.uniform(-1.0, 1.0)),
+            };
+            let m = if i % 2 == 0 {
+                near1(g)
+            } else {
+                rt::<T>(g.uniform(-5.0, 1.0))
+            };
+            (nn, m)
+        },
     );
-    out.write(
+    out.refs::<T, _>(
         &format!("heldout_ellippi_{p}"),
         &what("Pi(n|m), n < 1"),
         "set,n,m,ref_hi,ref_lo",
-        &rows,
+        &pts,
+        |&(a, b)| me::ellip_pi_cond(a, b),
     );
     // F(φ|m), E(φ|m)
-    let mut g = Rng::new(0xe6);
-    let mut pts: Vec<(&str, (f64, f64))> = (0..n)
-        .map(|_| {
+    let pts = held_out(
+        0xe6,
+        n,
+        |g| {
             (
-                "uniform",
-                (
-                    rt::<T>(g.uniform(0.0, std::f64::consts::FRAC_PI_2)),
-                    rt::<T>(g.unit()),
-                ),
+                rt::<T>(g.uniform(0.0, std::f64::consts::FRAC_PI_2)),
+                rt::<T>(g.unit()),
             )
-        })
-        .collect();
-    for i in 0..n {
-        let (ph, m) = match i % 4 {
+        },
+        |i, g| match i % 4 {
             0 | 1 => (
                 rt::<T>(std::f64::consts::FRAC_PI_2 - g.log_uniform(1e-8, 1e-1)),
-                near1(&mut g),
+                near1(g),
             ),
             2 => (
                 rt::<T>(g.uniform(-20.0, 20.0)),
@@ -816,46 +806,34 @@ fn heldout<T: Real>(out: &mut Out) {
                 rt::<T>(g.uniform(-3.0, 3.0)),
                 rt::<T>(-g.log_uniform(1.0, 1e6)),
             ),
-        };
-        pts.push(("hard", (ph, m)));
+        },
+    );
+    for (name, f, reference) in [
+        ("ellipf", "F(phi|m)", me::ellip_f as fn(f64, f64) -> Float),
+        ("ellipeinc", "E(phi|m)", me::ellip_einc),
+    ] {
+        out.refs::<T, _>(
+            &format!("heldout_{name}_{p}"),
+            &what(f),
+            "set,phi,m,ref_hi,ref_lo",
+            &pts,
+            |&(a, b)| (reference(a, b), 1.0),
+        );
     }
-    let rows = rows_of::<T, (f64, f64)>(
-        &pts,
-        |(a, b)| format!("{a:?},{b:?}"),
-        |&(a, b)| (me::ellip_f(a, b), 1.0),
-    );
-    out.write(
-        &format!("heldout_ellipf_{p}"),
-        &what("F(phi|m)"),
-        "set,phi,m,ref_hi,ref_lo",
-        &rows,
-    );
-    let rows = rows_of::<T, (f64, f64)>(
-        &pts,
-        |(a, b)| format!("{a:?},{b:?}"),
-        |&(a, b)| (me::ellip_einc(a, b), 1.0),
-    );
-    out.write(
-        &format!("heldout_ellipeinc_{p}"),
-        &what("E(phi|m)"),
-        "set,phi,m,ref_hi,ref_lo",
-        &rows,
-    );
     // Π(n;φ|m), n sin²φ < 1
-    let mut g = Rng::new(0xe7);
-    let mut pts: Vec<(&str, (f64, f64, f64))> = (0..n)
-        .map(|_| {
+    let pts = held_out(
+        0xe7,
+        n,
+        |g| {
             let nn = rt::<T>(g.uniform(-1.0, 1.0));
             let ph = rt::<T>(g.uniform(0.0, std::f64::consts::FRAC_PI_2));
-            ("uniform", (nn, ph, rt::<T>(g.unit())))
-        })
-        .collect();
-    for i in 0..n {
-        let v = match i % 4 {
+            (nn, ph, rt::<T>(g.unit()))
+        },
+        |i, g| match i % 4 {
             0 | 1 => (
-                near1(&mut g),
+                near1(g),
                 rt::<T>(std::f64::consts::FRAC_PI_2 - g.log_uniform(1e-8, 1e-1)),
-                near1(&mut g),
+                near1(g),
             ),
             2 => (
                 rt::<T>(g.uniform(-1.0, 1.0)),
@@ -867,19 +845,14 @@ fn heldout<T: Real>(out: &mut Out) {
                 rt::<T>(g.uniform(-3.0, 3.0)),
                 rt::<T>(g.uniform(-5.0, 1.0)),
             ),
-        };
-        pts.push(("hard", v));
-    }
-    let rows = rows_of::<T, (f64, f64, f64)>(
-        &pts,
-        |(a, b, c)| format!("{a:?},{b:?},{c:?}"),
-        |&(a, b, c)| me::ellip_piinc_cond(a, b, c),
+        },
     );
-    out.write(
+    out.refs::<T, _>(
         &format!("heldout_ellippiinc_{p}"),
         &what("Pi(n;phi|m), n sin^2 phi < 1"),
         "set,n,phi,m,ref_hi,ref_lo",
-        &rows,
+        &pts,
+        |&(a, b, c)| me::ellip_piinc_cond(a, b, c),
     );
 }
 

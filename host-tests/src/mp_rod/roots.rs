@@ -349,6 +349,19 @@ pub fn real_roots_distinct(c: &[Float]) -> Vec<Float> {
     }
 }
 
+/// A random rod's (λ, tP, a): λ, tP uniform in [−`half_width`, `half_width`], a = a_Min(λ, tP)
+/// (rounded to f64) + uniform in `above` (the draws in this order).
+pub fn random_params(
+    rng: &mut crate::rng::Rng,
+    half_width: f64,
+    above: (f64, f64),
+) -> (f64, f64, f64) {
+    let l = rng.uniform(-half_width, half_width);
+    let t = rng.uniform(-half_width, half_width);
+    let a = a_min(l, t).to_f64() + rng.uniform(above.0, above.1);
+    (l, t, a)
+}
+
 /// a_Min(λ, tP) of eq. 3.8 at [`crate::PREC`]: the largest real root a4 of Δ(a) (eq. D1), except
 /// for tP = λ ∈ [−2, 2], where a = 2 is a double root of Δ and a_Min = a2 is the larger root of
 /// Δ(a) / (16 (a − 2)²) (exact deflation).

@@ -17,7 +17,7 @@
 pub mod kernel;
 
 use elastica_real::Real;
-use host_tests::mp_rod::{a_min, RefRod, RodKind, RP};
+use host_tests::mp_rod::{a_min, random_params, RefRod, RodKind, RP};
 use host_tests::rng::{log_space, Rng};
 use host_tests::stats::{report, Stats};
 use rug::Float;
@@ -275,9 +275,7 @@ pub fn generic_cases(seed: u64, n: usize) -> Vec<Case> {
     let mut rng = Rng::new(seed);
     let mut v = Vec::new();
     while v.len() < n {
-        let l = rng.uniform(-3.0, 3.0);
-        let t = rng.uniform(-3.0, 3.0);
-        let a = a_min(l, t).to_f64() + rng.uniform(0.01, 5.0);
+        let (l, t, a) = random_params(&mut rng, 3.0, (0.01, 5.0));
         v.push(case("generic", l, t, a));
     }
     v
