@@ -35,7 +35,8 @@ pub struct Set<P> {
     pub pv: bool,
 }
 
-fn set<P>(name: &'static str, pts: Vec<P>) -> Set<P> {
+/// A set measured against the ordinary budget.
+pub fn set<P>(name: &'static str, pts: Vec<P>) -> Set<P> {
     Set {
         name,
         pts,
@@ -43,7 +44,8 @@ fn set<P>(name: &'static str, pts: Vec<P>) -> Set<P> {
     }
 }
 
-fn pv_set<P>(name: &'static str, pts: Vec<P>) -> Set<P> {
+/// A set measured against the principal-value budget.
+pub fn pv_set<P>(name: &'static str, pts: Vec<P>) -> Set<P> {
     Set {
         name,
         pts,
@@ -88,6 +90,16 @@ fn signed(r: &mut Rng) -> f64 {
     }
 }
 
+/// The points `point(x, r)` for each x of `xs`, drawing from the generator seeded with `seed`.
+fn drawn<X, P>(
+    seed: u64,
+    xs: impl IntoIterator<Item = X>,
+    mut point: impl FnMut(X, &mut Rng) -> P,
+) -> Vec<P> {
+    let mut r = Rng::new(seed);
+    xs.into_iter().map(|x| point(x, &mut r)).collect()
+}
+
 /// A parameter m near 1 (1 − m ∈ [lo, 1e-1] log-uniform) or uniform in [−1, 1), mixed.
 fn m_near1<T: Real>(r: &mut Rng) -> f64 {
     rt::<T>(1.0 - r.log_uniform(min_delta::<T>(), 1e-1))
@@ -98,20 +110,17 @@ fn m_near1<T: Real>(r: &mut Rng) -> f64 {
 
 /// Sets of m for K(m), E(m).
 pub fn complete_m<T: Real>(n: usize) -> Vec<Set<f64>> {
-    let mut r = Rng::new(0x4b01);
-    let uniform = (0..n).map(|_| rt::<T>(r.uniform(-1.0, 1.0))).collect();
+    let uniform = drawn(0x4b01, 0..n, |_, r| rt::<T>(r.uniform(-1.0, 1.0)));
     let near1 = deltas(n, min_delta::<T>())
         .into_iter()
         .map(|d| rt::<T>(1.0 - d))
         .collect();
     let (tiny, _) = wide::<T>();
-    let mut r = Rng::new(0x4b02);
-    let tiny_m = (0..n)
-        .map(|_| rt::<T>(signed(&mut r) * r.log_uniform(tiny, 1e-3)))
-        .collect();
+    let tiny_m = drawn(0x4b02, 0..n, |_, r| {
+        rt::<T>(signed(r) * r.log_uniform(tiny, 1e-3))
+    });
     let big = if is_f32::<T>() { 1e30 } else { 1e300 };
-    let mut r = Rng::new(0x4b03);
-    let neg_m = (0..n).map(|_| rt::<T>(-r.log_uniform(1.0, big))).collect();
+    let neg_m = drawn(0x4b03, 0..n, |_, r| rt::<T>(-r.log_uniform(1.0, big)));
     vec![
         set("uniform", uniform),
         set("m->1", near1),
@@ -124,12 +133,8 @@ pub fn complete_m<T: Real>(n: usize) -> Vec<Set<f64>> {
 pub fn complete_mc<T: Real>(n: usize) -> Vec<Set<f64>> {
     let (tiny, _) = wide::<T>();
     let mc_1e16 = log_space(1e-1, 1e-16, n).into_iter().map(rt::<T>).collect();
-    let mut r = Rng::new(0x4c01);
-    let mc_tiny = (0..n)
-        .map(|_| rt::<T>(r.log_uniform(tiny, 1e-16)))
-        .collect();
-    let mut r = Rng::new(0x4c02);
-    let mc_uniform = (0..n).map(|_| rt::<T>(r.uniform(0.0, 2.0))).collect();
+    let mc_tiny = drawn(0x4c01, 0..n, |_, r| rt::<T>(r.log_uniform(tiny, 1e-16)));
+    let mc_uniform = drawn(0x4c02, 0..n, |_, r| rt::<T>(r.uniform(0.0, 2.0)));
     vec![
         set("mc:1e-1..1e-16", mc_1e16),
         set("mc:tiny", mc_tiny),
@@ -139,53 +144,38 @@ pub fn complete_mc<T: Real>(n: usize) -> Vec<Set<f64>> {
 
 /// Sets of (n, m) for Π(n|m). n > 1 sets are principal values.
 pub fn complete_pi<T: Real>(npts: usize) -> Vec<Set<(f64, f64)>> {
-    let mut r = Rng::new(0x5001);
-    let uniform = (0..npts)
-        .map(|_| (rt::<T>(r.uniform(-1.0, 1.0)), rt::<T>(r.uniform(-1.0, 1.0))))
-        .collect();
-    let mut r = Rng::new(0x5002);
-    let n1 = deltas(npts, min_delta::<T>())
-        .into_iter()
-        .map(|d| (rt::<T>(1.0 - d), rt::<T>(r.uniform(-1.0, 1.0))))
-        .collect();
-    let mut r = Rng::new(0x5003);
-    let m1 = (0..npts)
-        .map(|_| (rt::<T>(r.uniform(-1.0, 1.0)), m_near1::<T>(&mut r)))
-        .collect();
-    let mut r = Rng::new(0x5004);
-    let diag = (0..npts)
-        .map(|i| {
-            let m = if i % 2 == 0 {
-                rt::<T>(r.uniform(-1.0, 1.0))
-            } else {
-                m_near1::<T>(&mut r)
-            };
-            (m, m)
-        })
-        .collect();
-    let mut r = Rng::new(0x5005);
-    let neg_n = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(-r.log_uniform(1e-3, 1e10)),
-                rt::<T>(r.uniform(-1.0, 1.0)),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x5006);
-    let pv = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(r.log_uniform(1.001, 1e6)),
-                rt::<T>(r.uniform(-1.0, 1.0)),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x5007);
-    let pv_n1 = deltas(npts, min_delta::<T>() * 2.0)
-        .into_iter()
-        .map(|d| (rt::<T>(1.0 + d), rt::<T>(r.uniform(-1.0, 1.0))))
-        .collect();
+    let uniform = drawn(0x5001, 0..npts, |_, r| {
+        (rt::<T>(r.uniform(-1.0, 1.0)), rt::<T>(r.uniform(-1.0, 1.0)))
+    });
+    let n1 = drawn(0x5002, deltas(npts, min_delta::<T>()), |d, r| {
+        (rt::<T>(1.0 - d), rt::<T>(r.uniform(-1.0, 1.0)))
+    });
+    let m1 = drawn(0x5003, 0..npts, |_, r| {
+        (rt::<T>(r.uniform(-1.0, 1.0)), m_near1::<T>(r))
+    });
+    let diag = drawn(0x5004, 0..npts, |i, r| {
+        let m = if i % 2 == 0 {
+            rt::<T>(r.uniform(-1.0, 1.0))
+        } else {
+            m_near1::<T>(r)
+        };
+        (m, m)
+    });
+    let neg_n = drawn(0x5005, 0..npts, |_, r| {
+        (
+            rt::<T>(-r.log_uniform(1e-3, 1e10)),
+            rt::<T>(r.uniform(-1.0, 1.0)),
+        )
+    });
+    let pv = drawn(0x5006, 0..npts, |_, r| {
+        (
+            rt::<T>(r.log_uniform(1.001, 1e6)),
+            rt::<T>(r.uniform(-1.0, 1.0)),
+        )
+    });
+    let pv_n1 = drawn(0x5007, deltas(npts, min_delta::<T>() * 2.0), |d, r| {
+        (rt::<T>(1.0 + d), rt::<T>(r.uniform(-1.0, 1.0)))
+    });
     vec![
         set("uniform", uniform),
         set("n->1", n1),
@@ -200,41 +190,28 @@ pub fn complete_pi<T: Real>(npts: usize) -> Vec<Set<(f64, f64)>> {
 /// Sets of (n_c, m_c) (exact binary inputs) for Π from complementary parameters; n_c < 0 is a
 /// principal value.
 pub fn complete_pi_c<T: Real>(npts: usize) -> Vec<Set<(f64, f64)>> {
-    let mut r = Rng::new(0x5101);
-    let nc0 = log_space(1e-1, 1e-16, npts)
-        .into_iter()
-        .map(|nc| (rt::<T>(nc), rt::<T>(r.uniform(0.0, 2.0))))
-        .collect();
-    let mut r = Rng::new(0x5102);
-    let mc0 = log_space(1e-1, 1e-16, npts)
-        .into_iter()
-        .map(|mc| (rt::<T>(r.uniform(0.0, 2.0)), rt::<T>(mc)))
-        .collect();
-    let mut r = Rng::new(0x5103);
-    let both = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(r.log_uniform(1e-16, 1e-1)),
-                rt::<T>(r.log_uniform(1e-16, 1e-1)),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x5104);
-    let diag = (0..npts)
-        .map(|_| {
-            let mc = rt::<T>(r.log_uniform(1e-16, 1.0));
-            (mc, mc)
-        })
-        .collect();
-    let mut r = Rng::new(0x5105);
-    let pv = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(-r.log_uniform(1e-16, 1e3)),
-                rt::<T>(r.log_uniform(1e-16, 2.0)),
-            )
-        })
-        .collect();
+    let nc0 = drawn(0x5101, log_space(1e-1, 1e-16, npts), |nc, r| {
+        (rt::<T>(nc), rt::<T>(r.uniform(0.0, 2.0)))
+    });
+    let mc0 = drawn(0x5102, log_space(1e-1, 1e-16, npts), |mc, r| {
+        (rt::<T>(r.uniform(0.0, 2.0)), rt::<T>(mc))
+    });
+    let both = drawn(0x5103, 0..npts, |_, r| {
+        (
+            rt::<T>(r.log_uniform(1e-16, 1e-1)),
+            rt::<T>(r.log_uniform(1e-16, 1e-1)),
+        )
+    });
+    let diag = drawn(0x5104, 0..npts, |_, r| {
+        let mc = rt::<T>(r.log_uniform(1e-16, 1.0));
+        (mc, mc)
+    });
+    let pv = drawn(0x5105, 0..npts, |_, r| {
+        (
+            rt::<T>(-r.log_uniform(1e-16, 1e3)),
+            rt::<T>(r.log_uniform(1e-16, 2.0)),
+        )
+    });
     vec![
         set("nc:1e-1..1e-16", nc0),
         set("mc:1e-1..1e-16", mc0),
@@ -249,76 +226,56 @@ pub fn complete_pi_c<T: Real>(npts: usize) -> Vec<Set<(f64, f64)>> {
 
 /// Sets of (φ, m) for F(φ|m) and E(φ|m).
 pub fn incomplete_phi_m<T: Real>(n: usize) -> Vec<Set<(f64, f64)>> {
-    let mut r = Rng::new(0x6001);
-    let uniform = (0..n)
-        .map(|_| {
-            (
-                rt::<T>(r.uniform(-2.0 * PI, 2.0 * PI)),
-                rt::<T>(r.uniform(-1.0, 1.0)),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x6002);
-    let m1 = deltas(n, min_delta::<T>())
-        .into_iter()
-        .map(|d| (rt::<T>(r.uniform(0.0, FRAC_PI_2)), rt::<T>(1.0 - d)))
-        .collect();
+    let uniform = drawn(0x6001, 0..n, |_, r| {
+        (
+            rt::<T>(r.uniform(-2.0 * PI, 2.0 * PI)),
+            rt::<T>(r.uniform(-1.0, 1.0)),
+        )
+    });
+    let m1 = drawn(0x6002, deltas(n, min_delta::<T>()), |d, r| {
+        (rt::<T>(r.uniform(0.0, FRAC_PI_2)), rt::<T>(1.0 - d))
+    });
     // φ → π/2 (and odd multiples), from below and above, with m in [0.5, 1) and m → 1.
-    let mut r = Rng::new(0x6003);
-    let half = (0..n)
-        .map(|i| {
-            let k = (2 * (i % 4) + 1) as f64;
-            let e = signed(&mut r) * r.log_uniform(min_delta::<T>(), 1e-1);
-            let m = if i % 2 == 0 {
-                rt::<T>(r.uniform(0.5, 1.0))
-            } else {
-                m_near1::<T>(&mut r)
-            };
-            (rt::<T>(rt::<T>(k * FRAC_PI_2) + e), m)
-        })
-        .collect();
+    let half = drawn(0x6003, 0..n, |i, r| {
+        let k = (2 * (i % 4) + 1) as f64;
+        let e = signed(r) * r.log_uniform(min_delta::<T>(), 1e-1);
+        let m = if i % 2 == 0 {
+            rt::<T>(r.uniform(0.5, 1.0))
+        } else {
+            m_near1::<T>(r)
+        };
+        (rt::<T>(rt::<T>(k * FRAC_PI_2) + e), m)
+    });
     // φ = kπ (as rounded) and kπ ± δ: E(φ) at kπ, where peers lose the period term.
-    let mut r = Rng::new(0x6004);
-    let kpi = (0..n)
-        .map(|i| {
-            let k = (1 + i % 50) as f64 * signed(&mut r);
-            let base = rt::<T>(k * PI);
-            let phi = if i % 3 == 0 {
-                base
-            } else {
-                rt::<T>(base + signed(&mut r) * r.log_uniform(1e-16, 1e-2))
-            };
-            (phi, rt::<T>(r.uniform(-1.0, 1.0)))
-        })
-        .collect();
+    let kpi = drawn(0x6004, 0..n, |i, r| {
+        let k = (1 + i % 50) as f64 * signed(r);
+        let base = rt::<T>(k * PI);
+        let phi = if i % 3 == 0 {
+            base
+        } else {
+            rt::<T>(base + signed(r) * r.log_uniform(1e-16, 1e-2))
+        };
+        (phi, rt::<T>(r.uniform(-1.0, 1.0)))
+    });
     let (tiny, _) = wide::<T>();
-    let mut r = Rng::new(0x6005);
-    let tiny_m = (0..n)
-        .map(|_| {
-            (
-                rt::<T>(r.uniform(-2.0 * PI, 2.0 * PI)),
-                rt::<T>(signed(&mut r) * r.log_uniform(tiny, 1e-3)),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x6006);
-    let large = (0..n)
-        .map(|_| {
-            (
-                rt::<T>(signed(&mut r) * r.uniform(0.0, 1e3 * PI)),
-                rt::<T>(r.uniform(-1.0, 1.0)),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x6007);
-    let neg = (0..n)
-        .map(|_| {
-            (
-                rt::<T>(r.uniform(-PI, PI)),
-                rt::<T>(-r.log_uniform(1e-2, 1e10)),
-            )
-        })
-        .collect();
+    let tiny_m = drawn(0x6005, 0..n, |_, r| {
+        (
+            rt::<T>(r.uniform(-2.0 * PI, 2.0 * PI)),
+            rt::<T>(signed(r) * r.log_uniform(tiny, 1e-3)),
+        )
+    });
+    let large = drawn(0x6006, 0..n, |_, r| {
+        (
+            rt::<T>(signed(r) * r.uniform(0.0, 1e3 * PI)),
+            rt::<T>(r.uniform(-1.0, 1.0)),
+        )
+    });
+    let neg = drawn(0x6007, 0..n, |_, r| {
+        (
+            rt::<T>(r.uniform(-PI, PI)),
+            rt::<T>(-r.log_uniform(1e-2, 1e10)),
+        )
+    });
     // Peers' failure: scipy's ellipeinc jumps under a 1e-14 change of φ near multiples of π/2.
     let mut jumps = Vec::new();
     let step = if is_f32::<T>() { 2e-7 } else { 1e-14 };
@@ -344,121 +301,87 @@ pub fn incomplete_phi_m<T: Real>(n: usize) -> Vec<Set<(f64, f64)>> {
 
 /// Sets of (n, φ, m) for Π(n;φ|m). `pv` sets have n > 1 (principal value when n sin²φ > 1).
 pub fn incomplete_pi<T: Real>(npts: usize) -> Vec<Set<(f64, f64, f64)>> {
-    let mut r = Rng::new(0x7001);
-    let uniform = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(r.uniform(-1.0, 1.0)),
-                rt::<T>(r.uniform(-PI, PI)),
-                rt::<T>(r.uniform(-1.0, 1.0)),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x7002);
-    let n1 = deltas(npts, min_delta::<T>())
-        .into_iter()
-        .map(|d| {
-            (
-                rt::<T>(1.0 - d),
-                rt::<T>(r.uniform(0.0, PI)),
-                rt::<T>(r.uniform(-1.0, 1.0)),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x7003);
-    let m1 = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(r.uniform(-1.0, 1.0)),
-                rt::<T>(r.uniform(0.0, FRAC_PI_2)),
-                m_near1::<T>(&mut r),
-            )
-        })
-        .collect();
+    let uniform = drawn(0x7001, 0..npts, |_, r| {
+        (
+            rt::<T>(r.uniform(-1.0, 1.0)),
+            rt::<T>(r.uniform(-PI, PI)),
+            rt::<T>(r.uniform(-1.0, 1.0)),
+        )
+    });
+    let n1 = drawn(0x7002, deltas(npts, min_delta::<T>()), |d, r| {
+        (
+            rt::<T>(1.0 - d),
+            rt::<T>(r.uniform(0.0, PI)),
+            rt::<T>(r.uniform(-1.0, 1.0)),
+        )
+    });
+    let m1 = drawn(0x7003, 0..npts, |_, r| {
+        (
+            rt::<T>(r.uniform(-1.0, 1.0)),
+            rt::<T>(r.uniform(0.0, FRAC_PI_2)),
+            m_near1::<T>(r),
+        )
+    });
     // The hardest corner: n → 1 and m → 1 with φ → π/2.
-    let mut r = Rng::new(0x7004);
-    let corner = (0..npts)
-        .map(|_| {
-            let e = r.log_uniform(min_delta::<T>(), 1e-1);
-            (
-                rt::<T>(1.0 - r.log_uniform(min_delta::<T>(), 1e-1)),
-                rt::<T>(FRAC_PI_2 - e),
-                m_near1::<T>(&mut r),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x7005);
-    let diag = (0..npts)
-        .map(|i| {
-            let m = if i % 2 == 0 {
-                rt::<T>(r.uniform(-1.0, 1.0))
-            } else {
-                m_near1::<T>(&mut r)
-            };
-            (m, rt::<T>(r.uniform(-PI, PI)), m)
-        })
-        .collect();
-    let mut r = Rng::new(0x7006);
-    let neg_n = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(-r.log_uniform(1e-3, 1e10)),
-                rt::<T>(r.uniform(-PI, PI)),
-                rt::<T>(r.uniform(-1.0, 1.0)),
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x7007);
-    let large = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(r.uniform(-1.0, 0.99)),
-                rt::<T>(signed(&mut r) * r.uniform(0.0, 1e3 * PI)),
-                rt::<T>(r.uniform(-1.0, 1.0)),
-            )
-        })
-        .collect();
+    let corner = drawn(0x7004, 0..npts, |_, r| {
+        let e = r.log_uniform(min_delta::<T>(), 1e-1);
+        (
+            rt::<T>(1.0 - r.log_uniform(min_delta::<T>(), 1e-1)),
+            rt::<T>(FRAC_PI_2 - e),
+            m_near1::<T>(r),
+        )
+    });
+    let diag = drawn(0x7005, 0..npts, |i, r| {
+        let m = if i % 2 == 0 {
+            rt::<T>(r.uniform(-1.0, 1.0))
+        } else {
+            m_near1::<T>(r)
+        };
+        (m, rt::<T>(r.uniform(-PI, PI)), m)
+    });
+    let neg_n = drawn(0x7006, 0..npts, |_, r| {
+        (
+            rt::<T>(-r.log_uniform(1e-3, 1e10)),
+            rt::<T>(r.uniform(-PI, PI)),
+            rt::<T>(r.uniform(-1.0, 1.0)),
+        )
+    });
+    let large = drawn(0x7007, 0..npts, |_, r| {
+        (
+            rt::<T>(r.uniform(-1.0, 0.99)),
+            rt::<T>(signed(r) * r.uniform(0.0, 1e3 * PI)),
+            rt::<T>(r.uniform(-1.0, 1.0)),
+        )
+    });
     let (tiny, _) = wide::<T>();
-    let mut r = Rng::new(0x7008);
-    let tiny_m = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(r.uniform(-1.0, 1.0)),
-                rt::<T>(r.uniform(-PI, PI)),
-                rt::<T>(signed(&mut r) * r.log_uniform(tiny, 1e-3)),
-            )
-        })
-        .collect();
+    let tiny_m = drawn(0x7008, 0..npts, |_, r| {
+        (
+            rt::<T>(r.uniform(-1.0, 1.0)),
+            rt::<T>(r.uniform(-PI, PI)),
+            rt::<T>(signed(r) * r.log_uniform(tiny, 1e-3)),
+        )
+    });
     // Principal values: n sin²φ > 1 on the path (|φ| ≤ π/2 beyond the pole, or |φ| > π/2).
-    let mut r = Rng::new(0x7009);
-    let pv = (0..npts)
-        .map(|_| {
-            let n = r.log_uniform(1.01, 1e4);
-            let th0 = (1.0 / n.sqrt()).asin();
-            let phi = signed(&mut r) * r.uniform(th0 + 1e-3, FRAC_PI_2);
-            (rt::<T>(n), rt::<T>(phi), rt::<T>(r.uniform(-1.0, 1.0)))
-        })
-        .collect();
-    let mut r = Rng::new(0x700a);
-    let pv_large = (0..npts)
-        .map(|_| {
-            (
-                rt::<T>(r.log_uniform(1.01, 1e4)),
-                rt::<T>(signed(&mut r) * r.uniform(FRAC_PI_2, 1e2 * PI)),
-                rt::<T>(r.uniform(-1.0, 1.0)),
-            )
-        })
-        .collect();
+    let pv = drawn(0x7009, 0..npts, |_, r| {
+        let n = r.log_uniform(1.01, 1e4);
+        let th0 = (1.0 / n.sqrt()).asin();
+        let phi = signed(r) * r.uniform(th0 + 1e-3, FRAC_PI_2);
+        (rt::<T>(n), rt::<T>(phi), rt::<T>(r.uniform(-1.0, 1.0)))
+    });
+    let pv_large = drawn(0x700a, 0..npts, |_, r| {
+        (
+            rt::<T>(r.log_uniform(1.01, 1e4)),
+            rt::<T>(signed(r) * r.uniform(FRAC_PI_2, 1e2 * PI)),
+            rt::<T>(r.uniform(-1.0, 1.0)),
+        )
+    });
     // n > 1 but before the pole (an ordinary integral with a large integrand near its end).
-    let mut r = Rng::new(0x700b);
-    let below = (0..npts)
-        .map(|_| {
-            let n = r.log_uniform(1.01, 1e4);
-            let th0 = (1.0 / n.sqrt()).asin();
-            let phi = signed(&mut r) * r.uniform(0.0, th0 * (1.0 - 1e-3));
-            (rt::<T>(n), rt::<T>(phi), rt::<T>(r.uniform(-1.0, 1.0)))
-        })
-        .collect();
+    let below = drawn(0x700b, 0..npts, |_, r| {
+        let n = r.log_uniform(1.01, 1e4);
+        let th0 = (1.0 / n.sqrt()).asin();
+        let phi = signed(r) * r.uniform(0.0, th0 * (1.0 - 1e-3));
+        (rt::<T>(n), rt::<T>(phi), rt::<T>(r.uniform(-1.0, 1.0)))
+    });
     vec![
         set("uniform", uniform),
         set("n->1", n1),
@@ -499,42 +422,30 @@ pub fn incomplete_big_m<T: Real>(n: usize) -> Vec<Set<(f64, f64)>> {
             .filter(|&(phi, m)| m > 1.0 && in_big_m_domain(phi, m))
             .collect()
     };
-    let mut r = Rng::new(0x6101);
-    let uniform = (0..n)
-        .map(|_| {
-            let m = rt::<T>(r.uniform(1.0, 10.0));
-            (rt::<T>(r.uniform(-1.0, 1.0) * theta0(m)), m)
-        })
-        .collect();
-    let mut r = Rng::new(0x6102);
-    let m1 = (0..n)
-        .map(|i| {
-            let m = rt::<T>(1.0 + r.log_uniform(2.0 * min_delta::<T>(), 1e-1));
-            let t0 = theta0(m);
-            let phi = if i % 2 == 0 {
-                r.uniform(0.0, t0)
-            } else {
-                t0 * (1.0 - r.log_uniform(min_delta::<T>(), 1e-1))
-            };
-            (rt::<T>(phi), m)
-        })
-        .collect();
-    let mut r = Rng::new(0x6103);
-    let seam = (0..n)
-        .map(|_| {
-            let m = rt::<T>(r.log_uniform(1.0001, 1e4));
-            let u = r.log_uniform(min_delta::<T>(), 1e-1);
-            (rt::<T>(signed(&mut r) * theta0(m) * (1.0 - u)), m)
-        })
-        .collect();
+    let uniform = drawn(0x6101, 0..n, |_, r| {
+        let m = rt::<T>(r.uniform(1.0, 10.0));
+        (rt::<T>(r.uniform(-1.0, 1.0) * theta0(m)), m)
+    });
+    let m1 = drawn(0x6102, 0..n, |i, r| {
+        let m = rt::<T>(1.0 + r.log_uniform(2.0 * min_delta::<T>(), 1e-1));
+        let t0 = theta0(m);
+        let phi = if i % 2 == 0 {
+            r.uniform(0.0, t0)
+        } else {
+            t0 * (1.0 - r.log_uniform(min_delta::<T>(), 1e-1))
+        };
+        (rt::<T>(phi), m)
+    });
+    let seam = drawn(0x6103, 0..n, |_, r| {
+        let m = rt::<T>(r.log_uniform(1.0001, 1e4));
+        let u = r.log_uniform(min_delta::<T>(), 1e-1);
+        (rt::<T>(signed(r) * theta0(m) * (1.0 - u)), m)
+    });
     let big = if is_f32::<T>() { 1e30 } else { 1e300 };
-    let mut r = Rng::new(0x6104);
-    let large = (0..n)
-        .map(|_| {
-            let m = rt::<T>(r.log_uniform(10.0, big));
-            (rt::<T>(r.unit() * theta0(m)), m)
-        })
-        .collect();
+    let large = drawn(0x6104, 0..n, |_, r| {
+        let m = rt::<T>(r.log_uniform(10.0, big));
+        (rt::<T>(r.unit() * theta0(m)), m)
+    });
     vec![
         set("m>1:uniform", keep(uniform)),
         set("m->1+", keep(m1)),
@@ -555,55 +466,40 @@ pub fn incomplete_pi_big_m<T: Real>(npts: usize) -> Vec<Set<(f64, f64, f64)>> {
             })
             .collect()
     };
-    let mut r = Rng::new(0x7101);
-    let uniform = (0..npts)
-        .map(|_| {
-            let m = rt::<T>(r.uniform(1.0, 10.0));
-            let phi = rt::<T>(r.uniform(-1.0, 1.0) * theta0(m));
-            (rt::<T>(r.uniform(-1.0, 1.0)), phi, m)
-        })
-        .collect();
-    let mut r = Rng::new(0x7102);
-    let neg = (0..npts)
-        .map(|_| {
-            let m = rt::<T>(r.log_uniform(1.0001, 1e3));
-            let phi = rt::<T>(r.uniform(-1.0, 1.0) * theta0(m));
-            (rt::<T>(-r.log_uniform(0.5, 1e6)), phi, m)
-        })
-        .collect();
-    let mut r = Rng::new(0x7103);
-    let below = (0..npts)
-        .map(|_| {
-            let m = rt::<T>(r.uniform(1.0, 10.0));
-            let t0 = theta0(m);
-            let n = r.log_uniform(1.01, 1e4);
-            let tn = theta0(n).min(t0);
-            (
-                rt::<T>(n),
-                rt::<T>(signed(&mut r) * r.uniform(0.0, tn * (1.0 - 1e-3))),
-                m,
-            )
-        })
-        .collect();
-    let mut r = Rng::new(0x7104);
-    let pv = (0..npts)
-        .map(|_| {
-            let m = rt::<T>(r.uniform(1.0, 10.0));
-            let t0 = theta0(m);
-            let n = m * r.log_uniform(1.01, 1e4);
-            let tn = theta0(n);
-            let phi = signed(&mut r) * r.uniform(tn * (1.0 + 1e-3), t0);
-            (rt::<T>(n), rt::<T>(phi), m)
-        })
-        .collect();
-    let mut r = Rng::new(0x7105);
-    let corner = (0..npts)
-        .map(|_| {
-            let m = rt::<T>(1.0 + r.log_uniform(2.0 * min_delta::<T>(), 1e-1));
-            let phi = theta0(m) * (1.0 - r.log_uniform(min_delta::<T>(), 1e-1));
-            (rt::<T>(r.uniform(-1.0, 1.0)), rt::<T>(phi), m)
-        })
-        .collect();
+    let uniform = drawn(0x7101, 0..npts, |_, r| {
+        let m = rt::<T>(r.uniform(1.0, 10.0));
+        let phi = rt::<T>(r.uniform(-1.0, 1.0) * theta0(m));
+        (rt::<T>(r.uniform(-1.0, 1.0)), phi, m)
+    });
+    let neg = drawn(0x7102, 0..npts, |_, r| {
+        let m = rt::<T>(r.log_uniform(1.0001, 1e3));
+        let phi = rt::<T>(r.uniform(-1.0, 1.0) * theta0(m));
+        (rt::<T>(-r.log_uniform(0.5, 1e6)), phi, m)
+    });
+    let below = drawn(0x7103, 0..npts, |_, r| {
+        let m = rt::<T>(r.uniform(1.0, 10.0));
+        let t0 = theta0(m);
+        let n = r.log_uniform(1.01, 1e4);
+        let tn = theta0(n).min(t0);
+        (
+            rt::<T>(n),
+            rt::<T>(signed(r) * r.uniform(0.0, tn * (1.0 - 1e-3))),
+            m,
+        )
+    });
+    let pv = drawn(0x7104, 0..npts, |_, r| {
+        let m = rt::<T>(r.uniform(1.0, 10.0));
+        let t0 = theta0(m);
+        let n = m * r.log_uniform(1.01, 1e4);
+        let tn = theta0(n);
+        let phi = signed(r) * r.uniform(tn * (1.0 + 1e-3), t0);
+        (rt::<T>(n), rt::<T>(phi), m)
+    });
+    let corner = drawn(0x7105, 0..npts, |_, r| {
+        let m = rt::<T>(1.0 + r.log_uniform(2.0 * min_delta::<T>(), 1e-1));
+        let phi = theta0(m) * (1.0 - r.log_uniform(min_delta::<T>(), 1e-1));
+        (rt::<T>(r.uniform(-1.0, 1.0)), rt::<T>(phi), m)
+    });
     vec![
         set("m>1:uniform", keep(uniform)),
         set("m>1:n<-1/2", keep(neg)),
@@ -623,27 +519,36 @@ fn wide_val<T: Real>(r: &mut Rng) -> f64 {
 
 /// `n` points of K coordinates uniform in [0, 10) (seed `seed`).
 fn uniform_k<T: Real, const K: usize>(seed: u64, n: usize) -> Vec<[f64; K]> {
-    let mut r = Rng::new(seed);
-    (0..n)
-        .map(|_| [0; K].map(|_| rt::<T>(r.uniform(0.0, 10.0))))
-        .collect()
+    drawn(seed, 0..n, |_, r| {
+        [0; K].map(|_| rt::<T>(r.uniform(0.0, 10.0)))
+    })
 }
 
 /// `n` points of K coordinates log-uniform over [`wide`] (seed `seed`); with `zero_mod = Some(k)`
 /// coordinate `i % k` of point i is 0.
 fn wide_k<T: Real, const K: usize>(seed: u64, n: usize, zero_mod: Option<usize>) -> Vec<[f64; K]> {
-    let mut r = Rng::new(seed);
-    (0..n)
-        .map(|i| {
-            let mut v = [0; K].map(|_| wide_val::<T>(&mut r));
-            if let Some(k) = zero_mod {
-                if let Some(x) = v.get_mut(i % k) {
-                    *x = 0.0;
-                }
+    drawn(seed, 0..n, |i, r| {
+        let mut v = [0; K].map(|_| wide_val::<T>(r));
+        if let Some(k) = zero_mod {
+            if let Some(x) = v.get_mut(i % k) {
+                *x = 0.0;
             }
-            v
-        })
-        .collect()
+        }
+        v
+    })
+}
+
+/// Two values of an external suite's range, 1e-33..1e31 (exact binary inputs): x log-uniform
+/// there, then y log-uniform there too or, where `near`, x(1 ± d) with d log-uniform in
+/// [1e-7, 1e-1].
+fn suite_pair<T: Real>(r: &mut Rng, near: bool) -> (f64, f64) {
+    let x = rt::<T>(r.log_uniform(1e-33, 1e31));
+    let y = if near {
+        rt::<T>(x * (1.0 + signed(r) * r.log_uniform(1e-7, 1e-1)))
+    } else {
+        rt::<T>(r.log_uniform(1e-33, 1e31))
+    };
+    (x, y)
 }
 
 /// Sets of (x, y, z) for R_F.
@@ -651,20 +556,17 @@ pub fn carlson_rf<T: Real>(n: usize) -> Vec<Set<[f64; 3]>> {
     let uniform = uniform_k::<T, 3>(0x8001, n);
     let widev = wide_k::<T, 3>(0x8002, n, None);
     let zero = wide_k::<T, 3>(0x8003, n, Some(3));
-    let mut r = Rng::new(0x8004);
-    let near = (0..n)
-        .map(|i| {
-            let x = rt::<T>(r.log_uniform(1e-3, 1e3));
-            let e = r.log_uniform(1e-16, 1e-1);
-            let y = rt::<T>(x * (1.0 + signed(&mut r) * e));
-            let z = if i % 2 == 0 {
-                rt::<T>(x * (1.0 - e))
-            } else {
-                rt::<T>(r.log_uniform(1e-3, 1e3))
-            };
-            [x, y, z]
-        })
-        .collect();
+    let near = drawn(0x8004, 0..n, |i, r| {
+        let x = rt::<T>(r.log_uniform(1e-3, 1e3));
+        let e = r.log_uniform(1e-16, 1e-1);
+        let y = rt::<T>(x * (1.0 + signed(r) * e));
+        let z = if i % 2 == 0 {
+            rt::<T>(x * (1.0 - e))
+        } else {
+            rt::<T>(r.log_uniform(1e-3, 1e3))
+        };
+        [x, y, z]
+    });
     let (lo, hi) = wide::<T>();
     let peer = vec![
         [lo, 1.0, hi],
@@ -679,36 +581,25 @@ pub fn carlson_rf<T: Real>(n: usize) -> Vec<Set<[f64; 3]>> {
     // Two equal arguments, R_F(x, y, y) = R_C(x, y), in every position (held-out misses of an
     // external suite with exact binary inputs from 1e-33 to 1e31): x, y log-uniform there,
     // every fourth pair near equal.
-    let mut r = Rng::new(0x8005);
-    let two_eq = (0..n)
-        .map(|i| {
-            let x = rt::<T>(r.log_uniform(1e-33, 1e31));
-            let y = if i % 4 == 3 {
-                rt::<T>(x * (1.0 + signed(&mut r) * r.log_uniform(1e-7, 1e-1)))
-            } else {
-                rt::<T>(r.log_uniform(1e-33, 1e31))
-            };
-            match i % 3 {
-                0 => [x, y, y],
-                1 => [y, x, y],
-                _ => [y, y, x],
-            }
-        })
-        .collect();
+    let two_eq = drawn(0x8005, 0..n, |i, r| {
+        let (x, y) = suite_pair::<T>(r, i % 4 == 3);
+        match i % 3 {
+            0 => [x, y, y],
+            1 => [y, x, y],
+            _ => [y, y, x],
+        }
+    });
     // One argument far above two equal or close ones (x/y up to 1e31, y, z within 1e±3 and
     // y = z or z/y ∈ (1, 2)): the duplication's longest spread phase, where each step's
     // rounding reaches the result with weight up to 1/2 (2.8 ulp in f64 before its steps
     // carried double words). The worst points are rare: 8× the points of the other sets.
-    let mut r = Rng::new(0x8006);
-    let one_big = (0..8 * n)
-        .map(|i| {
-            let y = r.log_uniform(1e-3, 1e3);
-            let x = y * 10f64.powf(r.uniform(1.0, 31.0));
-            let z = if i % 2 == 0 { y } else { y * (1.0 + r.unit()) };
-            let v = [x, y, z].map(rt::<T>);
-            [v[i % 3], v[(i + 1) % 3], v[(i + 2) % 3]]
-        })
-        .collect();
+    let one_big = drawn(0x8006, 0..8 * n, |i, r| {
+        let y = r.log_uniform(1e-3, 1e3);
+        let x = y * 10f64.powf(r.uniform(1.0, 31.0));
+        let z = if i % 2 == 0 { y } else { y * (1.0 + r.unit()) };
+        let v = [x, y, z].map(rt::<T>);
+        [v[i % 3], v[(i + 1) % 3], v[(i + 2) % 3]]
+    });
     vec![
         set("uniform", uniform),
         set("wide", widev),
@@ -725,49 +616,32 @@ pub fn carlson_rd<T: Real>(n: usize) -> Vec<Set<[f64; 3]>> {
     let uniform = uniform_k::<T, 3>(0x8101, n);
     let widev = wide_k::<T, 3>(0x8102, n, None);
     let zero = wide_k::<T, 3>(0x8103, n, Some(2));
-    let mut r = Rng::new(0x8104);
-    let zext = (0..n)
-        .map(|_| {
-            let x = rt::<T>(r.uniform(0.1, 10.0));
-            let y = rt::<T>(r.uniform(0.1, 10.0));
-            [x, y, wide_val::<T>(&mut r)]
-        })
-        .collect();
-    let mut r = Rng::new(0x8105);
-    let near = (0..n)
-        .map(|_| {
-            let x = rt::<T>(r.log_uniform(1e-3, 1e3));
-            let e = r.log_uniform(1e-16, 1e-1);
-            [
-                x,
-                rt::<T>(x * (1.0 + signed(&mut r) * e)),
-                rt::<T>(x * (1.0 + signed(&mut r) * e)),
-            ]
-        })
-        .collect();
+    let zext = drawn(0x8104, 0..n, |_, r| {
+        let x = rt::<T>(r.uniform(0.1, 10.0));
+        let y = rt::<T>(r.uniform(0.1, 10.0));
+        [x, y, wide_val::<T>(r)]
+    });
+    let near = drawn(0x8105, 0..n, |_, r| {
+        let x = rt::<T>(r.log_uniform(1e-3, 1e3));
+        let e = r.log_uniform(1e-16, 1e-1);
+        [
+            x,
+            rt::<T>(x * (1.0 + signed(r) * e)),
+            rt::<T>(x * (1.0 + signed(r) * e)),
+        ]
+    });
     // x = y (R_D(x, x, z), an external suite's miss): x, z log-uniform in 1e-33..1e31, every
     // fourth z near x.
-    let mut r = Rng::new(0x8106);
-    let xx = (0..n)
-        .map(|i| {
-            let x = rt::<T>(r.log_uniform(1e-33, 1e31));
-            let z = if i % 4 == 3 {
-                rt::<T>(x * (1.0 + signed(&mut r) * r.log_uniform(1e-7, 1e-1)))
-            } else {
-                rt::<T>(r.log_uniform(1e-33, 1e31))
-            };
-            [x, x, z]
-        })
-        .collect();
+    let xx = drawn(0x8106, 0..n, |i, r| {
+        let (x, z) = suite_pair::<T>(r, i % 4 == 3);
+        [x, x, z]
+    });
     // z ≫ x, y: z/x ≈ 1e12..1e20 (held-out miss at z/x ≈ 1e16), x, y within a factor 100.
-    let mut r = Rng::new(0x8107);
-    let zbig = (0..n)
-        .map(|_| {
-            let x = rt::<T>(r.log_uniform(1e-3, 1e3));
-            let y = rt::<T>(x * r.log_uniform(1e-2, 1e2));
-            [x, y, rt::<T>(x * r.log_uniform(1e12, 1e20))]
-        })
-        .collect();
+    let zbig = drawn(0x8107, 0..n, |_, r| {
+        let x = rt::<T>(r.log_uniform(1e-3, 1e3));
+        let y = rt::<T>(x * r.log_uniform(1e-2, 1e2));
+        [x, y, rt::<T>(x * r.log_uniform(1e12, 1e20))]
+    });
     vec![
         set("uniform", uniform),
         set("wide", widev),
@@ -793,52 +667,37 @@ pub fn carlson_rj<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
     let widev = wide_k::<T, 4>(0x8202, n, None);
     let zero = wide_k::<T, 4>(0x8203, n, Some(3));
     // p ≈ one of x, y, z (and x ≈ y ≈ z ≈ p).
-    let mut r = Rng::new(0x8204);
-    let near = (0..n)
-        .map(|i| {
-            let mut v = [0; 3].map(|_| rt::<T>(r.log_uniform(1e-3, 1e3)));
-            let e = r.log_uniform(1e-16, 1e-1);
-            if i % 4 == 3 {
-                v = [v[0]; 3].map(|x| rt::<T>(x * (1.0 + signed(&mut r) * e)));
-            }
-            let p = rt::<T>(v[i % 3] * (1.0 + signed(&mut r) * e));
-            [v[0], v[1], v[2], p]
-        })
-        .collect();
+    let near = drawn(0x8204, 0..n, |i, r| {
+        let mut v = [0; 3].map(|_| rt::<T>(r.log_uniform(1e-3, 1e3)));
+        let e = r.log_uniform(1e-16, 1e-1);
+        if i % 4 == 3 {
+            v = [v[0]; 3].map(|x| rt::<T>(x * (1.0 + signed(r) * e)));
+        }
+        let p = rt::<T>(v[i % 3] * (1.0 + signed(r) * e));
+        [v[0], v[1], v[2], p]
+    });
     // Peers' failure: p down to 1e-290 (f32: 1e-37).
     let (lo, _) = wide::<T>();
     let plo = if is_f32::<T>() { lo } else { 1e-290 };
-    let mut r = Rng::new(0x8205);
-    let ptiny = (0..n)
-        .map(|_| {
-            let v = [0; 3].map(|_| rt::<T>(r.uniform(0.1, 10.0)));
-            [v[0], v[1], v[2], rt::<T>(r.log_uniform(plo, 1e-10))]
-        })
-        .collect();
-    let mut r = Rng::new(0x8206);
-    let pv = (0..n)
-        .map(|_| {
-            let v = [0; 3].map(|_| rt::<T>(r.uniform(0.0, 10.0)));
-            [v[0], v[1], v[2], rt::<T>(-r.uniform(1e-3, 10.0))]
-        })
-        .collect();
-    let mut r = Rng::new(0x8207);
-    let pv_wide = (0..n)
-        .map(|_| {
-            let v = [0; 4].map(|_| wide_val::<T>(&mut r));
-            [v[0], v[1], v[2], -v[3]]
-        })
-        .collect();
+    let ptiny = drawn(0x8205, 0..n, |_, r| {
+        let v = [0; 3].map(|_| rt::<T>(r.uniform(0.1, 10.0)));
+        [v[0], v[1], v[2], rt::<T>(r.log_uniform(plo, 1e-10))]
+    });
+    let pv = drawn(0x8206, 0..n, |_, r| {
+        let v = [0; 3].map(|_| rt::<T>(r.uniform(0.0, 10.0)));
+        [v[0], v[1], v[2], rt::<T>(-r.uniform(1e-3, 10.0))]
+    });
+    let pv_wide = drawn(0x8207, 0..n, |_, r| {
+        let v = [0; 4].map(|_| wide_val::<T>(r));
+        [v[0], v[1], v[2], -v[3]]
+    });
     // x, y, z log-uniform within 1e±2 and p/max(x, y, z) log-uniform in [lo, hi]
     let p_over_max = |seed: u64, lo: f64, hi: f64| -> Vec<[f64; 4]> {
-        let mut r = Rng::new(seed);
-        (0..n)
-            .map(|_| {
-                let v = [0; 3].map(|_| rt::<T>(r.log_uniform(1e-2, 1e2)));
-                let mx = v[0].max(v[1]).max(v[2]);
-                [v[0], v[1], v[2], rt::<T>(mx * r.log_uniform(lo, hi))]
-            })
-            .collect()
+        drawn(seed, 0..n, |_, r| {
+            let v = [0; 3].map(|_| rt::<T>(r.log_uniform(1e-2, 1e2)));
+            let mx = v[0].max(v[1]).max(v[2]);
+            [v[0], v[1], v[2], rt::<T>(mx * r.log_uniform(lo, hi))]
+        })
     };
     // p ≫ x, y, z: p/max ≈ 1e9..1e14 (held-out misses)
     let pbig = p_over_max(0x8208, 1e9, 1e14);
@@ -848,18 +707,15 @@ pub fn carlson_rj<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
     // Spreads max/min of 1e30 and more (p > 0; held-out misses of an external suite whose
     // exact binary inputs run from 1e-33 to 1e31): the four values log-uniform there, drawn
     // until their spread is at least 1e30.
-    let mut r = Rng::new(0x8209);
-    let spread = (0..n)
-        .map(|_| loop {
-            let v = [0; 4].map(|_| rt::<T>(r.log_uniform(1e-33, 1e31)));
-            let (lo, hi) = v
-                .iter()
-                .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
-            if hi >= 1e30 * lo {
-                break v;
-            }
-        })
-        .collect();
+    let spread = drawn(0x8209, 0..n, |_, r| loop {
+        let v = [0; 4].map(|_| rt::<T>(r.log_uniform(1e-33, 1e31)));
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+        if hi >= 1e30 * lo {
+            break v;
+        }
+    });
     // A principal value an external suite found at 228 ulp (its reference 2.864929363974283e-08;
     // a long-double implementation is within 1 ulp), with its neighbours in p.
     let pv_point = (0..8)
@@ -877,19 +733,16 @@ pub fn carlson_rj<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
     } else {
         (5e-324, 1e-300, 1e15, 1e25)
     };
-    let mut r = Rng::new(0x820b);
-    let pv_tiny = (0..n)
-        .map(|_| {
-            let x = rt::<T>(r.log_uniform(xlo, xhi));
-            let (y, z) = (r.log_uniform(ylo, yhi), r.log_uniform(ylo, yhi));
-            [
-                x,
-                rt::<T>(y),
-                rt::<T>(z),
-                rt::<T>(-r.log_uniform(1e-3, 1e2)),
-            ]
-        })
-        .collect();
+    let pv_tiny = drawn(0x820b, 0..n, |_, r| {
+        let x = rt::<T>(r.log_uniform(xlo, xhi));
+        let (y, z) = (r.log_uniform(ylo, yhi), r.log_uniform(ylo, yhi));
+        [
+            x,
+            rt::<T>(y),
+            rt::<T>(z),
+            rt::<T>(-r.log_uniform(1e-3, 1e2)),
+        ]
+    });
     vec![
         set("uniform", uniform),
         set("wide", widev),
@@ -908,42 +761,26 @@ pub fn carlson_rj<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
 
 /// Sets of (x, y) for R_C; y < 0 sets are principal values.
 pub fn carlson_rc<T: Real>(n: usize) -> Vec<Set<[f64; 2]>> {
-    let mut r = Rng::new(0x8301);
-    let uniform = (0..n)
-        .map(|_| {
-            [
-                rt::<T>(r.uniform(0.0, 10.0)),
-                rt::<T>(r.uniform(1e-3, 10.0)),
-            ]
-        })
-        .collect();
-    let mut r = Rng::new(0x8302);
-    let widev = (0..n)
-        .map(|_| [0; 2].map(|_| wide_val::<T>(&mut r)))
-        .collect();
-    let mut r = Rng::new(0x8303);
-    let x0 = (0..n).map(|_| [0.0, wide_val::<T>(&mut r)]).collect();
-    let mut r = Rng::new(0x8304);
-    let near = (0..n)
-        .map(|_| {
-            let x = rt::<T>(r.log_uniform(1e-3, 1e3));
-            let e = r.log_uniform(1e-16, 1e-1);
-            [x, rt::<T>(x * (1.0 + signed(&mut r) * e))]
-        })
-        .collect();
-    let mut r = Rng::new(0x8305);
-    let pv = (0..n)
-        .map(|_| {
-            [
-                rt::<T>(r.uniform(0.0, 10.0)),
-                rt::<T>(-r.uniform(1e-3, 10.0)),
-            ]
-        })
-        .collect();
-    let mut r = Rng::new(0x8306);
-    let pv_wide = (0..n)
-        .map(|_| [wide_val::<T>(&mut r), -wide_val::<T>(&mut r)])
-        .collect();
+    let uniform = drawn(0x8301, 0..n, |_, r| {
+        [
+            rt::<T>(r.uniform(0.0, 10.0)),
+            rt::<T>(r.uniform(1e-3, 10.0)),
+        ]
+    });
+    let widev = drawn(0x8302, 0..n, |_, r| [0; 2].map(|_| wide_val::<T>(r)));
+    let x0 = drawn(0x8303, 0..n, |_, r| [0.0, wide_val::<T>(r)]);
+    let near = drawn(0x8304, 0..n, |_, r| {
+        let x = rt::<T>(r.log_uniform(1e-3, 1e3));
+        let e = r.log_uniform(1e-16, 1e-1);
+        [x, rt::<T>(x * (1.0 + signed(r) * e))]
+    });
+    let pv = drawn(0x8305, 0..n, |_, r| {
+        [
+            rt::<T>(r.uniform(0.0, 10.0)),
+            rt::<T>(-r.uniform(1e-3, 10.0)),
+        ]
+    });
+    let pv_wide = drawn(0x8306, 0..n, |_, r| [wide_val::<T>(r), -wide_val::<T>(r)]);
     // Moderate arguments (held-out misses): x < y in [3, 7] (the arctangent branch), and
     // x, y in [1, 8] on both branches.
     let mut r = Rng::new(0x8307);
@@ -959,10 +796,9 @@ pub fn carlson_rc<T: Real>(n: usize) -> Vec<Set<[f64; 2]>> {
         })
         .filter(|v| v[0] < v[1])
         .collect();
-    let mut r = Rng::new(0x8308);
-    let mid = (0..n)
-        .map(|_| [rt::<T>(r.uniform(1.0, 8.0)), rt::<T>(r.uniform(1.0, 8.0))])
-        .collect();
+    let mid = drawn(0x8308, 0..n, |_, r| {
+        [rt::<T>(r.uniform(1.0, 8.0)), rt::<T>(r.uniform(1.0, 8.0))]
+    });
     vec![
         set("uniform", uniform),
         set("wide", widev),
@@ -1088,6 +924,23 @@ pub fn measure<T: Real, P: Debug, E: Debug>(
         worst,
         kappa_max,
     }
+}
+
+/// [`measure`] on every set of `sets`, each paired with its budget: `budget`, or `pv_budget`
+/// on the principal-value sets.
+pub fn measure_sets<T: Real, P: Debug, E: Debug>(
+    func: &str,
+    sets: &[Set<P>],
+    (budget, pv_budget): (f64, f64),
+    reference: impl Fn(&P) -> (Float, f64),
+    kernel: impl Fn(&P) -> Result<T, E>,
+) -> Vec<(Outcome, f64)> {
+    sets.iter()
+        .map(|s| {
+            let b = if s.pv { pv_budget } else { budget };
+            (measure(func, s, &reference, &kernel), b)
+        })
+        .collect()
 }
 
 /// A measured shortfall against an issue budget: (function, precision, set, asserted max).

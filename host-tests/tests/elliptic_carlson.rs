@@ -10,7 +10,10 @@
 use elastica_elliptic as ell;
 use elastica_real::Real;
 use host_tests::mp_elliptic as mp;
-use host_tests::points_elliptic::{self as pts, measure, KappaBound, Outcome, Shortfall, N32, N64};
+use host_tests::points_elliptic::{
+    self as pts, measure_sets, KappaBound, Outcome, Shortfall, N32, N64,
+};
+use rug::Float;
 
 const RF_BUDGET: f64 = 2.0;
 const RD_BUDGET: f64 = 3.0;
@@ -41,71 +44,49 @@ const KAPPA_BOUNDS: &[KappaBound] = &[
     ("carlson_rj", "f64", "pv:p<0", 1.375),
 ];
 
-fn run_rf<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
-    pts::carlson_rf::<T>(n)
-        .iter()
-        .map(|s| {
-            let o = measure(
-                "carlson_rf",
-                s,
-                |&[x, y, z]| (mp::rf(x, y, z), 1.0),
-                |&[x, y, z]| ell::carlson_rf(T::c(x), T::c(y), T::c(z)),
-            );
-            (o, RF_BUDGET)
-        })
-        .collect()
-}
-
-fn run_rd<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
-    pts::carlson_rd::<T>(n)
-        .iter()
-        .map(|s| {
-            let o = measure(
-                "carlson_rd",
-                s,
-                |&[x, y, z]| (mp::rd(x, y, z), 1.0),
-                |&[x, y, z]| ell::carlson_rd(T::c(x), T::c(y), T::c(z)),
-            );
-            (o, RD_BUDGET)
-        })
-        .collect()
+/// R_F or R_D (`func`: "carlson_rf", "carlson_rd") on its sets, under its budget.
+fn run_rf_rd<T: Real>(n: usize, func: &str) -> Vec<(Outcome, f64)> {
+    type Mp = fn(f64, f64, f64) -> Float;
+    type Kernel<U> = fn(U, U, U) -> ell::Result<U>;
+    let (sets, budget, reference, kernel): (_, f64, Mp, Kernel<T>) = if func == "carlson_rf" {
+        (pts::carlson_rf::<T>(n), RF_BUDGET, mp::rf, ell::carlson_rf)
+    } else {
+        (pts::carlson_rd::<T>(n), RD_BUDGET, mp::rd, ell::carlson_rd)
+    };
+    measure_sets(
+        func,
+        &sets,
+        (budget, budget),
+        |&[x, y, z]| (reference(x, y, z), 1.0),
+        |&[x, y, z]| kernel(T::c(x), T::c(y), T::c(z)),
+    )
 }
 
 fn run_rj<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
-    pts::carlson_rj::<T>(n)
-        .iter()
-        .map(|s| {
-            let o = measure(
-                "carlson_rj",
-                s,
-                |&[x, y, z, p]| mp::rj_cond(x, y, z, p),
-                |&[x, y, z, p]| ell::carlson_rj(T::c(x), T::c(y), T::c(z), T::c(p)),
-            );
-            (o, if s.pv { PV_BUDGET } else { RJ_BUDGET })
-        })
-        .collect()
+    measure_sets(
+        "carlson_rj",
+        &pts::carlson_rj::<T>(n),
+        (RJ_BUDGET, PV_BUDGET),
+        |&[x, y, z, p]| mp::rj_cond(x, y, z, p),
+        |&[x, y, z, p]| ell::carlson_rj(T::c(x), T::c(y), T::c(z), T::c(p)),
+    )
 }
 
 fn run_rc<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
-    pts::carlson_rc::<T>(n)
-        .iter()
-        .map(|s| {
-            let o = measure(
-                "carlson_rc",
-                s,
-                |&[x, y]| (mp::rc(x, y), 1.0),
-                |&[x, y]| ell::carlson_rc(T::c(x), T::c(y)),
-            );
-            // R_C's principal value is a closed form without cancellation: it is held to R_C's
-            // own budget (2), not to the principal-value budget 32
-            (o, RC_BUDGET)
-        })
-        .collect()
+    // R_C's principal value is a closed form without cancellation: it is held to R_C's own
+    // budget (2), not to the principal-value budget 32
+    measure_sets(
+        "carlson_rc",
+        &pts::carlson_rc::<T>(n),
+        (RC_BUDGET, RC_BUDGET),
+        |&[x, y]| (mp::rc(x, y), 1.0),
+        |&[x, y]| ell::carlson_rc(T::c(x), T::c(y)),
+    )
 }
 
 host_tests::elliptic_budget_tests! {
-    rf_f64, rf_f32: run_rf();
-    rd_f64, rd_f32: run_rd();
+    rf_f64, rf_f32: run_rf_rd("carlson_rf");
+    rd_f64, rd_f32: run_rf_rd("carlson_rd");
     rc_f64, rc_f32: run_rc();
     rj_f64, rj_f32: run_rj() + KAPPA_BOUNDS;
 }
@@ -159,5 +140,5 @@ fn typed_errors() {
 host_tests::elliptic_long_sweep! {
     /// The long sweep: 20× the points of every set, both precisions. Run with
     /// `cargo test -p host-tests --test elliptic_carlson -- --ignored --nocapture`.
-    sweep_long: run_rf(), run_rd(), run_rj(), run_rc() + KAPPA_BOUNDS
+    sweep_long: run_rf_rd("carlson_rf"), run_rf_rd("carlson_rd"), run_rj(), run_rc() + KAPPA_BOUNDS
 }

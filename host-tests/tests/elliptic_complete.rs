@@ -10,9 +10,10 @@ use elastica_elliptic as ell;
 use elastica_real::Real;
 use host_tests::mp_elliptic as mp;
 use host_tests::points_elliptic::{
-    self as pts, assert_budgets_with, measure, rt, Outcome, Set, Shortfall, N32, N64,
+    self as pts, assert_budgets_with, measure, measure_sets, rt, Outcome, Set, Shortfall, N32, N64,
 };
 use host_tests::rng::Rng;
+use rug::Float;
 
 const K_BUDGET: f64 = 2.0;
 const E_BUDGET: f64 = 2.0;
@@ -43,21 +44,9 @@ fn neg_m<T: Real>(n: usize) -> Vec<Set<f64>> {
         .map(|_| rt::<T>(-r.log_uniform(1.0, 1048576.0)))
         .collect();
     vec![
-        Set {
-            name: "m:[-1,0)",
-            pts: near,
-            pv: false,
-        },
-        Set {
-            name: "m:[-16,-1)",
-            pts: mid,
-            pv: false,
-        },
-        Set {
-            name: "-m:(1,2^20)",
-            pts: far,
-            pv: false,
-        },
+        pts::set("m:[-1,0)", near),
+        pts::set("m:[-16,-1)", mid),
+        pts::set("-m:(1,2^20)", far),
     ]
 }
 
@@ -69,93 +58,55 @@ fn neg_mc<T: Real>(n: usize) -> Vec<Set<f64>> {
     let far = (0..n)
         .map(|_| rt::<T>(r.log_uniform(2.0, 1048576.0)))
         .collect();
-    vec![
-        Set {
-            name: "mc:(1,2]",
-            pts: near,
-            pv: false,
-        },
-        Set {
-            name: "mc:(2,2^20)",
-            pts: far,
-            pv: false,
-        },
-    ]
+    vec![pts::set("mc:(1,2]", near), pts::set("mc:(2,2^20)", far)]
 }
 
+/// A function of one parameter against its MPFR reference, with its budget.
+type OneParam<T> = (&'static str, fn(f64) -> Float, fn(T) -> ell::Result<T>, f64);
+
 fn run_ke<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
+    let from_m: [OneParam<T>; 2] = [
+        ("ellip_k", mp::ellip_k, ell::ellip_k, K_BUDGET),
+        ("ellip_e", mp::ellip_e, ell::ellip_e, E_BUDGET),
+    ];
+    let from_mc: [OneParam<T>; 2] = [
+        ("ellip_k_mc", mp::ellip_k_mc, ell::ellip_k_mc, K_BUDGET),
+        ("ellip_e_mc", mp::ellip_e_mc, ell::ellip_e_mc, E_BUDGET),
+    ];
+    let m_sets = pts::complete_m::<T>(n).into_iter().chain(neg_m::<T>(n));
+    let mc_sets = pts::complete_mc::<T>(n).into_iter().chain(neg_mc::<T>(n));
     let mut out = Vec::new();
-    for s in pts::complete_m::<T>(n).into_iter().chain(neg_m::<T>(n)) {
-        out.push((
-            measure(
-                "ellip_k",
-                &s,
-                |&m| (mp::ellip_k(m), 1.0),
-                |&m| ell::ellip_k(T::c(m)),
-            ),
-            K_BUDGET,
-        ));
-        out.push((
-            measure(
-                "ellip_e",
-                &s,
-                |&m| (mp::ellip_e(m), 1.0),
-                |&m| ell::ellip_e(T::c(m)),
-            ),
-            E_BUDGET,
-        ));
-    }
-    for s in pts::complete_mc::<T>(n).into_iter().chain(neg_mc::<T>(n)) {
-        out.push((
-            measure(
-                "ellip_k_mc",
-                &s,
-                |&mc| (mp::ellip_k_mc(mc), 1.0),
-                |&mc| ell::ellip_k_mc(T::c(mc)),
-            ),
-            K_BUDGET,
-        ));
-        out.push((
-            measure(
-                "ellip_e_mc",
-                &s,
-                |&mc| (mp::ellip_e_mc(mc), 1.0),
-                |&mc| ell::ellip_e_mc(T::c(mc)),
-            ),
-            E_BUDGET,
-        ));
+    for (sets, funcs) in [
+        (m_sets.collect::<Vec<_>>(), from_m),
+        (mc_sets.collect(), from_mc),
+    ] {
+        for s in sets {
+            for (name, reference, kernel, budget) in funcs {
+                let o = measure(name, &s, |&m| (reference(m), 1.0), |&m| kernel(T::c(m)));
+                out.push((o, budget));
+            }
+        }
     }
     out
 }
 
 fn run_pi<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
-    let mut out = Vec::new();
-    for s in pts::complete_pi::<T>(n) {
-        let b = if s.pv { PV_BUDGET } else { PI_BUDGET };
-        out.push((
-            measure(
-                "ellip_pi",
-                &s,
-                |&(n, m)| mp::ellip_pi_cond(n, m),
-                |&(n, m)| ell::ellip_pi(T::c(n), T::c(m)),
-            ),
-            b,
-        ));
-    }
+    let mut out = measure_sets(
+        "ellip_pi",
+        &pts::complete_pi::<T>(n),
+        (PI_BUDGET, PV_BUDGET),
+        |&(n, m)| mp::ellip_pi_cond(n, m),
+        |&(n, m)| ell::ellip_pi(T::c(n), T::c(m)),
+    );
     // From the complementary parameters: n_c and m_c exact, n = fl(1 − n_c) (the reference
     // uses n = 1 − n_c exactly).
-    for s in pts::complete_pi_c::<T>(n) {
-        let b = if s.pv { PV_BUDGET } else { PI_BUDGET };
-        out.push((
-            measure(
-                "ellip_pi_c",
-                &s,
-                |&(nc, mc)| mp::ellip_pi_c_cond(nc, mc),
-                |&(nc, mc)| ell::ellip_pi_c(T::c(rt::<T>(1.0 - nc)), T::c(nc), T::c(mc)),
-            ),
-            b,
-        ));
-    }
+    out.extend(measure_sets(
+        "ellip_pi_c",
+        &pts::complete_pi_c::<T>(n),
+        (PI_BUDGET, PV_BUDGET),
+        |&(nc, mc)| mp::ellip_pi_c_cond(nc, mc),
+        |&(nc, mc)| ell::ellip_pi_c(T::c(rt::<T>(1.0 - nc)), T::c(nc), T::c(mc)),
+    ));
     out
 }
 

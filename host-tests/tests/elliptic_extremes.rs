@@ -13,7 +13,9 @@ use elastica_elliptic as ell;
 use elastica_real::Real;
 use host_tests::mp_elliptic as mp;
 use host_tests::mp_extreme as mx;
-use host_tests::points_elliptic::{assert_budgets_with, measure, rt, Outcome, Set, Shortfall};
+use host_tests::points_elliptic::{
+    assert_budgets_with, measure_sets, pv_set, rt, set, Outcome, Set, Shortfall,
+};
 use host_tests::rng::Rng;
 use rug::Float;
 
@@ -178,31 +180,11 @@ fn rj_sets<T: Real>(n: usize) -> Vec<Set<[f64; 4]>> {
         })
         .collect();
     vec![
-        Set {
-            name: "rj:pv_subnormal+huge",
-            pts: pv_sub_huge,
-            pv: true,
-        },
-        Set {
-            name: "rj:pv_spread",
-            pts: pv,
-            pv: true,
-        },
-        Set {
-            name: "rj:spread",
-            pts: spread,
-            pv: false,
-        },
-        Set {
-            name: "rj:one_zero",
-            pts: one_zero,
-            pv: false,
-        },
-        Set {
-            name: "rj:subnormal+huge",
-            pts: sub_huge,
-            pv: false,
-        },
+        pv_set("rj:pv_subnormal+huge", pv_sub_huge),
+        pv_set("rj:pv_spread", pv),
+        set("rj:spread", spread),
+        set("rj:one_zero", one_zero),
+        set("rj:subnormal+huge", sub_huge),
     ]
 }
 
@@ -264,31 +246,11 @@ fn pi_inc_sets<T: Real>(n: usize) -> Vec<Set<(f64, f64, f64)>> {
         })
         .collect();
     vec![
-        Set {
-            name: "piinc:m<n<-1/2",
-            pts: m_lt_n,
-            pv: false,
-        },
-        Set {
-            name: "piinc:n<<0",
-            pts: neg_n,
-            pv: false,
-        },
-        Set {
-            name: "piinc:m<<0",
-            pts: neg_m,
-            pv: false,
-        },
-        Set {
-            name: "piinc:n>>1",
-            pts: big_n,
-            pv: true,
-        },
-        Set {
-            name: "piinc:periods",
-            pts: periods,
-            pv: true,
-        },
+        set("piinc:m<n<-1/2", m_lt_n),
+        set("piinc:n<<0", neg_n),
+        set("piinc:m<<0", neg_m),
+        pv_set("piinc:n>>1", big_n),
+        pv_set("piinc:periods", periods),
     ]
 }
 
@@ -329,26 +291,10 @@ fn pi_sets<T: Real>(n: usize) -> Vec<Set<(f64, f64)>> {
         })
         .collect();
     vec![
-        Set {
-            name: "pi:m<n<-1/2",
-            pts: m_lt_n,
-            pv: false,
-        },
-        Set {
-            name: "pi:n<<0",
-            pts: neg_n,
-            pv: false,
-        },
-        Set {
-            name: "pi:m<<0",
-            pts: neg_m,
-            pv: false,
-        },
-        Set {
-            name: "pi:n>>1",
-            pts: big_n,
-            pv: true,
-        },
+        set("pi:m<n<-1/2", m_lt_n),
+        set("pi:n<<0", neg_n),
+        set("pi:m<<0", neg_m),
+        pv_set("pi:n>>1", big_n),
     ]
 }
 
@@ -366,45 +312,42 @@ fn no_nan<P: std::fmt::Debug, T: Real>(
     }
 }
 
+/// [`no_nan`] over every point of `sets`, then [`measure_sets`].
+fn checked_sets<T: Real, P: std::fmt::Debug>(
+    func: &str,
+    sets: &[Set<P>],
+    budgets: (f64, f64),
+    reference: impl Fn(&P) -> (Float, f64),
+    kernel: impl Fn(&P) -> Result<T, ell::Error>,
+) -> Vec<(Outcome, f64)> {
+    for s in sets {
+        no_nan(s.name, &s.pts, &kernel);
+    }
+    measure_sets(func, sets, budgets, reference, kernel)
+}
+
 fn run<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
-    let mut out = Vec::new();
-    for s in rj_sets::<T>(n) {
-        no_nan(s.name, &s.pts, |&[x, y, z, p]| {
-            ell::carlson_rj(T::c(x), T::c(y), T::c(z), T::c(p))
-        });
-        out.push((
-            measure(
-                "carlson_rj",
-                &s,
-                |&[x, y, z, p]| mp::rj_cond(x, y, z, p),
-                |&[x, y, z, p]| ell::carlson_rj(T::c(x), T::c(y), T::c(z), T::c(p)),
-            ),
-            if s.pv { PV_BUDGET } else { RJ_BUDGET },
-        ));
-    }
-    for s in pi_inc_sets::<T>(n) {
-        let f = |&(n, phi, m): &(f64, f64, f64)| ell::ellip_piinc(T::c(n), T::c(phi), T::c(m));
-        no_nan(s.name, &s.pts, f);
-        let b = if s.pv { PV_BUDGET } else { PIINC_BUDGET };
-        out.push((
-            measure(
-                "ellip_piinc",
-                &s,
-                |&(n, phi, m)| mx::piinc_ext_cond(n, phi, m),
-                f,
-            ),
-            b,
-        ));
-    }
-    for s in pi_sets::<T>(n) {
-        let f = |&(n, m): &(f64, f64)| ell::ellip_pi(T::c(n), T::c(m));
-        no_nan(s.name, &s.pts, f);
-        let b = if s.pv { PV_BUDGET } else { PI_BUDGET };
-        out.push((
-            measure("ellip_pi", &s, |&(n, m)| mx::pi_ext_cond(n, m), f),
-            b,
-        ));
-    }
+    let mut out = checked_sets(
+        "carlson_rj",
+        &rj_sets::<T>(n),
+        (RJ_BUDGET, PV_BUDGET),
+        |&[x, y, z, p]| mp::rj_cond(x, y, z, p),
+        |&[x, y, z, p]| ell::carlson_rj(T::c(x), T::c(y), T::c(z), T::c(p)),
+    );
+    out.extend(checked_sets(
+        "ellip_piinc",
+        &pi_inc_sets::<T>(n),
+        (PIINC_BUDGET, PV_BUDGET),
+        |&(n, phi, m)| mx::piinc_ext_cond(n, phi, m),
+        |&(n, phi, m)| ell::ellip_piinc(T::c(n), T::c(phi), T::c(m)),
+    ));
+    out.extend(checked_sets(
+        "ellip_pi",
+        &pi_sets::<T>(n),
+        (PI_BUDGET, PV_BUDGET),
+        |&(n, m)| mx::pi_ext_cond(n, m),
+        |&(n, m)| ell::ellip_pi(T::c(n), T::c(m)),
+    ));
     out
 }
 

@@ -9,7 +9,9 @@
 use elastica_elliptic as ell;
 use elastica_real::Real;
 use host_tests::mp_elliptic as mp;
-use host_tests::points_elliptic::{self as pts, measure, KappaBound, Outcome, Shortfall, N32, N64};
+use host_tests::points_elliptic::{
+    self as pts, measure, measure_sets, KappaBound, Outcome, Shortfall, N32, N64,
+};
 
 const F_BUDGET: f64 = 4.0;
 const EINC_BUDGET: f64 = 4.0;
@@ -46,7 +48,6 @@ const SHORTFALLS: &[Shortfall] = &[
 const KAPPA_BOUNDS: &[KappaBound] = &[("ellip_piinc", "f64", "pv:n*sin2>1", 0.415)];
 
 fn run_fe<T: Real>(n: usize, which: &str) -> Vec<(Outcome, f64)> {
-    let mut out = Vec::new();
     let mut sets = pts::incomplete_phi_m::<T>(n);
     sets.extend(pts::incomplete_big_m::<T>(n));
     type Mp = fn(f64, f64) -> rug::Float;
@@ -56,44 +57,32 @@ fn run_fe<T: Real>(n: usize, which: &str) -> Vec<(Outcome, f64)> {
     } else {
         ("ellip_einc", mp::ellip_einc, ell::ellip_einc, EINC_BUDGET)
     };
-    for s in sets {
-        out.push((
-            measure(
-                name,
-                &s,
-                |&(phi, m)| (reference(phi, m), 1.0),
-                |&(phi, m)| kernel(T::c(phi), T::c(m)),
-            ),
-            budget,
-        ));
-    }
-    out
+    measure_sets(
+        name,
+        &sets,
+        (budget, budget),
+        |&(phi, m)| (reference(phi, m), 1.0),
+        |&(phi, m)| kernel(T::c(phi), T::c(m)),
+    )
 }
 
 fn run_pi<T: Real>(n: usize) -> Vec<(Outcome, f64)> {
-    let mut out = Vec::new();
     let mut sets = pts::incomplete_pi::<T>(n);
     sets.extend(pts::incomplete_pi_big_m::<T>(n));
-    for s in sets {
-        let b = if s.pv { PV_BUDGET } else { PIINC_BUDGET };
-        out.push((
-            measure(
-                "ellip_piinc",
-                &s,
-                |&(n, phi, m)| mp::ellip_piinc_cond(n, phi, m),
-                |&(n, phi, m)| ell::ellip_piinc(T::c(n), T::c(phi), T::c(m)),
-            ),
-            b,
-        ));
-    }
-    out
+    measure_sets(
+        "ellip_piinc",
+        &sets,
+        (PIINC_BUDGET, PV_BUDGET),
+        |&(n, phi, m)| mp::ellip_piinc_cond(n, phi, m),
+        |&(n, phi, m)| ell::ellip_piinc(T::c(n), T::c(phi), T::c(m)),
+    )
 }
 
 /// F, E(φ), Π(φ) from an exact m_c < 0 (m > 1; the `_mc` / `_c` entry points): m_c
 /// log-uniform in −(1e-16…1e3) (f32: −(1.2e-7…1e3)), φ uniform in the domain c² + m_c s² ≥ 0
 /// and half the points near its end; n ∈ (−1, 1) for Π. References from the exact m_c.
 fn run_mc_neg<T: Real>(npts: usize) -> Vec<(Outcome, f64)> {
-    use host_tests::points_elliptic::{rt, Set};
+    use host_tests::points_elliptic::rt;
     use host_tests::rng::Rng;
     use rug::Float;
     let lo = if T::MANTISSA_DIGITS == 24 {
@@ -123,11 +112,7 @@ fn run_mc_neg<T: Real>(npts: usize) -> Vec<(Outcome, f64)> {
             pts.push((n, phi, mc));
         }
     }
-    let set = Set {
-        name: "mc<0 (m>1, exact m_c)",
-        pts,
-        pv: false,
-    };
+    let set = pts::set("mc<0 (m>1, exact m_c)", pts);
     let fl = |x: f64| Float::with_val(prec, x);
     let m_of = |mc: f64| Float::with_val(prec, 1 - fl(mc));
     // F and E(φ) at exact m_c: the reference at (φ, 1 − m_c, m_c), the kernel at (φ, m_c).
