@@ -92,6 +92,16 @@
 //! n − (exact directions) forward in f64); continuation at most `max_steps` (default 48) pose
 //! steps of at most 16 iterations each, each step ≤ 2 rods for its predictor; the stability
 //! test 12 rods and 7 · N + 12 states (N ≤ 64 samples).
+// The submodules' unit tests index, unwrap and loop over ranges; the library build (without
+// cfg(test)) still holds all of their non-test code to the workspace lints.
+#![cfg_attr(
+    test,
+    allow(
+        clippy::indexing_slicing,
+        clippy::unwrap_used,
+        clippy::needless_range_loop
+    )
+)]
 use super::{unit_frame, Stiffness, WorldError, WorldRod};
 use crate::vec3::{finite, norm, sub};
 use elastica_real::Real;

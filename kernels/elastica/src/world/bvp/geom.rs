@@ -94,11 +94,6 @@ pub(crate) fn rotate_frame<T: Real>(f: &[[T; 3]; 3], w: [T; 3]) -> [[T; 3]; 3] {
 }
 
 #[cfg(test)]
-#[allow(
-    clippy::indexing_slicing,
-    clippy::unwrap_used,
-    clippy::needless_range_loop
-)]
 mod tests {
     use super::*;
 

@@ -382,11 +382,6 @@ pub(crate) fn inv_ratio<T: Real>(m: &M6<T>, n: usize) -> T {
 }
 
 #[cfg(test)]
-#[allow(
-    clippy::indexing_slicing,
-    clippy::unwrap_used,
-    clippy::needless_range_loop
-)]
 mod tests {
     use super::*;
 

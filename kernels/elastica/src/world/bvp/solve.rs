@@ -1017,11 +1017,6 @@ impl<T: Real> Problem<T> {
 }
 
 #[cfg(test)]
-#[allow(
-    clippy::indexing_slicing,
-    clippy::unwrap_used,
-    clippy::needless_range_loop
-)]
 mod tests {
     use super::*;
 
