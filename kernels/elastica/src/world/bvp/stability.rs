@@ -176,6 +176,135 @@ fn straight_verdict<T: Real>(vals: &[(T, T)], count: usize) -> bool {
     true
 }
 
+/// add or sub: the side of a difference.
+type Op<T> = fn([T; 3], [T; 3]) -> [T; 3];
+
+/// The six perturbed rods, column c made by `rod` from its axis of `frame` (rows e1, e2, the
+/// tangent: c mod 3).
+fn six<T: Real>(
+    frame: &[[T; 3]; 3],
+    rod: impl Fn(usize, [T; 3]) -> Option<WorldRod<T>>,
+) -> [Option<WorldRod<T>>; 6] {
+    let [e1, e2, t] = *frame;
+    core::array::from_fn(|c| {
+        let e = match c % 3 {
+            0 => e1,
+            1 => e2,
+            _ => t,
+        };
+        rod(c, e)
+    })
+}
+
+/// One end's Jacobi fields and how to test them.
+struct Fields<'a, T> {
+    /// The solved rod, parametrized from the held end's side of the samples.
+    reference: &'a WorldRod<T>,
+    /// The forward-difference rods, one a column.
+    plus: [Option<WorldRod<T>>; 6],
+    /// The central-difference partners of `plus` (only where the far end is tested).
+    minus: [Option<WorldRod<T>>; 6],
+    straight: bool,
+    on_axis: bool,
+    /// The straight test's columns: the force along e1, the moment or rotation about e1.
+    lateral: (usize, usize),
+    basis: ([T; 3], [T; 3]),
+}
+
+impl<'a, T: Real> Fields<'a, T> {
+    /// The fields of `rods` (`rods(false)` the forward rods, `rods(true)` their central
+    /// partners, made only where the far end is tested: neither straight nor on the axis).
+    fn new(
+        reference: &'a WorldRod<T>,
+        straight: bool,
+        on_axis: bool,
+        lateral: (usize, usize),
+        basis: ([T; 3], [T; 3]),
+        rods: impl Fn(bool) -> [Option<WorldRod<T>>; 6],
+    ) -> Self {
+        let plus = rods(false);
+        let mut minus: [Option<WorldRod<T>>; 6] = [None; 6];
+        if !straight && !on_axis {
+            minus = rods(true);
+        }
+        Fields {
+            reference,
+            plus,
+            minus,
+            straight,
+            on_axis,
+            lateral,
+            basis,
+        }
+    }
+
+    /// The verdict over the samples, each `(far end, distance from the held end, the rods'
+    /// parameter, phase)`: sign changes of det J, the far end's regularity, or the straight test.
+    fn verdict(
+        &self,
+        samples: impl Iterator<Item = Option<(bool, T, T, T)>>,
+        skip: T,
+        len: T,
+        h: T,
+    ) -> Option<bool> {
+        let (straight, on_axis) = (self.straight, self.on_axis);
+        let mut signs_ok = true;
+        let mut sign = T::ZERO;
+        let mut vals = [(T::ZERO, T::ZERO); 64];
+        let mut count = 0usize;
+        let mut fold_ok = false;
+        for sample in samples {
+            let (end, dist, at, phase) = sample?;
+            if !end && dist < skip {
+                continue;
+            }
+            if end && on_axis && !straight {
+                continue;
+            }
+            let st = self.reference.state(at).ok()?;
+            if straight {
+                let (cf, cm) = self.lateral;
+                let (Some(rf), Some(rm)) = (self.plus.get(cf)?, self.plus.get(cm)?) else {
+                    return None;
+                };
+                let v = straight_value(
+                    &st,
+                    &rf.state(at).ok()?,
+                    &rm.state(at).ok()?,
+                    self.basis,
+                    phase,
+                );
+                if let Some(slot) = vals.get_mut(count) {
+                    *slot = v;
+                    count += 1;
+                }
+                continue;
+            }
+            let mut j = [[T::ZERO; 6]; 6];
+            for (c, r) in self.plus.iter().enumerate() {
+                let r = r.as_ref()?;
+                column(&mut j, c, &r.state(at).ok()?, &st, len, h);
+            }
+            let (mut d, _) = det(&j, 6);
+            if end {
+                let (dc, regular) = far_end(&j, &self.plus, &self.minus, at, len, h)?;
+                d = dc;
+                fold_ok = regular;
+            }
+            if sign == T::ZERO {
+                sign = d;
+            } else if !(d * sign > T::ZERO) {
+                signs_ok = false;
+            }
+        }
+        if straight {
+            return Some(straight_verdict(&vals, count));
+        }
+        let fold_ok = on_axis || fold_ok;
+        Some(signs_ok && fold_ok && sign != T::ZERO)
+    }
+}
+
 fn test<T: Real>(p: &Problem<T>, x: &[T; 6], rod: &WorldRod<T>) -> Option<bool> {
     let h = T::EPS.cbrt();
     let loads = p.loads(x);
@@ -190,10 +319,7 @@ fn test<T: Real>(p: &Problem<T>, x: &[T; 6], rod: &WorldRod<T>) -> Option<bool> 
     let straight_tol = T::c(64.0) * T::EPS;
     let hf = h * p.fs;
     let hm = h * p.msc;
-    let mut signs_ok = true;
-    let mut sign = T::ZERO;
-    let mut vals = [(T::ZERO, T::ZERO); 64];
-    let mut count = 0usize;
+    let sigma = |k: u32| Some(len * T::from_i32(i32::try_from(k).ok()?) / nf);
     match p.target {
         Target::Clamped { .. } => {
             let straight = is_parallel(loads.force, t0, straight_tol)
@@ -201,87 +327,25 @@ fn test<T: Real>(p: &Problem<T>, x: &[T; 6], rod: &WorldRod<T>) -> Option<bool> 
                 && is_parallel(sub(tip.position, p.r0), t0, straight_tol);
             let on_axis = norm(cross(t0, sub(tip.position, p.r0))) <= sym_tol * len
                 && norm(sub(tip.frame[2], t0)) <= sym_tol;
-            let mut rods: [Option<WorldRod<T>>; 6] = [None; 6];
-            for (c, slot) in rods.iter_mut().enumerate() {
-                let e = match c % 3 {
-                    0 => e1,
-                    1 => e2,
-                    _ => t0,
-                };
-                let (f, m) = if c < 3 {
-                    (add(loads.force, scale(hf, e)), loads.moment)
-                } else {
-                    (loads.force, add(loads.moment, scale(hm, e)))
-                };
-                *slot = WorldRod::from_state(p.k, p.r0, t0, Some(e1), f, m).ok();
-            }
-            let mut minus: [Option<WorldRod<T>>; 6] = [None; 6];
-            if !straight && !on_axis {
-                for (c, slot) in minus.iter_mut().enumerate() {
-                    let e = match c % 3 {
-                        0 => e1,
-                        1 => e2,
-                        _ => t0,
-                    };
-                    let (f, m) = if c < 3 {
-                        (sub(loads.force, scale(hf, e)), loads.moment)
-                    } else {
-                        (loads.force, sub(loads.moment, scale(hm, e)))
-                    };
-                    *slot = WorldRod::from_state(p.k, p.r0, t0, Some(e1), f, m).ok();
-                }
-            }
             let phase_rate = dot(loads.moment, t0) / (T::TWO * p.k.k0);
-            let mut fold_ok = false;
-            for k in 1..=n {
-                let sig = len * T::from_i32(i32::try_from(k).ok()?) / nf;
-                let last = k == n;
-                if !last && sig < skip {
-                    continue;
-                }
-                if last && on_axis && !straight {
-                    continue;
-                }
-                let st = rod.state(sig).ok()?;
-                if straight {
-                    let (Some(rf), Some(rm)) = (rods.first()?, rods.get(3)?) else {
-                        return None;
+            // the base state with F (columns 0-2) or M0 (3-5) moved along the base axes
+            let fields = Fields::new(rod, straight, on_axis, (0, 3), (e1, e2), |minus| {
+                let op: Op<T> = if minus { sub } else { add };
+                six(&p.frame0, |c, e| {
+                    let (f, m) = if c < 3 {
+                        (op(loads.force, scale(hf, e)), loads.moment)
+                    } else {
+                        (loads.force, op(loads.moment, scale(hm, e)))
                     };
-                    let v = straight_value(
-                        &st,
-                        &rf.state(sig).ok()?,
-                        &rm.state(sig).ok()?,
-                        (e1, e2),
-                        phase_rate * sig,
-                    );
-                    if let Some(slot) = vals.get_mut(count) {
-                        *slot = v;
-                        count += 1;
-                    }
-                    continue;
-                }
-                let mut j = [[T::ZERO; 6]; 6];
-                for (c, r) in rods.iter().enumerate() {
-                    let r = r.as_ref()?;
-                    column(&mut j, c, &r.state(sig).ok()?, &st, len, h);
-                }
-                let (mut d, _) = det(&j, 6);
-                if last {
-                    let (dc, regular) = far_end(&j, &rods, &minus, sig, len, h)?;
-                    d = dc;
-                    fold_ok = regular;
-                }
-                if sign == T::ZERO {
-                    sign = d;
-                } else if !(d * sign > T::ZERO) {
-                    signs_ok = false;
-                }
-            }
-            if straight {
-                return Some(straight_verdict(&vals, count));
-            }
-            let fold_ok = on_axis || fold_ok;
-            Some(signs_ok && fold_ok && sign != T::ZERO)
+                    WorldRod::from_state(p.k, p.r0, t0, Some(e1), f, m).ok()
+                })
+            });
+            // σ_k for k = 1..=n, the far end last
+            let at = (1..=n).map(|k| {
+                let sig = sigma(k)?;
+                Some((k == n, sig, sig, phase_rate * sig))
+            });
+            fields.verdict(at, skip, len, h)
         }
         Target::Pinned { .. } => {
             // fields from the free end: the tip state with its frame turned (3) or F changed (3)
@@ -293,90 +357,26 @@ fn test<T: Real>(p: &Problem<T>, x: &[T; 6], rod: &WorldRod<T>) -> Option<bool> 
             let zero = [T::ZERO; 3];
             let reference =
                 WorldRod::from_state(p.k, tip.position, tt, Some(te1), tip.force, zero).ok()?;
-            let mut rods: [Option<WorldRod<T>>; 6] = [None; 6];
-            for (c, slot) in rods.iter_mut().enumerate() {
-                let e = match c % 3 {
-                    0 => te1,
-                    1 => te2,
-                    _ => tt,
-                };
-                *slot = if c < 3 {
-                    let [a, _, t] = rotate_frame(&tip.frame, scale(h, e));
-                    WorldRod::from_state(p.k, tip.position, t, Some(a), tip.force, zero).ok()
-                } else {
-                    let f = add(tip.force, scale(hf, e));
-                    WorldRod::from_state(p.k, tip.position, tt, Some(te1), f, zero).ok()
-                };
-            }
-            let mut minus: [Option<WorldRod<T>>; 6] = [None; 6];
-            if !straight && !on_axis {
-                for (c, slot) in minus.iter_mut().enumerate() {
-                    let e = match c % 3 {
-                        0 => te1,
-                        1 => te2,
-                        _ => tt,
-                    };
-                    *slot = if c < 3 {
-                        let [a, _, t] = rotate_frame(&tip.frame, scale(-h, e));
+            // columns: the tip turned about e1, e2, t, then F along them; straight test: F
+            // along the tip's e1, the tip turned about e1
+            let fields = Fields::new(&reference, straight, on_axis, (3, 0), (te1, te2), |minus| {
+                let (h, op): (T, Op<T>) = if minus { (-h, sub) } else { (h, add) };
+                six(&tip.frame, |c, e| {
+                    if c < 3 {
+                        let [a, _, t] = rotate_frame(&tip.frame, scale(h, e));
                         WorldRod::from_state(p.k, tip.position, t, Some(a), tip.force, zero).ok()
                     } else {
-                        let f = sub(tip.force, scale(hf, e));
+                        let f = op(tip.force, scale(hf, e));
                         WorldRod::from_state(p.k, tip.position, tt, Some(te1), f, zero).ok()
-                    };
-                }
-            }
-            let mut fold_ok = false;
-            for k in 0..n {
-                let sig = len * T::from_i32(i32::try_from(k).ok()?) / nf;
-                let back = sig - len;
-                let first = k == 0;
-                if !first && -back < skip {
-                    continue;
-                }
-                if first && on_axis && !straight {
-                    continue;
-                }
-                let st = reference.state(back).ok()?;
-                if straight {
-                    // columns: F along the tip's e1, the tip turned about e1
-                    let (Some(rf), Some(rm)) = (rods.get(3)?, rods.first()?) else {
-                        return None;
-                    };
-                    let v = straight_value(
-                        &st,
-                        &rf.state(back).ok()?,
-                        &rm.state(back).ok()?,
-                        (te1, te2),
-                        T::ZERO,
-                    );
-                    if let Some(slot) = vals.get_mut(count) {
-                        *slot = v;
-                        count += 1;
                     }
-                    continue;
-                }
-                let mut j = [[T::ZERO; 6]; 6];
-                for (c, r) in rods.iter().enumerate() {
-                    let r = r.as_ref()?;
-                    column(&mut j, c, &r.state(back).ok()?, &st, len, h);
-                }
-                let (mut d, _) = det(&j, 6);
-                if first {
-                    let (dc, regular) = far_end(&j, &rods, &minus, back, len, h)?;
-                    d = dc;
-                    fold_ok = regular;
-                }
-                if sign == T::ZERO {
-                    sign = d;
-                } else if !(d * sign > T::ZERO) {
-                    signs_ok = false;
-                }
-            }
-            if straight {
-                return Some(straight_verdict(&vals, count));
-            }
-            let fold_ok = on_axis || fold_ok;
-            Some(signs_ok && fold_ok && sign != T::ZERO)
+                })
+            });
+            // σ_k − L for k = 0..n from the free end, the far (base) end first
+            let at = (0..n).map(|k| {
+                let back = sigma(k)? - len;
+                Some((k == 0, -back, back, T::ZERO))
+            });
+            fields.verdict(at, skip, len, h)
         }
     }
 }
