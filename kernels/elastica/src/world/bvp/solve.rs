@@ -67,6 +67,16 @@ pub(crate) struct Counters {
     pub(crate) evaluations: u32,
 }
 
+impl Counters {
+    /// The error of a solve that did not converge: its best residual, the iterations spent.
+    fn no_convergence<T: Real>(&self, residual: T) -> BvpError {
+        BvpError::NoConvergence {
+            residual: residual.to_f64(),
+            iterations: self.iterations,
+        }
+    }
+}
+
 /// A load direction (δF, δM0) and its tip image (δr, δθ).
 type Direction<T> = ([T; 3], [T; 3], [T; 3], [T; 3]);
 
@@ -789,10 +799,7 @@ impl<T: Real> Problem<T> {
             };
         }
         *overall = overall.min(best);
-        Err(BvpError::NoConvergence {
-            residual: overall.to_f64(),
-            iterations: c.iterations,
-        })
+        Err(c.no_convergence(*overall))
     }
 
     /// Solve from the guess.
@@ -807,6 +814,18 @@ impl<T: Real> Problem<T> {
         let mut c = Counters::default();
         let mut best = T::MAX;
         let direct_budget = opts.max_iterations.min(32);
+        // a dogleg direct solve from a cold start
+        let dogleg = |p, c: &mut Counters, best: &mut T| {
+            self.attempt(p, None, direct_budget, Step::Dogleg, opts, c, best)
+        };
+        // a damped direct solve from a start, continuation from it where that does not converge
+        let damped = |start, jac, c: &mut Counters, best: &mut T| {
+            let r = self.attempt(start, jac, direct_budget, Step::Damped, opts, c, best);
+            match r {
+                Some(r) => Ok(r),
+                None => self.continuation(start, jac, T::HALF, opts, c, best),
+            }
+        };
         let run = match guess {
             Guess::None if self.n == 3 => {
                 // the linear cantilever directly, then continuation from the cantilever's own
@@ -814,17 +833,7 @@ impl<T: Real> Problem<T> {
                 // nearly vanishes)
                 let x0 = self.start_cantilever();
                 let first = self.eval(&x0, &self.target, &mut c);
-                let mut r = first.ok().and_then(|p| {
-                    self.attempt(
-                        p,
-                        None,
-                        direct_budget,
-                        Step::Dogleg,
-                        opts,
-                        &mut c,
-                        &mut best,
-                    )
-                });
+                let mut r = first.ok().and_then(|p| dogleg(p, &mut c, &mut best));
                 if r.is_none() {
                     let [_, _, t0] = self.frame0;
                     let mut tg = Target::Pinned {
@@ -839,26 +848,13 @@ impl<T: Real> Problem<T> {
                         .continuation(start, None, T::c(0.25), opts, &mut c, &mut best)
                         .ok();
                 }
-                r.ok_or(BvpError::NoConvergence {
-                    residual: best.to_f64(),
-                    iterations: c.iterations,
-                })
+                r.ok_or(c.no_convergence(best))
             }
             Guess::None => {
                 // the small-deflection rod directly, then continuation from the circle, then
                 // from the small-deflection rod's own tip pose
                 let lin = self.eval(&self.start_linear(), &self.target, &mut c);
-                let mut r = lin.ok().and_then(|p| {
-                    self.attempt(
-                        p,
-                        None,
-                        direct_budget,
-                        Step::Dogleg,
-                        opts,
-                        &mut c,
-                        &mut best,
-                    )
-                });
+                let mut r = lin.ok().and_then(|p| dogleg(p, &mut c, &mut best));
                 if r.is_none() {
                     if let Ok(circle) = self.eval(&self.start_circle(), &self.target, &mut c) {
                         r = self
@@ -873,28 +869,14 @@ impl<T: Real> Problem<T> {
                             .ok();
                     }
                 }
-                r.ok_or(BvpError::NoConvergence {
-                    residual: best.to_f64(),
-                    iterations: c.iterations,
-                })
+                r.ok_or(c.no_convergence(best))
             }
             Guess::Loads(l) => {
                 if !(crate::vec3::finite(l.force) && crate::vec3::finite(l.moment)) {
                     return Err(BvpError::NotFinite);
                 }
                 let start = self.eval(&self.unknowns(&l), &self.target, &mut c)?;
-                match self.attempt(
-                    start,
-                    None,
-                    direct_budget,
-                    Step::Damped,
-                    opts,
-                    &mut c,
-                    &mut best,
-                ) {
-                    Some(r) => Ok(r),
-                    None => self.continuation(start, None, T::HALF, opts, &mut c, &mut best),
-                }
+                damped(start, None, &mut c, &mut best)
             }
             Guess::Warm(s) => {
                 let same = s.kind == self.kind() && s.scale == (self.k.k0, self.len);
@@ -911,18 +893,7 @@ impl<T: Real> Problem<T> {
                 } else {
                     self.eval(&x0, &self.target, &mut c)?
                 };
-                match self.attempt(
-                    start,
-                    jac,
-                    direct_budget,
-                    Step::Damped,
-                    opts,
-                    &mut c,
-                    &mut best,
-                ) {
-                    Some(r) => Ok(r),
-                    None => self.continuation(start, jac, T::HALF, opts, &mut c, &mut best),
-                }
+                damped(start, jac, &mut c, &mut best)
             }
         }?;
         self.finish(run, opts, c)
@@ -986,10 +957,7 @@ impl<T: Real> Problem<T> {
             Target::Pinned { .. } => opts.tol * norm([x0, x1, x2]).max(T::ONE),
         };
         if !(residual <= allowed) {
-            return Err(BvpError::NoConvergence {
-                residual: residual.to_f64(),
-                iterations: c.iterations,
-            });
+            return Err(c.no_convergence(residual));
         }
         let stable = if opts.stability {
             Some(super::stability::stable(self, &run.pt.x, &rod))
@@ -1019,6 +987,25 @@ impl<T: Real> Problem<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The `n` exact Jacobi directions at x against central differences of the residual
+    /// (step h), to 1e-8.
+    fn directions_match(p: &Problem<f64>, x: &V6<f64>, n: usize, h: f64) {
+        let mut c = Counters::default();
+        let pt = p.eval(x, &p.target, &mut c).unwrap();
+        let (qs, bs, nq) = p.exact_pairs(&pt);
+        assert_eq!(nq, n);
+        for (q, b) in qs.iter().zip(bs.iter()).take(nq) {
+            let xp: V6<f64> = core::array::from_fn(|i| x[i] + h * q[i]);
+            let xm: V6<f64> = core::array::from_fn(|i| x[i] - h * q[i]);
+            let rp = p.eval(&xp, &p.target, &mut c).unwrap().r;
+            let rm = p.eval(&xm, &p.target, &mut c).unwrap().r;
+            for i in 0..6 {
+                let fd = (rp[i] - rm[i]) / (2.0 * h);
+                assert!((fd - b[i]).abs() < 1e-8, "row {i}: fd {fd} exact {}", b[i]);
+            }
+        }
+    }
 
     /// On a force-free circle (F = 0, M0 ⟂ t0) the shift direction and its image both vanish
     /// by symmetry: only their rounding is left, and the direction must be dropped (kept, its
@@ -1059,22 +1046,7 @@ mod tests {
                 frame: tip,
             },
         );
-        let mut c = Counters::default();
-        let x = p.start_circle();
-        let pt = p.eval(&x, &p.target, &mut c).unwrap();
-        let (qs, bs, nq) = p.exact_pairs(&pt);
-        assert_eq!(nq, 2);
-        for (q, b) in qs.iter().zip(bs.iter()).take(nq) {
-            let h = 1e-6;
-            let xp: V6<f64> = core::array::from_fn(|i| x[i] + h * q[i]);
-            let xm: V6<f64> = core::array::from_fn(|i| x[i] - h * q[i]);
-            let rp = p.eval(&xp, &p.target, &mut c).unwrap().r;
-            let rm = p.eval(&xm, &p.target, &mut c).unwrap().r;
-            for i in 0..6 {
-                let fd = (rp[i] - rm[i]) / (2.0 * h);
-                assert!((fd - b[i]).abs() < 1e-8, "row {i}: fd {fd} exact {}", b[i]);
-            }
-        }
+        directions_match(&p, &p.start_circle(), 2, 1e-6);
     }
 
     /// The closed-form Jacobi directions against central differences of the residual
@@ -1106,21 +1078,7 @@ mod tests {
                     frame,
                 },
             );
-            let mut c = Counters::default();
-            let pt = p.eval(&x, &p.target, &mut c).unwrap();
-            let (qs, bs, nq) = p.exact_pairs(&pt);
-            assert_eq!(nq, 3);
-            for (q, b) in qs.iter().zip(bs.iter()) {
-                let h = 1e-5;
-                let xp: V6<f64> = core::array::from_fn(|i| x[i] + h * q[i]);
-                let xm: V6<f64> = core::array::from_fn(|i| x[i] - h * q[i]);
-                let rp = p.eval(&xp, &p.target, &mut c).unwrap().r;
-                let rm = p.eval(&xm, &p.target, &mut c).unwrap().r;
-                for i in 0..6 {
-                    let fd = (rp[i] - rm[i]) / (2.0 * h);
-                    assert!((fd - b[i]).abs() < 1e-8, "row {i}: fd {fd} exact {}", b[i]);
-                }
-            }
+            directions_match(&p, &x, 3, 1e-5);
         }
     }
 }
