@@ -359,6 +359,45 @@ fn validate<T: Real>(
 }
 
 /// A guess's loads are inputs too: non-finite ones are `NotFinite` before any other check.
+/// The validated problem (base frame `frame0`) towards `target`: the guess checked, the
+/// target's position within reach, then solved.
+fn solve_to<T: Real>(
+    stiffness: Stiffness<T>,
+    length: T,
+    base: Pose<T>,
+    frame0: [[T; 3]; 3],
+    target: solve::Target<T>,
+    guess: Guess<'_, T>,
+    opts: &BvpOptions<T>,
+) -> Result<BvpSolution<T>, BvpError> {
+    guess_finite(&guess)?;
+    reachable(base.position, target.position(), length)?;
+    solve::Problem::new(stiffness, length, base.position, frame0, target).solve(guess, opts)
+}
+
+/// Continuation along a path (the `*_path` functions): `out[i]` gets `solve(tips[i])`, each
+/// warm-started from the one before (the first from `guess`); on an error the entries from
+/// the failing tip on are `None`.
+fn path<T: Real, P: Copy>(
+    tips: &[P],
+    guess: Guess<'_, T>,
+    out: &mut [Option<BvpSolution<T>>],
+    mut solve: impl FnMut(P, Guess<'_, T>) -> Result<BvpSolution<T>, BvpError>,
+) -> Result<(), BvpError> {
+    out.iter_mut().for_each(|o| *o = None);
+    let mut prev: Option<BvpSolution<T>> = None;
+    for (tip, slot) in tips.iter().zip(out.iter_mut()) {
+        let g = match &prev {
+            Some(p) => Guess::Warm(p),
+            None => guess,
+        };
+        let s = solve(*tip, g)?;
+        *slot = Some(s);
+        prev = Some(s);
+    }
+    Ok(())
+}
+
 fn guess_finite<T: Real>(guess: &Guess<'_, T>) -> Result<(), BvpError> {
     match guess {
         Guess::Loads(l) if !(finite(l.force) && finite(l.moment)) => Err(BvpError::NotFinite),
@@ -446,19 +485,11 @@ impl<T: Real> WorldRod<T> {
             return Err(BvpError::NotFinite);
         }
         let frame1 = unit_frame(tip.tangent, Some(tip.d1))?;
-        guess_finite(&guess)?;
-        reachable(base.position, tip.position, length)?;
-        let p = solve::Problem::new(
-            stiffness,
-            length,
-            base.position,
-            frame0,
-            solve::Target::Clamped {
-                position: tip.position,
-                frame: frame1,
-            },
-        );
-        p.solve(guess, opts)
+        let target = solve::Target::Clamped {
+            position: tip.position,
+            frame: frame1,
+        };
+        solve_to(stiffness, length, base, frame0, target, guess, opts)
     }
 
     /// Clamped–pinned boundary-value problem: base pose `base`, tip (σ = L) at
@@ -521,18 +552,10 @@ impl<T: Real> WorldRod<T> {
         if !finite(tip_position) {
             return Err(BvpError::NotFinite);
         }
-        guess_finite(&guess)?;
-        reachable(base.position, tip_position, length)?;
-        let p = solve::Problem::new(
-            stiffness,
-            length,
-            base.position,
-            frame0,
-            solve::Target::Pinned {
-                position: tip_position,
-            },
-        );
-        p.solve(guess, opts)
+        let target = solve::Target::Pinned {
+            position: tip_position,
+        };
+        solve_to(stiffness, length, base, frame0, target, guess, opts)
     }
 
     /// Continuation along a caller's path of tip poses (clamped–clamped): `out[i]` gets the
@@ -564,18 +587,9 @@ impl<T: Real> WorldRod<T> {
         opts: &BvpOptions<T>,
         out: &mut [Option<Clamped<T>>],
     ) -> Result<(), BvpError> {
-        out.iter_mut().for_each(|o| *o = None);
-        let mut prev: Option<Clamped<T>> = None;
-        for (tip, slot) in tips.iter().zip(out.iter_mut()) {
-            let g = match &prev {
-                Some(p) => Guess::Warm(p),
-                None => guess,
-            };
-            let s = Self::clamped_with(stiffness, length, base, *tip, g, opts)?;
-            *slot = Some(s);
-            prev = Some(s);
-        }
-        Ok(())
+        path(tips, guess, out, |tip, g| {
+            Self::clamped_with(stiffness, length, base, tip, g, opts)
+        })
     }
 
     /// Continuation along a path of tip positions (clamped–pinned), as
@@ -600,17 +614,8 @@ impl<T: Real> WorldRod<T> {
         opts: &BvpOptions<T>,
         out: &mut [Option<Pinned<T>>],
     ) -> Result<(), BvpError> {
-        out.iter_mut().for_each(|o| *o = None);
-        let mut prev: Option<Pinned<T>> = None;
-        for (tip, slot) in tips.iter().zip(out.iter_mut()) {
-            let g = match &prev {
-                Some(p) => Guess::Warm(p),
-                None => guess,
-            };
-            let s = Self::pinned_with(stiffness, length, base, *tip, g, opts)?;
-            *slot = Some(s);
-            prev = Some(s);
-        }
-        Ok(())
+        path(tips, guess, out, |tip, g| {
+            Self::pinned_with(stiffness, length, base, tip, g, opts)
+        })
     }
 }

@@ -20,7 +20,7 @@ pub(crate) enum Target<T> {
 }
 
 impl<T: Real> Target<T> {
-    fn position(&self) -> [T; 3] {
+    pub(crate) fn position(&self) -> [T; 3] {
         match self {
             Target::Clamped { position, .. } | Target::Pinned { position } => *position,
         }
