@@ -17,7 +17,7 @@
 //! Convergence itself is not required (the cold start's coverage is host-tests world_bvp's).
 
 use crate::edge::Edge;
-use crate::vec3::{add, cross, dir, dot, norm, scale, sub, unit};
+use crate::vec3::{add, cross, dir, dot, norm, perp, scale, sub, unit};
 use arbitrary::Arbitrary;
 use elastica::{BvpError, BvpOptions, BvpSolution, Guess, Loads, Pose, Stiffness, WorldRod};
 use elastica_real::Real;
@@ -74,20 +74,6 @@ pub struct BvpCase {
     pub nudge: u32,
     /// For the `Raw` kind: which input (mod 24) and its value.
     pub raw: (u8, Edge),
-}
-
-/// A unit vector ⟂ t at angle `a` about t.
-fn perp(t: [f64; 3], a: u32) -> [f64; 3] {
-    let p = if t[0].abs() < 0.9 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let e1 = cross(t, p);
-    let e1 = scale(1.0 / norm(e1), e1);
-    let e2 = cross(t, e1);
-    let ang = core::f64::consts::TAU * unit(a);
-    [0, 1, 2].map(|i| ang.cos() * e1[i] + ang.sin() * e2[i])
 }
 
 /// The problem in f64: stiffness, length, base pose, tip pose, generating loads (if any).

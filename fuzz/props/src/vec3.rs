@@ -13,6 +13,20 @@ pub(crate) fn dir(a: u32, b: u32) -> [f64; 3] {
     [r * phi.cos(), r * phi.sin(), z]
 }
 
+/// A unit vector ⟂ t at angle `a` about t.
+pub(crate) fn perp(t: [f64; 3], a: u32) -> [f64; 3] {
+    let p = if t[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let e1 = cross(t, p);
+    let e1 = scale(1.0 / norm(e1), e1);
+    let e2 = cross(t, e1);
+    let ang = core::f64::consts::TAU * unit(a);
+    [0, 1, 2].map(|i| ang.cos() * e1[i] + ang.sin() * e2[i])
+}
+
 pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
         a[1] * b[2] - a[2] * b[1],

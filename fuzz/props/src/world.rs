@@ -28,7 +28,7 @@
 //! is world_ivp's, against MPFR.
 
 use crate::edge::Edge;
-use crate::vec3::{cross, dir, norm, scale, unit};
+use crate::vec3::{cross, dir, norm, perp, scale, unit};
 use arbitrary::Arbitrary;
 use elastica::{DomainError, Stiffness, WorldError, WorldRod};
 use elastica_real::Real;
@@ -113,16 +113,7 @@ fn state(
     };
     // d1 ⟂ t at angle a about t
     let d1 = if c.flags & 2 == 0 {
-        let p = if t[0].abs() < 0.9 {
-            [1.0, 0.0, 0.0]
-        } else {
-            [0.0, 1.0, 0.0]
-        };
-        let e1 = cross(t, p);
-        let e1 = scale(1.0 / norm(e1), e1);
-        let e2 = cross(t, e1);
-        let ang = core::f64::consts::TAU * unit(a);
-        Some([0, 1, 2].map(|i| ang.cos() * e1[i] + ang.sin() * e2[i]))
+        Some(perp(t, a))
     } else {
         None
     };
