@@ -61,52 +61,34 @@ fn check_prec<T: Real>(case: &RawCase) -> Result<(), String> {
     });
     let [p1, p2, _] = ps;
     let f = case.func % NFUNC;
-    match f {
-        // the raw general kernels against the validated ones (x, y, z = c, Δ, p1; p = p2)
-        0 => {
-            let r = raw::carlson_rf(c, d, p1);
-            if let Ok(v) = el::carlson_rf(c, d, p1) {
-                if v.is_finite() && !same(r, v) {
-                    return Err(format!(
-                        "raw::carlson_rf{:?} = {r:e} ≠ carlson_rf = {v:e}",
-                        (c, d, p1)
-                    ));
-                }
-            }
-        }
-        1 => {
-            let r = raw::carlson_rd(c, d, p1);
-            if let Ok(v) = el::carlson_rd(c, d, p1) {
-                if v.is_finite() && !same(r, v) {
-                    return Err(format!(
-                        "raw::carlson_rd{:?} = {r:e} ≠ carlson_rd = {v:e}",
-                        (c, d, p1)
-                    ));
-                }
-            }
-        }
-        2 => {
-            let r = raw::carlson_rj(c, d, p1, p2);
-            if let Ok(v) = el::carlson_rj(c, d, p1, p2) {
-                if v.is_finite() && !same(r, v) {
-                    return Err(format!(
-                        "raw::carlson_rj{:?} = {r:e} ≠ carlson_rj = {v:e}",
-                        (c, d, p1, p2)
-                    ));
-                }
-            }
-        }
-        3 => {
-            let r = raw::carlson_rc(c, d);
-            if let Ok(v) = el::carlson_rc(c, d) {
-                if v.is_finite() && !same(r, v) {
-                    return Err(format!(
-                        "raw::carlson_rc{:?} = {r:e} ≠ carlson_rc = {v:e}",
-                        (c, d)
-                    ));
-                }
-            }
-        }
+    // the raw general kernels against the validated ones (x, y, z = c, Δ, p1; p = p2): the
+    // same bits wherever the validated one is `Ok` and finite
+    let (xy, xyz, xyzp) = ((c, d), (c, d, p1), (c, d, p1, p2));
+    let (name, args, r, v): (&str, &dyn core::fmt::Debug, T, _) = match f {
+        0 => (
+            "carlson_rf",
+            &xyz,
+            raw::carlson_rf(c, d, p1),
+            el::carlson_rf(c, d, p1),
+        ),
+        1 => (
+            "carlson_rd",
+            &xyz,
+            raw::carlson_rd(c, d, p1),
+            el::carlson_rd(c, d, p1),
+        ),
+        2 => (
+            "carlson_rj",
+            &xyzp,
+            raw::carlson_rj(c, d, p1, p2),
+            el::carlson_rj(c, d, p1, p2),
+        ),
+        3 => (
+            "carlson_rc",
+            &xy,
+            raw::carlson_rc(c, d),
+            el::carlson_rc(c, d),
+        ),
         _ => {
             let r = raw::jacobi_sncndn_mc(c, d);
             if let Ok(v) = el::jacobi_sncndn_mc(c, d) {
@@ -117,6 +99,12 @@ fn check_prec<T: Real>(case: &RawCase) -> Result<(), String> {
                     ));
                 }
             }
+            return Ok(());
+        }
+    };
+    if let Ok(v) = v {
+        if v.is_finite() && !same(r, v) {
+            return Err(format!("raw::{name}{args:?} = {r:e} ≠ {name} = {v:e}"));
         }
     }
     Ok(())
