@@ -68,6 +68,14 @@ impl RodCase {
             d
         }
     }
+    /// The sign σ of λ = ±tP: + for an even branch.
+    fn sign(&self) -> f64 {
+        if self.branch.is_multiple_of(2) {
+            1.0
+        } else {
+            -1.0
+        }
+    }
     /// The evaluation point.
     pub fn s(&self) -> f64 {
         let v = match self.s {
@@ -80,42 +88,50 @@ impl RodCase {
     }
 }
 
+/// The f32-exact roots (u1, u2, u3) of a `from_roots` case (`None` for the (λ, tP, a) sets).
+fn roots_of(c: &RodCase) -> Option<[f64; 3]> {
+    let e = c.eps();
+    let [b0, b1, b2] = c.b.map(unit);
+    let t = |x: f64| x as f32 as f64;
+    match c.set {
+        Singular::N1 => {
+            let u3 = 0.01 + 1.99 * b1;
+            Some([t(-4.0 * b0), t(e * u3), t(u3)])
+        }
+        Singular::M1 => {
+            let u3 = 0.01 + 1.99 * b1;
+            Some([t(-e.abs() * b2), t(e * (1.0 - b2)), t(u3)])
+        }
+        Singular::U3Zero => Some([t(-4.0 * b0), t(e * b1), t(e)]),
+        Singular::U2U3 => {
+            let u3 = 0.01 + 1.99 * b1;
+            Some([t(-4.0 * b0), t(u3 * (1.0 - e)), t(u3)])
+        }
+        Singular::LambdaTp | Singular::Kappa0 => None,
+    }
+}
+
 /// Build the rod of `case` in precision T (parameters rounded to T first, so f32 and f64 see
 /// the same exact values). `None`: not built (the typed error was returned).
 pub(crate) fn build<T: Real>(c: &RodCase) -> Result<Rod<T>, String> {
     let e = c.eps();
-    let [b0, b1, b2] = c.b.map(unit);
+    let [b0, b1, _] = c.b.map(unit);
     let t = |x: f64| T::c(T::c(x).to_f64() as f32 as f64); // exact in f32 (and so in T)
     let branch = usize::from(c.branch % 4);
-    let r = match c.set {
-        Singular::N1 => {
-            let u3 = 0.01 + 1.99 * b1;
-            Rod::from_roots(t(-4.0 * b0), t(e * u3), t(u3), branch)
-        }
-        Singular::M1 => {
-            let u3 = 0.01 + 1.99 * b1;
-            let al = b2;
-            Rod::from_roots(t(-e.abs() * al), t(e * (1.0 - al)), t(u3), branch)
-        }
-        Singular::U3Zero => Rod::from_roots(t(-4.0 * b0), t(e * b1), t(e), branch),
-        Singular::U2U3 => {
-            let u3 = 0.01 + 1.99 * b1;
-            Rod::from_roots(t(-4.0 * b0), t(u3 * (1.0 - e)), t(u3), branch)
-        }
-        Singular::LambdaTp => {
+    // t is exact on roots_of's f32-exact roots: the same T values as t of the unrounded ones
+    let r = match roots_of(c) {
+        Some([u1, u2, u3]) => Rod::from_roots(t(u1), t(u2), t(u3), branch),
+        None if c.set == Singular::LambdaTp => {
             let l = t(-4.0 + 8.0 * b0);
-            let sg = if c.branch.is_multiple_of(2) {
-                1.0
-            } else {
-                -1.0
-            };
+            let sg = c.sign();
             let tp = t(sg * fl(l) * (1.0 + e));
             // a_Min in f32 for both precisions, so both rods get the same a
             let am = elastica::a_min(fl(l) as f32, fl(tp) as f32)
                 .map_err(|e| format!("a_min: {e:?}"))?;
             Rod::new(l, tp, t(f64::from(am) + 4.0 * b1 * b1))
         }
-        Singular::Kappa0 => {
+        None => {
+            // κ_min → 0
             let l = t(-4.0 + 8.0 * b0);
             Rod::new(l, l, t(2.0 + e))
         }
@@ -194,53 +210,22 @@ fn check_prec<T: Real>(c: &RodCase) -> Result<Option<([f64; 3], f64)>, String> {
 /// The exact inputs of the case (constructor and arguments, s), for reports.
 pub fn describe(c: &RodCase) -> String {
     let e = c.eps();
-    let [b0, b1, b2] = c.b.map(unit);
+    let [b0, b1, _] = c.b.map(unit);
     let t = |x: f64| x as f32;
     let br = c.branch % 4;
     let s = c.s() as f32;
-    match c.set {
-        Singular::N1 => {
-            let u3 = 0.01 + 1.99 * b1;
+    match roots_of(c) {
+        Some([u1, u2, u3]) => {
             format!(
                 "Rod::from_roots({:?}, {:?}, {:?}, {br}) s = {s:?}",
-                t(-4.0 * b0),
-                t(e * u3),
+                t(u1),
+                t(u2),
                 t(u3)
             )
         }
-        Singular::M1 => {
-            let u3 = 0.01 + 1.99 * b1;
-            format!(
-                "Rod::from_roots({:?}, {:?}, {:?}, {br}) s = {s:?}",
-                t(-e.abs() * b2),
-                t(e * (1.0 - b2)),
-                t(u3)
-            )
-        }
-        Singular::U3Zero => {
-            format!(
-                "Rod::from_roots({:?}, {:?}, {:?}, {br}) s = {s:?}",
-                t(-4.0 * b0),
-                t(e * b1),
-                t(e)
-            )
-        }
-        Singular::U2U3 => {
-            let u3 = 0.01 + 1.99 * b1;
-            format!(
-                "Rod::from_roots({:?}, {:?}, {:?}, {br}) s = {s:?}",
-                t(-4.0 * b0),
-                t(u3 * (1.0 - e)),
-                t(u3)
-            )
-        }
-        Singular::LambdaTp => {
+        None if c.set == Singular::LambdaTp => {
             let l = t(-4.0 + 8.0 * b0);
-            let sg = if c.branch.is_multiple_of(2) {
-                1.0
-            } else {
-                -1.0
-            };
+            let sg = c.sign();
             let tp = t(sg * f64::from(l) * (1.0 + e));
             let am = elastica::a_min(l, tp).unwrap_or(f32::NAN);
             format!(
@@ -248,7 +233,8 @@ pub fn describe(c: &RodCase) -> String {
                 t(f64::from(am) + 4.0 * b1 * b1)
             )
         }
-        Singular::Kappa0 => {
+        None => {
+            // κ_min → 0
             let l = t(-4.0 + 8.0 * b0);
             format!("Rod::new({l:?}, {l:?}, {:?}) s = {s:?}", t(2.0 + e))
         }
@@ -258,29 +244,6 @@ pub fn describe(c: &RodCase) -> String {
 /// All properties, f64 and f32, and their agreement.
 pub fn check(c: &RodCase) -> Result<(), String> {
     check_all(c).map_err(|m| format!("{m} [{:?}, eps = {:e}: {}]", c.set, c.eps(), describe(c)))
-}
-
-/// The f32-exact roots (u1, u2, u3) of a `from_roots` case (`None` for the (λ, tP, a) sets).
-fn roots_of(c: &RodCase) -> Option<[f64; 3]> {
-    let e = c.eps();
-    let [b0, b1, b2] = c.b.map(unit);
-    let t = |x: f64| x as f32 as f64;
-    match c.set {
-        Singular::N1 => {
-            let u3 = 0.01 + 1.99 * b1;
-            Some([t(-4.0 * b0), t(e * u3), t(u3)])
-        }
-        Singular::M1 => {
-            let u3 = 0.01 + 1.99 * b1;
-            Some([t(-e.abs() * b2), t(e * (1.0 - b2)), t(u3)])
-        }
-        Singular::U3Zero => Some([t(-4.0 * b0), t(e * b1), t(e)]),
-        Singular::U2U3 => {
-            let u3 = 0.01 + 1.99 * b1;
-            Some([t(-4.0 * b0), t(u3 * (1.0 - e)), t(u3)])
-        }
-        Singular::LambdaTp | Singular::Kappa0 => None,
-    }
 }
 
 /// Whether a `from_roots` branch index names the same rod in f32 and f64. It does not where
