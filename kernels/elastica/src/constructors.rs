@@ -172,15 +172,7 @@ fn envelope_branch<T: Real>(
     let tp = (q + lambda * a) * T::HALF;
     check_inputs(lambda, tp, a)?;
     let (h, l) = a.two_sum(-u3);
-    let r = RootData {
-        u1,
-        u2,
-        u3,
-        d21: u2 - u1,
-        d23,
-        d31: u3 - u1,
-        v1: h + l,
-    };
+    let r = RootData::from_sorted(u1, u2, u3, d23, h + l);
     Ok((lambda, tp, r, q))
 }
 
@@ -546,15 +538,7 @@ impl<T: Real> Rod<T> {
         } = list.get(branch).ok_or(DomainError::InvalidRoots)?;
         check_inputs(lambda, tp, a)?;
         let (h, l) = a.two_sum(-u3);
-        let r = RootData {
-            u1,
-            u2,
-            u3,
-            d21: u2 - u1,
-            d23: u3 - u2,
-            d31: u3 - u1,
-            v1: h + l,
-        };
+        let r = RootData::from_sorted(u1, u2, u3, u3 - u2, h + l);
         Ok(Rod::from_parts(lambda, tp, a, r, q))
     }
 }

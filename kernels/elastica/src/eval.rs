@@ -467,16 +467,7 @@ impl<T: Real> Rod<T> {
 
     /// Positions at the given arc lengths into `out` (`out.len() ≥ s.len()`; no allocation).
     pub fn positions_into(&self, s: &[T], out: &mut [[T; 3]]) -> Result<(), EvalError> {
-        if out.len() < s.len() {
-            return Err(EvalError::LengthMismatch);
-        }
-        if s.iter().any(|x| !x.is_finite()) {
-            return Err(EvalError::NotFinite);
-        }
-        for (si, o) in s.iter().zip(out.iter_mut()) {
-            *o = self.position_theta(*si);
-        }
-        Ok(())
+        fill_at(s, out, |si| self.position_theta(si))
     }
 
     /// Samples at the given arc lengths into `out`.
@@ -486,16 +477,7 @@ impl<T: Real> Rod<T> {
         want: Want,
         out: &mut [Sample<T>],
     ) -> Result<(), EvalError> {
-        if out.len() < s.len() {
-            return Err(EvalError::LengthMismatch);
-        }
-        if s.iter().any(|x| !x.is_finite()) {
-            return Err(EvalError::NotFinite);
-        }
-        for (si, o) in s.iter().zip(out.iter_mut()) {
-            *o = self.sample_unchecked(*si, want);
-        }
-        Ok(())
+        fill_at(s, out, |si| self.sample_unchecked(si, want))
     }
 
     /// Positions on the uniform grid s_k = s0 + k·h, k = 0..out.len(), into `out`.
@@ -548,4 +530,21 @@ impl<T: Real> Rod<T> {
         self.positions_grid(s0, h, buf.as_mut_slice())?;
         Ok(buf)
     }
+}
+
+/// `out[i] = at(s[i])` for every arc length of `s`, after the checks the slice methods share:
+/// [`EvalError::LengthMismatch`] when `out` is shorter than `s`, [`EvalError::NotFinite`] when an
+/// arc length is not finite (nothing written then).
+#[inline(always)]
+fn fill_at<T: Real, O>(s: &[T], out: &mut [O], at: impl Fn(T) -> O) -> Result<(), EvalError> {
+    if out.len() < s.len() {
+        return Err(EvalError::LengthMismatch);
+    }
+    if s.iter().any(|x| !x.is_finite()) {
+        return Err(EvalError::NotFinite);
+    }
+    for (si, o) in s.iter().zip(out.iter_mut()) {
+        *o = at(*si);
+    }
+    Ok(())
 }

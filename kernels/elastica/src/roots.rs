@@ -101,6 +101,24 @@ pub struct RootData<T> {
     pub v1: T,
 }
 
+impl<T: Real> RootData<T> {
+    /// The roots u1 ≤ 0 ≤ u2 ≤ u3 with d21 = u2 − u1 and d31 = u3 − u1 by subtraction (no
+    /// cancellation: u1 ≤ 0 ≤ u2), the gap d23 = u3 − u2 as the caller has it (direct or by
+    /// subtraction), and v1 = a − u3.
+    #[inline(always)]
+    pub(crate) fn from_sorted(u1: T, u2: T, u3: T, d23: T, v1: T) -> Self {
+        RootData {
+            u1,
+            u2,
+            u3,
+            d21: u2 - u1,
+            d23,
+            d31: u3 - u1,
+            v1,
+        }
+    }
+}
+
 /// Outcome of the root stage.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum RootsOutcome<T> {
@@ -339,15 +357,7 @@ pub(crate) fn p3_roots<T: Real>(c: &Coeffs<T>, a: T) -> RootsOutcome<T> {
             let (h, l) = a.two_sum(-cc);
             Dd { hi: h, lo: l }.add_t(-t3).t()
         };
-        RootsOutcome::Ok(RootData {
-            u1,
-            u2,
-            u3,
-            d21: u2 - u1,
-            d23,
-            d31: u3 - u1,
-            v1,
-        })
+        RootsOutcome::Ok(RootData::from_sorted(u1, u2, u3, d23, v1))
     } else {
         // Pair (u1, u2) about 0 (homoclinics, n → 1); u3 isolated. Same test on the local
         // minimum as above: Newton from a3 near a negative triple root jumps far right.
@@ -378,15 +388,7 @@ pub(crate) fn p3_roots<T: Real>(c: &Coeffs<T>, a: T) -> RootsOutcome<T> {
             return RootsOutcome::Outside;
         }
         let v1 = polish_v(&c, a, a - u3);
-        RootsOutcome::Ok(RootData {
-            u1,
-            u2,
-            u3,
-            d21: u2 - u1,
-            d23: u3 - u2,
-            d31: u3 - u1,
-            v1,
-        })
+        RootsOutcome::Ok(RootData::from_sorted(u1, u2, u3, u3 - u2, v1))
     }
 }
 

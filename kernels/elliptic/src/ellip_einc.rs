@@ -4,7 +4,9 @@ use crate::carlson_legendre::{rf_rd3_legendre, rf_rd3_roots, rf_rd3_roots_unit, 
 use crate::carlson_rd::rd;
 use crate::carlson_rf::rf;
 use crate::ellip_e::e_m_mc;
-use crate::legendre_reduce::{big_m_args, check, delta2, reduce, reduce_dw, tiny_r};
+use crate::legendre_reduce::{
+    big_m_args, by_complement, by_parameter, delta2, reduce, reduce_dw, tiny_r,
+};
 use crate::Result;
 use elastica_real::{Dd, Real};
 
@@ -52,12 +54,7 @@ use elastica_real::{Dd, Real};
 /// assert!((ellip_einc(0.5f64, 2.0).unwrap() - 0.456992352075574).abs() < 1e-15);
 /// ```
 pub fn ellip_einc<T: Real>(phi: T, m: T) -> Result<T> {
-    check(phi, m)?;
-    if m > T::ONE {
-        let (h, l) = m.two_sum(-T::ONE);
-        return einc_big_m(phi, Dd { hi: -h, lo: -l });
-    }
-    Ok(einc_m_mc(phi, m, T::ONE - m))
+    by_parameter(phi, m, einc_big_m, einc_m_mc)
 }
 
 /// E(φ|m) from the complementary parameter m_c = 1 − m (exact near m = 1, and for m > 1 as
@@ -76,11 +73,7 @@ pub fn ellip_einc<T: Real>(phi: T, m: T) -> Result<T> {
 /// assert!((ellip_einc_mc(0.5f64, -1.0).unwrap() - 0.456992352075574).abs() < 1e-15);
 /// ```
 pub fn ellip_einc_mc<T: Real>(phi: T, mc: T) -> Result<T> {
-    check(phi, mc)?;
-    if mc < T::ZERO {
-        return einc_big_m(phi, Dd::new(mc));
-    }
-    Ok(einc_m_mc(phi, T::ONE - mc, mc))
+    by_complement(phi, mc, einc_big_m, einc_m_mc)
 }
 
 /// E(φ|m) for m > 1 (m_c = 1 − m < 0 as an exact double word), |φ| ≤ arcsin(1/√m), else

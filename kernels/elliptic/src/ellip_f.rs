@@ -3,7 +3,9 @@
 use crate::carlson_legendre::{rf_legendre, rf_roots, roots_ok, w_min};
 use crate::carlson_rf::rf;
 use crate::ellip_k::k_mc;
-use crate::legendre_reduce::{big_m_args, check, corner_roots, delta2, reduce, tiny_r};
+use crate::legendre_reduce::{
+    big_m_args, by_complement, by_parameter, corner_roots, delta2, reduce, tiny_r,
+};
 use crate::{Error, Result};
 use elastica_real::{Dd, Real};
 
@@ -54,12 +56,7 @@ use elastica_real::{Dd, Real};
 /// assert!(ellip_f(1.0f64, 2.0).is_err());
 /// ```
 pub fn ellip_f<T: Real>(phi: T, m: T) -> Result<T> {
-    check(phi, m)?;
-    if m > T::ONE {
-        let (h, l) = m.two_sum(-T::ONE);
-        return f_big_m(phi, Dd { hi: -h, lo: -l });
-    }
-    Ok(f_m_mc(phi, m, T::ONE - m))
+    by_parameter(phi, m, f_big_m, f_m_mc)
 }
 
 /// F(φ|m) from the complementary parameter m_c = 1 − m (exact near m = 1, and for m > 1 as
@@ -84,11 +81,7 @@ pub fn ellip_f<T: Real>(phi: T, m: T) -> Result<T> {
 /// assert!((g - f).abs() < 1e-14);
 /// ```
 pub fn ellip_f_mc<T: Real>(phi: T, mc: T) -> Result<T> {
-    check(phi, mc)?;
-    if mc < T::ZERO {
-        return f_big_m(phi, Dd::new(mc));
-    }
-    Ok(f_m_mc(phi, T::ONE - mc, mc))
+    by_complement(phi, mc, f_big_m, f_m_mc)
 }
 
 /// F(φ|m) for m > 1 (m_c = 1 − m < 0 as an exact double word): the reciprocal-modulus domain

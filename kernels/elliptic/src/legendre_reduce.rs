@@ -288,6 +288,41 @@ pub(crate) fn check<T: Real>(phi: T, m: T) -> Result<()> {
     Ok(())
 }
 
+/// An incomplete integral of (φ, m) from its two kernels: for m > 1, `big(φ, m_c)` with
+/// m_c = 1 − m as an exact double word (2Sum of m and −1: the reciprocal-modulus forms need
+/// m_c to more than working precision as m sin²φ → 1); otherwise `small(φ, m, 1 − m)`.
+/// [`Error::NotFinite`] first (the domain checks are the kernels').
+#[inline(always)]
+pub(crate) fn by_parameter<T: Real>(
+    phi: T,
+    m: T,
+    big: impl FnOnce(T, Dd<T>) -> Result<T>,
+    small: impl FnOnce(T, T, T) -> T,
+) -> Result<T> {
+    check(phi, m)?;
+    if m > T::ONE {
+        let (h, l) = m.two_sum(-T::ONE);
+        return big(phi, Dd { hi: -h, lo: -l });
+    }
+    Ok(small(phi, m, T::ONE - m))
+}
+
+/// [`by_parameter`] from the complementary parameter m_c = 1 − m itself (exact near m = 1):
+/// `big(φ, m_c)` for m_c < 0, otherwise `small(φ, 1 − m_c, m_c)`.
+#[inline(always)]
+pub(crate) fn by_complement<T: Real>(
+    phi: T,
+    mc: T,
+    big: impl FnOnce(T, Dd<T>) -> Result<T>,
+    small: impl FnOnce(T, T, T) -> T,
+) -> Result<T> {
+    check(phi, mc)?;
+    if mc < T::ZERO {
+        return big(phi, Dd::new(mc));
+    }
+    Ok(small(phi, T::ONE - mc, mc))
+}
+
 /// Whether the reduced amplitude is small enough for the two-term forms F(r) = s (1 +
 /// (1 + m) s²/6), E(r) = s (1 + m_c s²/6) (s = sin r): s² (1 + |m|) ≤ 2^-30 (`f64`) / 2^-14
 /// (`f32`), where the next terms, below s⁵ (1 + |m|)² (the degree-2 terms of the R_F and
