@@ -23,7 +23,7 @@ use crate::eft::Dd;
 use crate::exact::exact_discriminant;
 use crate::polish::newton;
 use crate::quadratic::quad_core;
-use crate::scale::{balance, needs_balance};
+use crate::scale::normalized;
 use crate::{Error, Result};
 use elastica_real::Real;
 
@@ -168,17 +168,7 @@ pub(crate) fn cubic_core_mode<T: Real>(
             gaps: v.1,
         });
     }
-    let mut cs = coef;
-    let s = if needs_balance(&cs) {
-        balance(&mut cs)
-    } else {
-        0
-    };
-    if cs[0].hi < T::ZERO {
-        for x in cs.iter_mut() {
-            *x = x.neg();
-        }
-    }
+    let (cs, s) = normalized(coef);
     let out = solve_balanced(&cs, precise, exact_sign, polish);
     Ok(unscale(out, s))
 }
@@ -402,8 +392,8 @@ fn finish<T: Real>(
             roots: sort3(x_init),
             len: 3,
             gaps: [
-                g_pair_or(pair_low, g_pair, g_far),
-                g_far_or(pair_low, g_pair, g_far),
+                if_pair_low(pair_low, g_pair, g_far),
+                if_pair_low(pair_low, g_far, g_pair),
             ],
         });
     }
@@ -432,25 +422,18 @@ fn finish<T: Real>(
         roots: sort3(roots),
         len: 3,
         gaps: [
-            g_pair_or(pair_low, g_pair, g_far),
-            g_far_or(pair_low, g_pair, g_far),
+            if_pair_low(pair_low, g_pair, g_far),
+            if_pair_low(pair_low, g_far, g_pair),
         ],
     })
 }
 
+/// `a` where the close pair is the low one, else `b` (the gaps in root order).
 #[inline]
-fn g_pair_or<T>(pair_low: bool, g_pair: T, g_far: T) -> T {
+fn if_pair_low<T>(pair_low: bool, a: T, b: T) -> T {
     if pair_low {
-        g_pair
+        a
     } else {
-        g_far
-    }
-}
-#[inline]
-fn g_far_or<T>(pair_low: bool, g_pair: T, g_far: T) -> T {
-    if pair_low {
-        g_far
-    } else {
-        g_pair
+        b
     }
 }

@@ -43,13 +43,7 @@ use elastica_real::Real;
 /// assert_eq!(r.as_slice(), &[1000.0; 4]);
 /// ```
 pub fn quartic_roots<T: Real>(c4: T, c3: T, c2: T, c1: T, c0: T) -> Result<Roots<T, 4>> {
-    let q = quartic_core([
-        Dd::new(c4),
-        Dd::new(c3),
-        Dd::new(c2),
-        Dd::new(c1),
-        Dd::new(c0),
-    ])?;
+    let q = quartic_core([c4, c3, c2, c1, c0].map(Dd::new))?;
     Ok(Roots::from_parts(q.real, q.nr))
 }
 
@@ -94,13 +88,7 @@ pub fn quartic_roots_complex<T: Real>(
     c1: T,
     c0: T,
 ) -> Result<QuarticRoots<T>> {
-    let q = quartic_core([
-        Dd::new(c4),
-        Dd::new(c3),
-        Dd::new(c2),
-        Dd::new(c1),
-        Dd::new(c0),
-    ])?;
+    let q = quartic_core([c4, c3, c2, c1, c0].map(Dd::new))?;
     Ok(QuarticRoots {
         real: Roots::from_parts(q.real, q.nr),
         pairs: q.cplx,

@@ -34,7 +34,7 @@ use crate::eft::{comp_horner, comp_horner_dd, Dd};
 use crate::factor::factor;
 use crate::polish::newton;
 use crate::quadratic::quad_core;
-use crate::scale::{balance, needs_balance};
+use crate::scale::normalized;
 use crate::{Error, Result};
 use elastica_real::Real;
 
@@ -161,17 +161,7 @@ fn quartic_inner<T: Real>(coef: [Dd<T>; 5], clusters: bool) -> Result<Quartic<T>
         out.sort();
         return Ok(out);
     }
-    let mut cs = coef;
-    let s = if needs_balance(&cs) {
-        balance(&mut cs)
-    } else {
-        0
-    };
-    if cs[0].hi < T::ZERO {
-        for x in cs.iter_mut() {
-            *x = x.neg();
-        }
-    }
+    let (cs, s) = normalized(coef);
     let mut q = solve_balanced(&cs, clusters);
     // Undo x = 2^s y.
     if s != 0 {

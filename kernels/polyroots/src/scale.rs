@@ -69,3 +69,22 @@ pub(crate) fn needs_balance<T: Real, const N: usize>(c: &[Dd<T>; N]) -> bool {
         a != T::ZERO && (a < lo || a > hi)
     })
 }
+
+/// The coefficients the solvers take: `coef` balanced where [`needs_balance`] asks for it
+/// ([`balance`], whose exponent s is returned; 0 otherwise), then negated where the leading
+/// coefficient is negative (same roots, leading coefficient ≥ 0).
+#[inline(always)]
+pub(crate) fn normalized<T: Real, const N: usize>(coef: [Dd<T>; N]) -> ([Dd<T>; N], i32) {
+    let mut cs = coef;
+    let s = if needs_balance(&cs) {
+        balance(&mut cs)
+    } else {
+        0
+    };
+    if cs.first().is_some_and(|c| c.hi < T::ZERO) {
+        for x in cs.iter_mut() {
+            *x = x.neg();
+        }
+    }
+    (cs, s)
+}

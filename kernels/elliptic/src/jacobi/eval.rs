@@ -12,7 +12,7 @@
 //! as base · (1 + small) with the small parts formed directly, so each output carries about
 //! one rounding beyond the libm base function.
 
-use super::param::{JacobiParam, Kind};
+use super::param::{minus_periods, JacobiParam, Kind};
 use elastica_real::Real;
 
 /// The series at |r|: sn = s0 (1 + fm1), cn = c0 (1 + gm1), dn = d0 (1 + hm1), plus the bases
@@ -50,17 +50,7 @@ fn reduce<T: Real>(p: &JacobiParam<T>, au: T) -> Reduced<T> {
         x
     };
     let (ph, pl) = j.two_prod(p.k.hi);
-    let r1 = au - ph;
-    let t = pl + j * p.k.lo;
-    let (mut rh, mut rl) = r1.two_sum(-t);
-    // Beyond j ≈ 2^p the quotient is no longer exact; keep the series in range (the result is
-    // then bounded but not accurate, as documented).
-    let half = p.k.hi * T::HALF;
-    let lim = half + half * T::c(1.0 / 1024.0);
-    if rh.abs() > lim || rh.is_nan() {
-        rh = half.copysign(rh);
-        rl = T::ZERO;
-    }
+    let (rh, rl) = minus_periods(au, j, ph, pl, p.k);
     // j mod 4 (j < 2^31 in the accurate range; beyond, `to_i32_sat` saturates and the result
     // is bounded but meaningless, as documented).
     let quad = j.to_i32_sat() & 3;

@@ -15,7 +15,7 @@
 //!   for odd j, so the odd case divides by H instead of 1 + b and selects its bases; the signs
 //!   of r, of u and of j mod 4 are exact multiplications by ±1. Two divisions plus y = p/w.
 //! - m = 1: tanh, sech.
-use super::param::{JacobiParam, Kind};
+use super::param::{minus_periods, JacobiParam, Kind};
 use super::SnCnDn;
 use elastica_real::Real;
 
@@ -163,15 +163,7 @@ pub(super) fn hyp<T: Real, const N: usize>(p: &JacobiParam<T>, u: T) -> SnCnDn<T
         xk
     };
     let (ph, pl) = two_prod_c(j, p.k.hi, p.split[2], p.split[3]);
-    let r1 = au - ph;
-    let t = pl + j * p.k.lo;
-    let (mut rh, mut rl) = r1.two_sum(-t);
-    let half = p.k.hi * T::HALF;
-    let lim = half + half * T::c(1.0 / 1024.0);
-    if rh.abs() > lim || rh.is_nan() {
-        rh = half.copysign(rh);
-        rl = zero;
-    }
+    let (rh, rl) = minus_periods(au, j, ph, pl, p.k);
     let quad = j.to_i32_sat() & 3;
     let odd = quad & 1 == 1;
     let neg_r = rh < zero;

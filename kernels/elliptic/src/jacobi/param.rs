@@ -374,3 +374,21 @@ impl<T: Real> JacobiParam<T> {
         par
     }
 }
+
+/// The reduced argument |u| − jK as a double word (rh, rl), given j (an integer) and the
+/// error-free product jK_hi = ph + pl: (|u| − ph) − (pl + j K_lo) by 2Sum. Beyond j ≈ 2^p the
+/// quotient is no longer exact, so the result is clamped to ±K/2 (1 + 1/1024) (NaN included):
+/// the series then stay in range, with a bounded but inaccurate result, as documented.
+#[inline(always)]
+pub(super) fn minus_periods<T: Real>(au: T, j: T, ph: T, pl: T, k: Dd<T>) -> (T, T) {
+    let r1 = au - ph;
+    let t = pl + j * k.lo;
+    let (rh, rl) = r1.two_sum(-t);
+    let half = k.hi * T::HALF;
+    let lim = half + half * T::c(1.0 / 1024.0);
+    if rh.abs() > lim || rh.is_nan() {
+        (half.copysign(rh), T::ZERO)
+    } else {
+        (rh, rl)
+    }
+}
