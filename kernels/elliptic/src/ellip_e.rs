@@ -2,7 +2,7 @@
 use crate::agm::e_small;
 use crate::compensated::{half_pi_plus, mul_sqrt, sqrt_plus_div};
 use crate::complete_tables::{e_log, e_neg_piece, e_piece, GRID, MC_LOG};
-use crate::{Error, Result};
+use crate::{complete_entry, Result};
 use elastica_real::Real;
 
 /// Complete elliptic integral of the second kind E(m) = ∫₀^{π/2} √(1 − m sin²θ) dθ.
@@ -24,7 +24,7 @@ use elastica_real::Real;
 /// are the `ellip_e` rows of `docs/accuracy.md`. Speed: the `E(m)` rows of
 /// `docs/report.md` (`cargo run --release -- report`, against the `ellip` crate).
 ///
-/// Errors: [`Error::NotFinite`] for NaN and +∞; [`Error::Domain`] for m > 1.
+/// Errors: [`crate::Error::NotFinite`] for NaN and +∞; [`crate::Error::Domain`] for m > 1.
 ///
 /// ```
 /// use elastica_elliptic::ellip_e;
@@ -32,16 +32,7 @@ use elastica_real::Real;
 /// assert_eq!(ellip_e(1.0f64).unwrap(), 1.0);
 /// ```
 pub fn ellip_e<T: Real>(m: T) -> Result<T> {
-    if m.is_nan() || m == T::infinity() {
-        return Err(Error::NotFinite);
-    }
-    if m > T::ONE {
-        return Err(Error::Domain);
-    }
-    if m == T::neg_infinity() {
-        return Ok(T::infinity());
-    }
-    Ok(e_m_mc(m, T::ONE - m))
+    complete_entry::of_m(m, T::infinity(), e_m_mc)
 }
 
 /// E from the complementary parameter m_c = 1 − m given directly (exact near m = 1).
@@ -49,7 +40,7 @@ pub fn ellip_e<T: Real>(m: T) -> Result<T> {
 /// Domain: m_c ≥ 0 (m_c = +∞ gives +∞). E(m_c = 0) = 1. Method as [`ellip_e`], without the
 /// rounding of 1 − m; accuracy: the `ellip_e_mc` rows of `docs/accuracy.md`.
 ///
-/// Errors: [`Error::NotFinite`] for NaN; [`Error::Domain`] for m_c < 0.
+/// Errors: [`crate::Error::NotFinite`] for NaN; [`crate::Error::Domain`] for m_c < 0.
 ///
 /// ```
 /// use elastica_elliptic::ellip_e_mc;
@@ -57,16 +48,7 @@ pub fn ellip_e<T: Real>(m: T) -> Result<T> {
 /// assert!((e - 1.0).abs() < 1e-18);
 /// ```
 pub fn ellip_e_mc<T: Real>(mc: T) -> Result<T> {
-    if mc.is_nan() {
-        return Err(Error::NotFinite);
-    }
-    if mc < T::ZERO {
-        return Err(Error::Domain);
-    }
-    if mc == T::infinity() {
-        return Ok(T::infinity());
-    }
-    Ok(e_m_mc(T::ONE - mc, mc))
+    complete_entry::of_mc(mc, T::infinity(), |mc| e_m_mc(T::ONE - mc, mc))
 }
 
 /// E for finite m ≤ 1 with m_c = 1 − m (both given; each path uses the exact one of the two;

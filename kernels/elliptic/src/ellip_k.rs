@@ -2,7 +2,7 @@
 //! (Fukushima 2009) for −1 ≤ m < 1, the imaginary-modulus transformation for m < −1.
 use crate::compensated::{div_sqrt, div_sqrt_dw, half_pi_plus, ln_dw};
 use crate::complete_tables::{k_log, k_neg_piece, k_piece, GRID, MC_LOG};
-use crate::{Error, Result};
+use crate::{complete_entry, Result};
 use elastica_real::Real;
 
 /// Complete elliptic integral of the first kind K(m) = ∫₀^{π/2} dθ / √(1 − m sin²θ).
@@ -28,7 +28,7 @@ use elastica_real::Real;
 /// `K(m)` rows of `docs/report.md` (`cargo run --release -- report`, against the `ellip`
 /// crate).
 ///
-/// Errors: [`Error::NotFinite`] for NaN and +∞; [`Error::Domain`] for m > 1.
+/// Errors: [`crate::Error::NotFinite`] for NaN and +∞; [`crate::Error::Domain`] for m > 1.
 ///
 /// ```
 /// use elastica_elliptic::ellip_k;
@@ -36,16 +36,7 @@ use elastica_real::Real;
 /// assert_eq!(ellip_k(1.0f64).unwrap(), f64::INFINITY);
 /// ```
 pub fn ellip_k<T: Real>(m: T) -> Result<T> {
-    if m.is_nan() || m == T::infinity() {
-        return Err(Error::NotFinite);
-    }
-    if m > T::ONE {
-        return Err(Error::Domain);
-    }
-    if m == T::neg_infinity() {
-        return Ok(T::ZERO);
-    }
-    Ok(k_m_mc(m, T::ONE - m))
+    complete_entry::of_m(m, T::ZERO, k_m_mc)
 }
 
 /// K from the complementary parameter m_c = 1 − m given directly (exact near m = 1).
@@ -53,7 +44,7 @@ pub fn ellip_k<T: Real>(m: T) -> Result<T> {
 /// Domain: m_c ≥ 0 (m_c = +∞ gives 0). K(m_c = 0) = +∞. Method as [`ellip_k`], without the
 /// rounding of 1 − m; accuracy: the `ellip_k_mc` rows of `docs/accuracy.md`.
 ///
-/// Errors: [`Error::NotFinite`] for NaN; [`Error::Domain`] for m_c < 0.
+/// Errors: [`crate::Error::NotFinite`] for NaN; [`crate::Error::Domain`] for m_c < 0.
 ///
 /// ```
 /// use elastica_elliptic::ellip_k_mc;
@@ -62,16 +53,7 @@ pub fn ellip_k<T: Real>(m: T) -> Result<T> {
 /// assert!((k - 24.412145291060347).abs() < 1e-13);
 /// ```
 pub fn ellip_k_mc<T: Real>(mc: T) -> Result<T> {
-    if mc.is_nan() {
-        return Err(Error::NotFinite);
-    }
-    if mc < T::ZERO {
-        return Err(Error::Domain);
-    }
-    if mc == T::infinity() {
-        return Ok(T::ZERO);
-    }
-    Ok(k_mc(mc))
+    complete_entry::of_mc(mc, T::ZERO, k_mc)
 }
 
 /// K(m_c) for finite m_c ≥ 0 (no validation).

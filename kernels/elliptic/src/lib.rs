@@ -24,6 +24,7 @@ mod carlson_common;
 mod carlson_legendre;
 mod carlson_series;
 mod compensated;
+mod complete_entry;
 mod complete_tables;
 mod legendre_reduce;
 mod legendre_rfrj;
