@@ -193,21 +193,52 @@ fn duplicate<T: Real, const RD: bool>(mut x: T, mut y: T, mut z: T, qf: T) -> (T
     (x, y, z, sum, fac, n)
 }
 
+/// The expansion point of the R_F and R_D series: r = fl(1/A) for the rounded mean
+/// A = (x + y + z)/3, √r, the Z_j = 1 − x_j r (X, Y, Z for x, y, z), E₁ = X + Y + Z,
+/// XY, E₂ = XY − Z² and E₃ = XYZ.
+struct SeriesPoint<T> {
+    r2: T,
+    rho: T,
+    zz: T,
+    xy: T,
+    e1: T,
+    e2: T,
+    e3: T,
+}
+
+impl<T: Real> SeriesPoint<T> {
+    #[inline(always)]
+    fn new(x: T, y: T, z: T) -> Self {
+        let a = (x + y + z) * T::c(1.0 / 3.0);
+        let r2 = T::ONE / a;
+        let rho = r2.sqrt();
+        let xx = T::ONE - x * r2;
+        let yy = T::ONE - y * r2;
+        let zz = T::ONE - z * r2;
+        let e1 = (xx + yy) + zz;
+        let xy = xx * yy;
+        let e2 = xy - zz * zz;
+        let e3 = xy * zz;
+        SeriesPoint {
+            r2,
+            rho,
+            zz,
+            xy,
+            e1,
+            e2,
+            e3,
+        }
+    }
+}
+
 /// R_F(x, y, z) by its series about A′ = 1/r, r = fl(1/A) (A the rounded mean), for
 /// arguments within the series' radius: R_F = √r (1 + E₁/6 + T(E₂, E₃)), Z_j = 1 − x_j r.
 /// Degree 13 (`f64`) / 11 (`f32`), truncation < 4e-18 / 3e-9 at the R_F tolerance.
 #[inline(always)]
 pub(crate) fn rf_series<T: Real>(x: T, y: T, z: T) -> T {
-    let a = (x + y + z) * T::c(1.0 / 3.0);
-    let r2 = T::ONE / a;
-    let rho = r2.sqrt();
-    let xx = T::ONE - x * r2;
-    let yy = T::ONE - y * r2;
-    let zz = T::ONE - z * r2;
-    let e1 = (xx + yy) + zz;
-    let xy = xx * yy;
-    let e2 = xy - zz * zz;
-    let e3 = xy * zz;
+    let SeriesPoint {
+        rho, e1, e2, e3, ..
+    } = SeriesPoint::new(x, y, z);
     let t = series_f_t(e2, e3) + e1 * T::c(1.0 / 6.0);
     rho + rho * t
 }
@@ -224,16 +255,8 @@ pub(crate) fn rf_series<T: Real>(x: T, y: T, z: T) -> T {
 /// 1e-16 / 1e-8 (0.4 / 0.08 ulp) at the worst grid point and far below elsewhere.
 #[inline(always)]
 fn rf_rd3_series<T: Real>(x: T, y: T, z: T) -> (T, T) {
-    let a = (x + y + z) * T::c(1.0 / 3.0);
-    let r2 = T::ONE / a;
-    let rho = r2.sqrt();
-    let xx = T::ONE - x * r2;
-    let yy = T::ONE - y * r2;
-    let zz = T::ONE - z * r2;
-    let e1 = (xx + yy) + zz;
-    let xy = xx * yy;
-    let e2 = xy - zz * zz;
-    let e3 = xy * zz;
+    let p = SeriesPoint::new(x, y, z);
+    let (r2, rho, zz, xy, e1, e2, e3) = (p.r2, p.rho, p.zz, p.xy, p.e1, p.e2, p.e3);
     let (tf, td) = match T::RF_RD3_SERIES_DEGREE {
         11 => (rf_t11(e2, e3), rdz_t9(zz, xy)),
         _ => (rf_t9(e2, e3), rdz_t7(zz, xy)),
@@ -349,13 +372,10 @@ mod tests {
             }
             worst
         }
-        let w = [
-            worst::<f64>(false),
-            worst::<f64>(true),
-            worst::<f32>(false),
-            worst::<f32>(true),
-        ];
-        assert_eq!(w, [6, 7, 6, 6]);
+        // (f64, f32) × (plain, with the tail)
+        let f64s = [false, true].map(worst::<f64>);
+        let f32s = [false, true].map(worst::<f32>);
+        assert_eq!((f64s, f32s), ([6, 7], [6, 6]));
     }
 
     #[test]
