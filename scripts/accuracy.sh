@@ -126,11 +126,13 @@ LABELS = [  # README label, unit shown, functions, set filter (regex on the set 
     ("core helix ρH, ρG, c_φ, c_z, p_H", "ulp / eps·scale", ["rho_h", "rho_g", "c_phi", "c_z", "p_h"], None),
     ("second pitch p_G (eq. 5.12)", "ulp", ["p_g"], None),
     ("winding angle φ_F", "eps·scale (conditioned)", ["phi_f"], None),
-    ("world rod position vs MPFR Kirchhoff ODE (all sets but the SHORTFALL ones below)", "eps·max(1,\\|σ\\|/μ̃)·μ̃", ["world position"], r"^(?!t, F, M aligned$)"),
+    ("world rod position vs MPFR Kirchhoff ODE (all sets but the SHORTFALL ones below)", "eps·max(1,\\|σ\\|/μ̃)·μ̃", ["world position"], r"^(?!t, F, M aligned$|t, F, M tilted, critical twist$)"),
     ("world rod position, t ∥ F ∥ M unstable (SHORTFALL)", "eps·max(1,\\|σ\\|/μ̃)·μ̃", ["world position"], r"^t, F, M aligned$"),
-    ("world rod frame and tangent vs MPFR Kirchhoff ODE (all sets but the SHORTFALL ones below)", "eps·max(1,\\|σ\\|/μ̃)", ["world frame", "world tangent"], r"^(?!t, F, M aligned$|nearly force-free$|t, F, M tilted, nearly force-free$)"),
+    ("world rod position, F̂, M̂ tilted off t at the critical twist (SHORTFALL)", "eps·max(1,\\|σ\\|/μ̃)·μ̃", ["world position"], r"^t, F, M tilted, critical twist$"),
+    ("world rod frame and tangent vs MPFR Kirchhoff ODE (all sets but the SHORTFALL ones below)", "eps·max(1,\\|σ\\|/μ̃)", ["world frame", "world tangent"], r"^(?!t, F, M aligned$|nearly force-free$|t, F, M tilted, nearly force-free$|t, F, M tilted, critical twist$)"),
     ("world rod frame and tangent, nearly force-free (SHORTFALL)", "eps·max(1,\\|σ\\|/μ̃)", ["world frame", "world tangent"], r"^nearly force-free$"),
     ("world rod frame and tangent, F̂, M̂ tilted off t, nearly force-free (SHORTFALL)", "eps·max(1,\\|σ\\|/μ̃)", ["world frame", "world tangent"], r"^t, F, M tilted, nearly force-free$"),
+    ("world rod frame and tangent, F̂, M̂ tilted off t at the critical twist (SHORTFALL)", "eps·max(1,\\|σ\\|/μ̃)", ["world frame", "world tangent"], r"^t, F, M tilted, critical twist$"),
     ("world rod frame and tangent, t ∥ F ∥ M unstable (SHORTFALL)", "eps·max(1,\\|σ\\|/μ̃)", ["world frame", "world tangent"], r"^t, F, M aligned$"),
 ]
 raw, readme = sys.argv[1], sys.argv[2]
