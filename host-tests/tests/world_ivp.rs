@@ -70,9 +70,9 @@ const BUDGET: f64 = 64.0;
 ///   at τ ≤ 1e-6, where θ ≈ √u3 ≤ 3e-3 and d1, d2 come out turned about t (the tangents are
 ///   within budget). The state's shifted cubic carries the cancellation of
 ///   c2 = u0 + λ² − 4 t·e_k (both terms ≈ 4) against roots of size ~9τ: c2 from the inputs in
-///   double words brought f32 positions to 42 but f64 at τ = 1e-9 from 20 to 1.2e4 (the other
-///   coefficients then disagree with it by their own roundings), so it was not kept; not
-///   diagnosed further.
+///   double words brought f32 positions to 42 but f64 at τ = 1e-9 from within budget to 1.2e4
+///   (the other coefficients then disagree with it by their own roundings), so it was not kept;
+///   not diagnosed further.
 /// - "nearly force-free" (|F| = ε|M|²/K0): positions within budget. The frames (were f64
 ///   1.59e8, f32 2806: ρφ̇ = q/(2ρ) + λρ/2 and δ⁻' = 2 − a + u2 cancelled O(|m|²) terms) are
 ///   within budget in f64; f32 at ε ≤ 1e-6 is past `param_limit` (|m|² > 16384) and takes the
