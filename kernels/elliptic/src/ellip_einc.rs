@@ -8,7 +8,7 @@ use crate::legendre_reduce::{
     big_m_args, by_complement, by_parameter, delta2, reduce, reduce_dw, tiny_r,
 };
 use crate::Result;
-use elastica_real::{Dd, Real};
+use elastica_real::{sin_cos_half_pi, Dd, Real};
 
 /// Incomplete elliptic integral of the second kind E(φ|m) = ∫₀^φ √(1 − m sin²θ) dθ.
 ///
@@ -129,7 +129,7 @@ pub(crate) fn einc_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
 #[inline]
 pub(crate) fn einc_general<T: Real>(phi: T, m: T, mc: T) -> T {
     if phi.abs() <= T::FRAC_PI_2 {
-        let (s, c) = phi.sin_cos();
+        let (s, c) = sin_cos_half_pi(phi);
         if c >= T::ZERO {
             if let Some((e, h)) = corner(s, c, m, mc) {
                 // E(r) = sign(r) (E(m) − H)

@@ -7,7 +7,7 @@ use crate::legendre_reduce::{
     big_m_args, by_complement, by_parameter, corner_roots, delta2, reduce, tiny_r,
 };
 use crate::{Error, Result};
-use elastica_real::{Dd, Real};
+use elastica_real::{sin_cos_half_pi, Dd, Real};
 
 /// Incomplete elliptic integral of the first kind F(φ|m) = ∫₀^φ dθ / √(1 − m sin²θ).
 ///
@@ -113,7 +113,7 @@ pub(crate) fn f_m_mc<T: Real>(phi: T, m: T, mc: T) -> T {
 #[inline]
 pub(crate) fn f_general<T: Real>(phi: T, m: T, mc: T) -> T {
     if phi.abs() <= T::FRAC_PI_2 {
-        let (s, c) = phi.sin_cos();
+        let (s, c) = sin_cos_half_pi(phi);
         if c >= T::ZERO {
             let d2 = delta2(s, c, m, mc);
             let d = d2.sqrt();

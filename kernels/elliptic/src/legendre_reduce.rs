@@ -3,7 +3,7 @@
 //! with what F, E and Π share around it: Δ² = 1 − m sin²φ, the arguments of m > 1, the input
 //! check and the test for the two-term forms of a tiny reduced amplitude.
 use crate::{Error, Result};
-use elastica_real::{Dd, Real};
+use elastica_real::{sin_cos_half_pi, Dd, Real};
 
 /// φ = kπ + r with |r| ≤ π/2, as (k, sin r, cos r) with cos r ≥ 0.
 #[derive(Clone, Copy, Debug)]
@@ -23,7 +23,7 @@ pub(crate) struct Reduced<T> {
 #[inline]
 pub(crate) fn reduce<T: Real>(phi: T) -> Reduced<T> {
     let (k, s, c) = if phi.abs() <= T::FRAC_PI_2 {
-        let (s, c) = phi.sin_cos();
+        let (s, c) = sin_cos_half_pi(phi);
         (T::ZERO, s, c)
     } else {
         let k = (phi / T::PI).rint();
@@ -48,10 +48,10 @@ pub(crate) fn reduce<T: Real>(phi: T) -> Reduced<T> {
             // d = π/2 − |r| in two parts so cos r = sin d keeps its relative accuracy
             let sg = if r_hi > T::ZERO { T::ONE } else { -T::ONE };
             let d = (T::FRAC_PI_2 - r_hi.abs()) + (T::HALF * T::PI_LO - sg * r_lo);
-            let (sd, cd) = d.sin_cos();
+            let (sd, cd) = sin_cos_half_pi(d);
             (k, sg * cd, sd)
         } else {
-            let (s, c) = (r_hi + r_lo).sin_cos();
+            let (s, c) = sin_cos_half_pi(r_hi + r_lo);
             (k, s, c)
         }
     };
@@ -275,7 +275,7 @@ pub(crate) fn big_m_args<T: Real>(phi: T, mc: Dd<T>) -> Option<(T, T, T)> {
     if d2 < T::ZERO || d2.is_nan() {
         return None;
     }
-    let (s, c) = phi.sin_cos();
+    let (s, c) = sin_cos_half_pi(phi);
     Some((s, c.abs(), d2))
 }
 

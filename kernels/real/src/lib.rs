@@ -30,9 +30,11 @@ use num_traits::float::FloatCore;
 pub mod dd;
 mod precision;
 pub mod trig_f32;
+pub mod trig_half_pi;
 
 pub use dd::Dd;
 pub use precision::{Format, Precision};
+pub use trig_half_pi::sin_cos_half_pi;
 
 mod sealed {
     pub trait Sealed {}
