@@ -11,9 +11,9 @@
 //! line per kernel, precision and set with both times and the ratio ours / ellip (≤ 1: ours at
 //! least as fast).
 use std::hint::black_box;
-use std::path::PathBuf;
 use std::time::Instant;
 
+use benches::heldout_rows as load;
 use elastica_elliptic as ee;
 
 /// Passes over a set per timed batch.
@@ -25,31 +25,6 @@ fn rounds() -> usize {
     } else {
         60
     }
-}
-
-/// The rows of one held-out file: (set name, inputs).
-fn load(name: &str) -> Vec<(String, Vec<f64>)> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../host-tests/vectors")
-        .join(format!("{name}.csv"));
-    let text = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
-    let nin = header
-        .iter()
-        .filter(|c| !c.starts_with("ref") && **c != "set")
-        .count();
-    lines
-        .map(|l| {
-            let f: Vec<&str> = l.split(',').collect();
-            let v = f[1..=nin]
-                .iter()
-                .map(|x| x.parse().expect("number"))
-                .collect();
-            (f[0].to_string(), v)
-        })
-        .collect()
 }
 
 /// ns per call of `passes` passes of `f` over `pts`.

@@ -27,6 +27,43 @@ pub fn cast<T: Real, const K: usize>(pts: &[[f64; K]]) -> Vec<[T; K]> {
 }
 
 /// Point sets of the elliptic and Jacobi benches (parameter m, never the modulus k).
+/// The rows of one held-out file `host-tests/vectors/NAME.csv` (written by
+/// `cargo run -p host-tests --release --bin gen_vectors -- heldout`): (set name, inputs), the
+/// reference columns left out. Panics if the file is missing or malformed (bench setup only).
+pub fn heldout_rows(name: &str) -> Vec<(String, Vec<f64>)> {
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../host-tests/vectors")
+        .join(format!("{name}.csv"));
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let nin = header
+        .iter()
+        .filter(|c| !c.starts_with("ref") && **c != "set")
+        .count();
+    lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            let v = f[1..=nin]
+                .iter()
+                .map(|x| x.parse().expect("number"))
+                .collect();
+            (f[0].to_string(), v)
+        })
+        .collect()
+}
+
+/// The inputs of the set `set` (`uniform` or `hard`) of the held-out file `NAME_PREC.csv`
+/// ([`heldout_rows`]), as arrays of K (missing inputs 0).
+pub fn heldout_set<const K: usize>(name: &str, prec: &str, set: &str) -> Vec<[f64; K]> {
+    heldout_rows(&format!("{name}_{prec}"))
+        .into_iter()
+        .filter(|(s, _)| s == set)
+        .map(|(_, v)| core::array::from_fn(|i| v.get(i).copied().unwrap_or(0.0)))
+        .collect()
+}
+
 pub mod elliptic {
     use super::SplitMix64;
     use core::f64::consts::FRAC_PI_2;

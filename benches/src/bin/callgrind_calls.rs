@@ -33,7 +33,7 @@ use elastica_polyroots::{cubic_roots, quartic_roots};
 use elastica_real::Real;
 
 /// Every case, without its precision prefix (`f32/` or `f64/`).
-const CASES: [&str; 29] = [
+const CASES: [&str; 37] = [
     "empty",
     "sin_cos",
     "ellip_k",
@@ -46,6 +46,14 @@ const CASES: [&str; 29] = [
     "carlson_rd",
     "carlson_rj",
     "carlson_rc",
+    "carlson_rf_heldout_uniform",
+    "carlson_rf_heldout_hard",
+    "carlson_rd_heldout_uniform",
+    "carlson_rd_heldout_hard",
+    "carlson_rj_heldout_uniform",
+    "carlson_rj_heldout_hard",
+    "carlson_rc_heldout_uniform",
+    "carlson_rc_heldout_hard",
     "jacobi_sncndn",
     "jacobi_param_new",
     "jacobi_param_sncndn",
@@ -172,6 +180,35 @@ fn case<T: Real>(name: &str) -> Option<usize> {
             ee::carlson_rj(x, y, z, p)
         }),
         "carlson_rc" => run(&cast::<T, 2>(&sets::xy(n)), |[x, y]| ee::carlson_rc(x, y)),
+        // the held-out sets of the interleaved bench `elliptic_heldout` (uniform and hard)
+        _ if name.contains("_heldout_") => {
+            let (kernel, set) = name.split_once("_heldout_")?;
+            let prec = if T::MANTISSA_DIGITS == 24 {
+                "f32"
+            } else {
+                "f64"
+            };
+            let file = |f: &str| format!("heldout_{f}");
+            match kernel {
+                "carlson_rf" => run(
+                    &cast::<T, 3>(&benches::heldout_set(&file("elliprf"), prec, set)),
+                    |[x, y, z]| ee::carlson_rf(x, y, z),
+                ),
+                "carlson_rd" => run(
+                    &cast::<T, 3>(&benches::heldout_set(&file("elliprd"), prec, set)),
+                    |[x, y, z]| ee::carlson_rd(x, y, z),
+                ),
+                "carlson_rj" => run(
+                    &cast::<T, 4>(&benches::heldout_set(&file("elliprj"), prec, set)),
+                    |[x, y, z, p]| ee::carlson_rj(x, y, z, p),
+                ),
+                "carlson_rc" => run(
+                    &cast::<T, 2>(&benches::heldout_set(&file("elliprc"), prec, set)),
+                    |[x, y]| ee::carlson_rc(x, y),
+                ),
+                _ => return None,
+            }
+        }
         "jacobi_sncndn" => run(&cast::<T, 2>(&sets::u_m(n)), |[u, m]| {
             ee::jacobi_sncndn(u, m)
         }),

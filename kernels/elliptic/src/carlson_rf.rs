@@ -5,7 +5,8 @@ use crate::carlson_common::{
     big, div_small_dw, roots_lambda_dw, rsqrt_mul1p, rsqrt_parts, scale_exp_flush, small,
 };
 use crate::carlson_series::{rf_t11, rf_t13};
-use crate::compensated::ln_dw;
+use crate::compensated::{div_sqrt, ln_dw};
+use crate::ellip_k::k_mc;
 use crate::{Error, Result};
 use elastica_real::{Dd, Real};
 
@@ -20,7 +21,10 @@ use elastica_real::{Dd, Real};
 /// Method: arguments outside [2^-300, 2^300] (`f64`; [2^-56, 2^56] in `f32`) are scaled by an
 /// exact power of 4; two arguments below ε³ × the largest take the logarithmic limit
 /// ln(4√z/(√x + √y))/√z (relative error O(y/z) < ε³, the logarithms split into exact e·ln 2
-/// parts). Otherwise duplication on X_n = 4^n x_n (X ← X + Λ, DLMF 19.26.18 times 4^n: no
+/// parts). One zero argument, R_F(0, y, z) with y ≤ z, is the complete integral
+/// K(m)/√z with m_c = y/z (DLMF 19.25.1 by homogeneity): K from the pieces of
+/// [`crate::ellip_k_mc`] and the quotient by √z compensated, no duplication. Otherwise
+/// duplication on X_n = 4^n x_n (X ← X + Λ, DLMF 19.26.18 times 4^n: no
 /// multiplication on the loop-carried chain) until 4^-n Q max|A₀ − x_j| < A_n with
 /// Q = `T::RF_Q` = 12.5 (`f64`) / 3.57 (`f32`), where the series of degree
 /// `T::RF_SERIES_DEGREE` = 13 / 11 truncates below ε/16;
@@ -88,6 +92,11 @@ pub(crate) fn rf_n<T: Real>(x: T, y: T, z: T) -> (T, u32) {
     // at most one zero: the smallest nonzero argument
     let lo = if sm > T::ZERO { sm } else { mid };
     let j = scale_exp_flush(lo, hi, 1, 1);
+    if sm == T::ZERO && j == 0 {
+        // one zero: the complete integral R_F(0, y, z) = K(m)/√z with m_c = y/z ∈ (ε³, 1]
+        // (DLMF 19.25.1 by homogeneity), no duplication
+        return (div_sqrt(k_mc(mid / hi), hi), 0);
+    }
     if j == 0 {
         rf_core(x, y, z)
     } else {
