@@ -377,7 +377,7 @@ pub static F32: &[Vector] = &[
     // tiny_m
     Vector { kind: Kind::Piinc, x: &[0.39190685749053955, -1.248228907585144, -3.2837269827723503e-6], hi: &[-1.4950701693919075], lo: &[-3.2145865884545463e-17], unit: &[1.1920928955078125e-7], host: &[0xbfbf5e76], budget: 8.0, shortfall: false, expect_error: false },
     // tiny_m
-    Vector { kind: Kind::Piinc, x: &[-0.3530709147453308, 0.5889952778816223, 2.6910506395148814e-17], hi: &[0.5679509600908185], lo: &[-2.077181925651387e-17], unit: &[5.960464477539063e-8], host: &[0x3f11653c], budget: 8.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Piinc, x: &[-0.3530709147453308, 0.5889952778816223, 2.6910506395148814e-17], hi: &[0.5679509600908185], lo: &[-2.077181925651387e-17], unit: &[5.960464477539063e-8], host: &[0x3f11653b], budget: 8.0, shortfall: false, expect_error: false },
     // pv:n*sin2>1
     Vector { kind: Kind::Piinc, x: &[6107.20654296875, 1.5078656673431396, 0.014076439663767815], hi: &[8.573053830682166e-6], lo: &[3.2761035873381427e-22], unit: &[9.094947017729282e-13], host: &[0x370fd4fd], budget: 32.0, shortfall: false, expect_error: false },
     // pv:n*sin2>1
@@ -421,7 +421,7 @@ pub static F32: &[Vector] = &[
     // one_zero
     Vector { kind: Kind::Rf, x: &[2.9797418610198893e-35, 0.0, 7.084105685110392e32], hi: &[2.9664845550346795e-15], lo: &[-3.0497879397447114e-32], unit: &[2.117582368135751e-22], host: &[0x2755c1fb], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
-    Vector { kind: Kind::Rf, x: &[0.0, 4.472884484130191e-6, 993507338616832.0], hi: &[7.871574365253502e-7], lo: &[-4.9875230936451204e-23], unit: &[5.684341886080802e-14], host: &[0x35534d0b], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rf, x: &[0.0, 4.472884484130191e-6, 993507338616832.0], hi: &[7.871574365253502e-7], lo: &[-4.9875230936451204e-23], unit: &[5.684341886080802e-14], host: &[0x35534d0c], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero
     Vector { kind: Kind::Rf, x: &[2559146.5, 6.723616339966212e-27, 0.0], hi: &[0.024314036106173262], lo: &[6.795754433631327e-19], unit: &[1.862645149230957e-9], host: &[0x3cc72e3b], budget: 2.0, shortfall: false, expect_error: false },
     // one_zero

@@ -18,7 +18,8 @@ use elastica_real::{sin_cos_half_pi, Dd, Real};
 ///
 /// Method: for |m| ≤ 2^-28 (`f64`) / 2^-14 (`f32`) the first-order form
 /// F = φ + (m/4)(φ − sin φ cos φ) (the rest, at most (3m²/8)|φ|, below ε/16 of F), one
-/// `sin_cos`. Otherwise φ = kπ + r (|r| ≤ π/2, two-term π) and F(r|m) = sin r ·
+/// `sin_cos`. Otherwise φ = kπ + r (|r| ≤ π/2, two-term π; sin r, cos r by
+/// [`elastica_real::sin_cos_half_pi`]) and F(r|m) = sin r ·
 /// R_F(cos²r, Δ², 1) (DLMF 19.25.5) with Δ² = m_c + m cos²r (0 ≤ m ≤ 1) or 1 + |m| sin²r
 /// (m < 0), no cancellation; a small s = sin r (s² (1 + |m|) ≤ 2^-30 / 2^-14) takes
 /// s (1 + (1 + m) s²/6). R_F is the Legendre fast path (`carlson_legendre`): the first

@@ -16,7 +16,9 @@ pub(crate) struct Reduced<T> {
     pub c: T,
 }
 
-/// Reduce a finite φ. For |φ| ≤ π/2 this is one `sin_cos`; otherwise
+/// Reduce a finite φ. For |φ| ≤ π/2 this is one [`sin_cos_half_pi`] (libm's `sincos` in
+/// `f64`, a pure-`f32` kernel without argument reduction in `f32`), as are the sines and
+/// cosines of the reduced r and of π/2 − |r| below; otherwise
 /// k = rint(φ/π), r = (φ − k·fl(π)) − k·(π − fl(π)) with the first difference by one fused
 /// multiply-add (exact for |k| < 2^(p−2)), so r carries a relative error of a few ulps even at
 /// φ = kπ. Beyond that, r comes from libm's exactly reduced sin φ and cos φ.
