@@ -11,13 +11,21 @@ def G(s):
     return mp.acos(s)/mp.sqrt(1-s*s)
 def M(r):
     return mp.log(1+mp.sqrt(1-r))
+def L(m):
+    return -mp.log(m)/2
+# name: (function, left end, rows per precision, piece width per precision, error measure).
+# A, B, C: sixteenths, truncation relative to the function at the piece's centre. L (−½ ln m
+# on the mantissa range [1/2, 1) of r = y/x in rc_pos_in, rows selected by the leading
+# mantissa bits, so a power of two per unit): truncation absolute, against the smallest F it
+# is added to (F = M(r) − ½ ln r > 0.88 for r < 1/2), so the same target bounds it relative to F.
+S = mp.mpf(1)/16
 regions = {
- 'A': (phi, mp.mpf(-0.5), 24),
- 'B': (G, mp.mpf(0), 12),
- 'C': (M, mp.mpf(0), 8),
+ 'A': (phi, mp.mpf(-0.5), {'64': 24, '32': 24}, {'64': S, '32': S}, 'rel'),
+ 'B': (G, mp.mpf(0), {'64': 12, '32': 12}, {'64': S, '32': S}, 'rel'),
+ 'C': (M, mp.mpf(0), {'64': 8, '32': 8}, {'64': S, '32': S}, 'rel'),
+ 'L': (L, mp.mpf(0.5), {'64': 32, '32': 16}, {'64': mp.mpf(1)/64, '32': mp.mpf(1)/32}, 'abs'),
 }
-W = mp.mpf(1)/16
-def fit(f, c, deg):
+def fit(f, c, deg, W):
     h = W/2
     poly, err = mp.chebyfit(lambda d: f(c+d), [-h, h], deg+1, error=True)
     return poly[::-1], err  # ascending
@@ -35,17 +43,19 @@ out = [
     "// GENERATED FILE, do not edit: python3 scripts/gen_rc_tables.py > kernels/elliptic/src/carlson_rc_tables.rs",
     "// Pieces of R_C's closed forms (see rc_pos_in): near-minimax Chebyshev fits (mpmath chebyfit,",
     "// 60 digits) on sixteenths, [c0_hi, c0_lo, c1, c2, …] per row; RC_A: φ(e) from e = −1/2,",
-    "// RC_B: G(s) from s = 0, RC_C: M(r) from r = 0; suffix 64 / 32: the precision's degree and type.",
+    "// RC_B: G(s) from s = 0, RC_C: M(r) from r = 0 (sixteenths); RC_L: −½ ln m from m = 1/2 on",
+    "// 64ths (f64) / 32nds (f32); suffix 64 / 32: the precision's degree and type.",
 ]
 for prec, tgt in (('64', mp.mpf(2)**-58), ('32', mp.mpf(2)**-29)):
-    for name, (f, lo, n) in regions.items():
+    for name, (f, lo, ns, ws, measure) in regions.items():
+        n, W = ns[prec], ws[prec]
         # find min degree meeting target on every interval
         for deg in range(3, 20):
             ok = True; rows = []; worst = 0
             for i in range(n):
                 c = lo + (i + mp.mpf(0.5))*W
-                p, err = fit(f, c, deg)
-                rel = err/abs(f(c))
+                p, err = fit(f, c, deg, W)
+                rel = err/abs(f(c)) if measure == 'rel' else err
                 worst = max(worst, rel)
                 if rel > tgt: ok = False; break
                 rows.append(p)

@@ -165,11 +165,10 @@ fn rc_pos<T: Real>(x: T, y: T) -> T {
     rc_pos_edge(x, y)
 }
 
-/// y > 0 with max(x, y) in [`rc_pos_in`]'s window and y/x > ε² (false for NaN), given x ≥ 0.
+/// y in [`rc_pos_in`]'s window and x ≤ its upper edge (false for NaN), given x ≥ 0.
 #[inline(always)]
 fn in_window<T: Real>(x: T, y: T) -> bool {
-    let hi = if x > y { x } else { y };
-    hi <= T::CARLSON_HI_SAFE && hi >= T::CARLSON_LO_SAFE && y > x * (T::EPS * T::EPS)
+    y >= T::CARLSON_LO_SAFE && y <= T::CARLSON_HI_SAFE && x <= T::CARLSON_HI_SAFE
 }
 
 /// R_C(x, y), y > 0, outside [`rc_pos`]'s window. Ratios beyond ε^−2 take the limits (relative
@@ -263,31 +262,55 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     }
     let r = y / x;
     let (p, pe) = r.two_prod_in(x);
+    // ln(y/x) = ln r + corr to first order (y − p exact)
     let corr = ((y - p) - pe) / y;
-    let (mut m, mut k) = r.frexp();
-    if m < T::c(core::f64::consts::FRAC_1_SQRT_2) {
-        m = m + m;
-        k -= 1;
-    }
-    let kf = T::from_i32(k);
-    // −½ ln r as lh + ll (k·ln2_hi exact)
-    let lh = T::HALF * (-kf * T::LN_2_HI);
-    let ll = -T::HALF * (m.ln() + (kf * T::LN_2_LO + corr));
-    let (mh, ml) = if wide {
-        piece(&RC_C64, r, 0.0)
+    // −½ ln r = −½ k ln 2 − ½ ln m, r = m·2^k, m ∈ [1/2, 1) (k ≤ −1: every term ≥ 0)
+    let (kf, (lh, ll)) = if wide {
+        half_neg_ln(&RC_L64, r)
     } else {
-        piece(&RC_C32, r, 0.0)
+        half_neg_ln(&RC_L32, r)
     };
-    // F = lh + mh + (ll + ml) renormalized (|ll| ≤ ¼ ln 2 is not a low word: the quotient
-    // by √(x − y) must round at F's scale)
-    let (s1, e1) = lh.two_sum(mh);
-    let t = ll + ml;
-    let fh = s1 + t;
-    let fe = (t - (fh - s1)) + e1;
+    let (mh, ml) = if wide {
+        piece_raw(&RC_C64, r, 0.0)
+    } else {
+        piece_raw(&RC_C32, r, 0.0)
+    };
+    // F = ½kf·ln2_hi (exact) + mh + lh + the low words, renormalized so that the quotient
+    // by √(x − y) rounds at F's scale
+    let kh = T::HALF * (kf * T::LN_2_HI);
+    let (s1, e1) = mh.two_sum(lh);
+    let (s2, e2) = kh.two_sum(s1);
+    let lo = (e1 + e2) + ((ml + ll) + T::HALF * (kf * T::LN_2_LO - corr));
+    let fh = s2 + lo;
+    let fe = lo - (fh - s2);
     let (dh, dl) = x.two_sum(-y);
     mul_rsqrt_dw2((fh, fe), dh, dl)
 }
 
+/// (−k, (h, l)) with r = m·2^k, m ∈ [1/2, 1), and h + l = −½ ln m from the table `tab` of
+/// pieces on [1/2, 1) (N rows, a power of two: the row is read from the N leading bits of m
+/// below its first, δ from the rest, exactly), for a normal r > 0 (a subnormal r gives (0, 0)).
+#[inline(always)]
+fn half_neg_ln<T: Real, C: Coef, const K: usize, const N: usize>(
+    tab: &[[C; K]; N],
+    r: T,
+) -> (T, (T, T)) {
+    let (mant, ex, _) = r.integer_decode();
+    // r = mant·2^ex, mant ∈ [2^(p−1), 2^p): m = mant·2^(−p), k = ex + p
+    let shift = T::MANTISSA_DIGITS - 1 - N.trailing_zeros();
+    let row = ((mant >> shift) as usize)
+        .checked_sub(N)
+        .and_then(|i| tab.get(i));
+    let Some(row) = row else {
+        return (T::ZERO, (T::ZERO, T::ZERO));
+    };
+    // δ = m − (centre of the row) = (low bits − half a row)·2^(−p), exact
+    let half = 1u64 << (shift - 1);
+    let low = (mant & ((half << 1) - 1)) as i64 - half as i64;
+    let d = T::from(low).unwrap_or(T::ZERO) * (T::HALF * T::EPS);
+    let k = i32::from(ex) + T::MANTISSA_DIGITS as i32;
+    (T::from_i32(-k), poly_row(row, d))
+}
 /// A table coefficient: `f64` (the f64 tables, read by [`Real::c`]: exact, they serve f64 only)
 /// or `f32` (the f32 tables, read by [`Real::from_f32`]: exact, no run-time conversion).
 trait Coef: Copy + Default {
@@ -309,9 +332,22 @@ impl Coef for f32 {
 }
 
 /// F(v) as a double word from the table `tab` of pieces on sixteenths from `lo`: row i holds
-/// (c0_hi, c0_lo, c1, …) of F(c + δ) ≈ Σ c_k δ^k, c = lo + (i + ½)/16, |δ| ≤ 1/32.
+/// (c0_hi, c0_lo, c1, …) of F(c + δ) ≈ Σ c_k δ^k, c = lo + (i + ½)/16, |δ| ≤ 1/32;
+/// renormalized (|tail| ≤ |c0|/32), so that the quotient by √z rounds at F's own scale.
 #[inline(always)]
 fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
+    tab: &[[C; K]; N],
+    v: T,
+    lo: f64,
+) -> (T, T) {
+    let (h, t) = piece_raw(tab, v, lo);
+    let fh = h + t;
+    (fh, t - (fh - h))
+}
+
+/// [`piece`] before the renormalization: (c0_hi, c0_lo + δ(c1 + c2 δ + …)).
+#[inline(always)]
+fn piece_raw<T: Real, C: Coef, const K: usize, const N: usize>(
     tab: &[[C; K]; N],
     v: T,
     lo: f64,
@@ -323,6 +359,12 @@ fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
     let Some(row) = tab.get(i as usize) else {
         return (T::ZERO, T::ZERO);
     };
+    poly_row(row, d)
+}
+
+/// One row (c0_hi, c0_lo, c1, …) at δ: (c0_hi, c0_lo + δ(c1 + c2 δ + …)).
+#[inline(always)]
+fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
     // Estrin's scheme on c1 + c2 δ + … (short dependency chains; the tail weighs ≤ 1/32·|F'|/F,
     // so its evaluation order does not matter at this precision)
     let mut b = [T::ZERO; 16];
@@ -364,10 +406,7 @@ fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
     // the constant term's (hi, lo): each exact in its table's precision, which is T's
     let h: T = row.first().copied().unwrap_or_default().get();
     let l: T = row.get(1).copied().unwrap_or_default().get();
-    // renormalized (|tail| ≤ |c0|/32), so that the quotient by √z rounds at F's own scale
-    let t = l + b.first().copied().unwrap_or(T::ZERO) * d;
-    let fh = h + t;
-    (fh, t - (fh - h))
+    (h, l + b.first().copied().unwrap_or(T::ZERO) * d)
 }
 
 /// (a_h + a_l)·(h + l)^(−1/2) for a double word a and a double word h + l > 0 (|l| ≪ h): with
