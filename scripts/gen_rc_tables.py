@@ -19,6 +19,10 @@ def L(m):
 # mantissa bits, so a power of two per unit): truncation absolute, against the smallest F it
 # is added to (F = M(r) − ½ ln r > 0.88 for r < 1/2), so the same target bounds it relative to F.
 S = mp.mpf(1)/16
+# The constant terms of C and L (added to ½k·ln2_hi, a multiple of 2^−33 / 2^−18 below 2^8 /
+# 2^6) have their high words on the grid 2^−44 (f64) / 2^−18 (f32), so that the sum of the
+# three high words is exact in rc_pos_in; the low word carries the rest (below 2^−45 / 2^−19).
+GRID = {'C': {'64': 44, '32': 18}, 'L': {'64': 44, '32': 18}}
 regions = {
  'A': (phi, mp.mpf(-0.5), {'64': 24, '32': 24}, {'64': S, '32': S}, 'rel'),
  'B': (G, mp.mpf(0), {'64': 12, '32': 12}, {'64': S, '32': S}, 'rel'),
@@ -63,6 +67,15 @@ for prec, tgt in (('64', mp.mpf(2)**-58), ('32', mp.mpf(2)**-29)):
         sys.stderr.write(f"{name} f{prec}: deg {deg} worst {float(mp.log(worst,2)):.1f}\n")
         lines = []
         for p in rows:
+            if name in GRID:
+                q = mp.mpf(2)**GRID[name][prec]
+                g = mp.nint(p[0]*q)/q  # on the grid, exact in the format
+                h, l = (f64(g), f64(p[0]-g)) if prec == '64' else (f32(g), f32(p[0]-g))
+                assert h == g
+                cs = ([repr(h), repr(l)] if prec == '64' else [lit32(h), lit32(l)])
+                cs += [repr(f64(a)) if prec == '64' else lit32(f32(f64(a))) for a in p[1:]]
+                lines.append("    [" + ", ".join(cs) + "],")
+                continue
             hi = f64(p[0]); lo_ = f64(p[0]-hi)
             if prec == '64':
                 cs = [repr(x) for x in [hi, lo_] + [f64(a) for a in p[1:]]]

@@ -275,15 +275,18 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     } else {
         piece_raw(&RC_C32, r, 0.0)
     };
-    // F = ½kf·ln2_hi (exact) + mh + lh + the low words, renormalized so that the quotient
-    // by √(x − y) rounds at F's scale
+    // F = ½kf·ln2_hi + mh + lh + the low words: the three high words lie on the grid
+    // 2^−44 (`f64`) / 2^−18 (`f32`) below 2^8 / 2^6 (the tables' constant terms by
+    // construction, ½kf·ln2_hi as a multiple of 2^−33 / 2^−18 for |k| ≤ 600 / 112), so their
+    // sum is exact; renormalized so that the quotient by √(x − y) rounds at F's scale
     let kh = T::HALF * (kf * T::LN_2_HI);
-    let (s1, e1) = mh.two_sum(lh);
-    let (s2, e2) = kh.two_sum(s1);
-    let lo = (e1 + e2) + ((ml + ll) + T::HALF * (kf * T::LN_2_LO - corr));
-    let fh = s2 + lo;
-    let fe = lo - (fh - s2);
-    let (dh, dl) = x.two_sum(-y);
+    let s = kh + (mh + lh);
+    let lo = (ml + ll) + T::HALF * (kf * T::LN_2_LO - corr);
+    let fh = s + lo;
+    let fe = lo - (fh - s);
+    // x − y as a double word (x > 2y: the fast two-sum is exact)
+    let dh = x - y;
+    let dl = (x - dh) - y;
     mul_rsqrt_dw2((fh, fe), dh, dl)
 }
 
@@ -416,8 +419,10 @@ fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
 #[inline(always)]
 fn mul_rsqrt_dw2<T: Real>(a: (T, T), h: T, l: T) -> T {
     let s = h.sqrt();
-    let (ss, se) = s.two_prod_in(s);
-    let rho = ((h - ss) - se) + l;
+    // ρ = h − s² from Veltkamp's halves of s: h − s_h² is exact (Sterbenz), 2 s_h s_l and
+    // s_h² exact products; ρ is needed to a few bits only (it weighs ε)
+    let (sh, sl) = s.split();
+    let rho = (((h - sh * sh) - (sh + sh) * sl) - sl * sl) + l;
     let q = a.0 / s;
     let ih = T::ONE / h;
     q + (a.1 * s - T::HALF * q * rho) * ih
