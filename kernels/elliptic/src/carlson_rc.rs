@@ -369,19 +369,21 @@ fn piece_raw<T: Real, C: Coef, const K: usize, const N: usize>(
 #[inline(always)]
 fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
     // Estrin's scheme on c1 + c2 δ + … (short dependency chains; the tail weighs ≤ 1/32·|F'|/F,
-    // so its evaluation order does not matter at this precision)
+    // so its evaluation order does not matter at this precision); an unpaired last term is
+    // carried to the next level as it is
     let mut b = [T::ZERO; 16];
     let mut m = 0;
     let mut k = 2;
     while k < K && m < 16 {
         let lo: T = row.get(k).copied().unwrap_or_default().get();
-        let hi = if k + 1 < K {
-            row.get(k + 1).copied().unwrap_or_default().get()
+        let v = if k + 1 < K {
+            let hi: T = row.get(k + 1).copied().unwrap_or_default().get();
+            lo + hi * d
         } else {
-            T::ZERO
+            lo
         };
         if let Some(slot) = b.get_mut(m) {
-            *slot = lo + hi * d;
+            *slot = v;
         }
         m += 1;
         k += 2;
@@ -392,18 +394,20 @@ fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
         let mut j = 0;
         while 2 * j < m {
             let lo = b.get(2 * j).copied().unwrap_or(T::ZERO);
-            let hi = if 2 * j + 1 < m {
-                b.get(2 * j + 1).copied().unwrap_or(T::ZERO)
+            let v = if 2 * j + 1 < m {
+                lo + b.get(2 * j + 1).copied().unwrap_or(T::ZERO) * p
             } else {
-                T::ZERO
+                lo
             };
             if let Some(slot) = b.get_mut(j) {
-                *slot = lo + hi * p;
+                *slot = v;
             }
             j += 1;
         }
         m = m.div_ceil(2);
-        p = p * p;
+        if m > 1 {
+            p = p * p;
+        }
         level += 1;
     }
     // the constant term's (hi, lo): each exact in its table's precision, which is T's
