@@ -249,7 +249,7 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
         } else {
             piece(&RC_A32, e, -0.5)
         };
-        return mul_rsqrt_dw2(f, x, T::ZERO);
+        return mul_rsqrt_dw2(f, x, None);
     }
     if y > x {
         let s = (x / y).sqrt();
@@ -258,7 +258,7 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
         } else {
             piece(&RC_B32, s, 0.0)
         };
-        return mul_rsqrt_dw2(f, y, T::ZERO);
+        return mul_rsqrt_dw2(f, y, None);
     }
     let r = y / x;
     let (p, pe) = r.two_prod_in(x);
@@ -287,7 +287,7 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     // x − y as a double word (x > 2y: the fast two-sum is exact)
     let dh = x - y;
     let dl = (x - dh) - y;
-    mul_rsqrt_dw2((fh, fe), dh, dl)
+    mul_rsqrt_dw2((fh, fe), dh, Some(dl))
 }
 
 /// (−k, (h, l)) with r = m·2^k, m ∈ [1/2, 1), and h + l = −½ ln m from the table `tab` of
@@ -421,12 +421,14 @@ fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
 /// second order, so the result is q + (a_l·s − ½ q ρ)/h with q = fl(a_h/s). The rounding of q
 /// and the final addition are the only ones that weigh 1 (≤ 1 ulp together).
 #[inline(always)]
-fn mul_rsqrt_dw2<T: Real>(a: (T, T), h: T, l: T) -> T {
+fn mul_rsqrt_dw2<T: Real>(a: (T, T), h: T, l: Option<T>) -> T {
     let s = h.sqrt();
     // ρ = h − s² from Veltkamp's halves of s: h − s_h² is exact (Sterbenz), 2 s_h s_l and
     // s_h² exact products; ρ is needed to a few bits only (it weighs ε)
     let (sh, sl) = s.split();
-    let rho = (((h - sh * sh) - (sh + sh) * sl) - sl * sl) + l;
+    let rho = ((h - sh * sh) - (sh + sh) * sl) - sl * sl;
+    // (an exact argument adds no zero: x + 0 is not folded)
+    let rho = if let Some(l) = l { rho + l } else { rho };
     let q = a.0 / s;
     let ih = T::ONE / h;
     q + (a.1 * s - T::HALF * q * rho) * ih
