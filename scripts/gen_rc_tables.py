@@ -18,17 +18,22 @@ def L(m):
 # on the mantissa range [1/2, 1) of r = y/x in rc_pos_in, rows selected by the leading
 # mantissa bits, so a power of two per unit): truncation absolute, against the smallest F it
 # is added to (F = M(r) − ½ ln r > 0.88 for r < 1/2), so the same target bounds it relative to F.
-S = mp.mpf(1)/16
+# name: (function, domain [lo, hi], pieces per unit per precision, error measure). A, B, C:
+# truncation relative to the function at the piece's centre. L (−½ ln m on the mantissa range
+# [1/2, 1) of r = y/x in rc_pos_in, rows selected by the leading mantissa bits, so a power of
+# two per unit): truncation absolute, against the smallest F it is added to (F = M(r) − ½ ln r
+# > 0.88 for r < 1/2), so the same target bounds it relative to F. The widths trade table size
+# for degree: 1/64 gives degree 7 (f64) / 3 (f32) on A, B, C, where sixteenths need 10 / 5.
+regions = {
+ 'A': (phi, (mp.mpf(-0.5), mp.mpf(1)), {'64': 64, '32': 64}, 'rel'),
+ 'B': (G, (mp.mpf(0), mp.sqrt(mp.mpf(1)/2)), {'64': 64, '32': 64}, 'rel'),
+ 'C': (M, (mp.mpf(0), mp.mpf(0.5)), {'64': 64, '32': 64}, 'rel'),
+ 'L': (L, (mp.mpf(0.5), mp.mpf(1)), {'64': 128, '32': 64}, 'abs'),
+}
 # The constant terms of C and L (added to ½k·ln2_hi, a multiple of 2^−33 / 2^−18 below 2^8 /
 # 2^6) have their high words on the grid 2^−44 (f64) / 2^−18 (f32), so that the sum of the
 # three high words is exact in rc_pos_in; the low word carries the rest (below 2^−45 / 2^−19).
 GRID = {'C': {'64': 44, '32': 18}, 'L': {'64': 44, '32': 18}}
-regions = {
- 'A': (phi, mp.mpf(-0.5), {'64': 24, '32': 24}, {'64': S, '32': S}, 'rel'),
- 'B': (G, mp.mpf(0), {'64': 12, '32': 12}, {'64': S, '32': S}, 'rel'),
- 'C': (M, mp.mpf(0), {'64': 8, '32': 8}, {'64': S, '32': S}, 'rel'),
- 'L': (L, mp.mpf(0.5), {'64': 32, '32': 16}, {'64': mp.mpf(1)/64, '32': mp.mpf(1)/32}, 'abs'),
-}
 def fit(f, c, deg, W):
     h = W/2
     poly, err = mp.chebyfit(lambda d: f(c+d), [-h, h], deg+1, error=True)
@@ -46,13 +51,14 @@ def lit32(v):
 out = [
     "// GENERATED FILE, do not edit: python3 scripts/gen_rc_tables.py > kernels/elliptic/src/carlson_rc_tables.rs",
     "// Pieces of R_C's closed forms (see rc_pos_in): near-minimax Chebyshev fits (mpmath chebyfit,",
-    "// 60 digits) on sixteenths, [c0_hi, c0_lo, c1, c2, …] per row; RC_A: φ(e) from e = −1/2,",
-    "// RC_B: G(s) from s = 0, RC_C: M(r) from r = 0 (sixteenths); RC_L: −½ ln m from m = 1/2 on",
-    "// 64ths (f64) / 32nds (f32); suffix 64 / 32: the precision's degree and type.",
+    "// 60 digits) on 64ths of the variable (RC_L64: 128ths), [c0_hi, c0_lo, c1, c2, …] per row;",
+    "// RC_A: φ(e) from e = −1/2, RC_B: G(s) from s = 0, RC_C: M(r) from r = 0, RC_L: −½ ln m from",
+    "// m = 1/2; suffix 64 / 32: the precision's degree and type; RC_*_W: pieces per unit.",
 ]
 for prec, tgt in (('64', mp.mpf(2)**-58), ('32', mp.mpf(2)**-29)):
-    for name, (f, lo, ns, ws, measure) in regions.items():
-        n, W = ns[prec], ws[prec]
+    for name, (f, (lo, hi), ws, measure) in regions.items():
+        W = mp.mpf(1)/ws[prec]
+        n = int(mp.ceil((hi - lo)/W))
         # find min degree meeting target on every interval
         for deg in range(3, 20):
             ok = True; rows = []; worst = 0
@@ -85,4 +91,7 @@ for prec, tgt in (('64', mp.mpf(2)**-58), ('32', mp.mpf(2)**-29)):
             lines.append("    [" + ", ".join(cs) + "],")
         ty = 'f64' if prec == '64' else 'f32'
         out.append(f"const RC_{name}{prec}: [[{ty}; {deg+2}]; {n}] = [\n" + "\n".join(lines) + "\n];")
+        if name != 'L':
+            out.append(f"/// Pieces per unit of the variable of RC_{name}{prec}.")
+            out.append(f"const RC_{name}{prec}_W: f64 = {ws[prec]}.0;")
 print("\n".join(out))

@@ -245,18 +245,18 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     if y <= x + x && y + y >= x {
         let e = (y - x) / x;
         let f = if wide {
-            piece(&RC_A64, e, -0.5)
+            piece(&RC_A64, e, -0.5, RC_A64_W)
         } else {
-            piece(&RC_A32, e, -0.5)
+            piece(&RC_A32, e, -0.5, RC_A32_W)
         };
         return mul_rsqrt_dw2(f, x, None);
     }
     if y > x {
         let s = (x / y).sqrt();
         let f = if wide {
-            piece(&RC_B64, s, 0.0)
+            piece(&RC_B64, s, 0.0, RC_B64_W)
         } else {
-            piece(&RC_B32, s, 0.0)
+            piece(&RC_B32, s, 0.0, RC_B32_W)
         };
         return mul_rsqrt_dw2(f, y, None);
     }
@@ -271,9 +271,9 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
         half_neg_ln(&RC_L32, r)
     };
     let (mh, ml) = if wide {
-        piece_raw(&RC_C64, r, 0.0)
+        piece_raw(&RC_C64, r, 0.0, RC_C64_W)
     } else {
-        piece_raw(&RC_C32, r, 0.0)
+        piece_raw(&RC_C32, r, 0.0, RC_C32_W)
     };
     // F = ½kf·ln2_hi + mh + lh + the low words: the three high words lie on the grid
     // 2^−44 (`f64`) / 2^−18 (`f32`) below 2^8 / 2^6 (the tables' constant terms by
@@ -342,8 +342,9 @@ fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
     tab: &[[C; K]; N],
     v: T,
     lo: f64,
+    w: f64,
 ) -> (T, T) {
-    let (h, t) = piece_raw(tab, v, lo);
+    let (h, t) = piece_raw(tab, v, lo, w);
     let fh = h + t;
     (fh, t - (fh - h))
 }
@@ -354,10 +355,11 @@ fn piece_raw<T: Real, C: Coef, const K: usize, const N: usize>(
     tab: &[[C; K]; N],
     v: T,
     lo: f64,
+    w: f64,
 ) -> (T, T) {
     let n = N as i32 - 1;
-    let i = ((v - T::c(lo)) * T::c(16.0)).to_i32_sat().clamp(0, n);
-    let c = T::c(lo) + (T::from_i32(i) + T::HALF) * T::c(0.0625);
+    let i = ((v - T::c(lo)) * T::c(w)).to_i32_sat().clamp(0, n);
+    let c = T::c(lo) + (T::from_i32(i) + T::HALF) * T::c(1.0 / w);
     let d = v - c;
     let Some(row) = tab.get(i as usize) else {
         return (T::ZERO, T::ZERO);
