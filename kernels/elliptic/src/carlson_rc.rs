@@ -431,9 +431,13 @@ fn mul_rsqrt_dw2<T: Real>(a: (T, T), h: T, l: Option<T>) -> T {
     let rho = ((h - sh * sh) - (sh + sh) * sl) - sl * sl;
     // (an exact argument adds no zero: x + 0 is not folded)
     let rho = if let Some(l) = l { rho + l } else { rho };
-    let q = a.0 / s;
+    // the factors of the correction first, so that only q·g, a subtraction and the final
+    // addition follow the quotient
     let ih = T::ONE / h;
-    q + (a.1 * s - T::HALF * q * rho) * ih
+    let g = T::HALF * rho * ih;
+    let w = s * ih;
+    let q = a.0 / s;
+    q + (a.1 * w - q * g)
 }
 
 include!("carlson_rc_tables.rs");
