@@ -35,8 +35,8 @@ regions = {
 # three high words is exact in rc_pos_in; the low word carries the rest (below 2^−45 / 2^−19).
 GRID = {'C': {'64': 44, '32': 18}, 'L': {'64': 44, '32': 18}}
 def fit(f, c, deg, W):
-    h = W/2
-    poly, err = mp.chebyfit(lambda d: f(c+d), [-h, h], deg+1, error=True)
+    # in the scaled variable u = (v − c)/W ∈ [−1/2, 1/2] (rc_pos_in forms u exactly)
+    poly, err = mp.chebyfit(lambda u: f(c+u*W), [-mp.mpf(1)/2, mp.mpf(1)/2], deg+1, error=True)
     return poly[::-1], err  # ascending
 def f64(v): return float(v)
 def f32(v):
@@ -51,7 +51,8 @@ def lit32(v):
 out = [
     "// GENERATED FILE, do not edit: python3 scripts/gen_rc_tables.py > kernels/elliptic/src/carlson_rc_tables.rs",
     "// Pieces of R_C's closed forms (see rc_pos_in): near-minimax Chebyshev fits (mpmath chebyfit,",
-    "// 60 digits) on 64ths of the variable (RC_L64: 128ths), [c0_hi, c0_lo, c1, c2, …] per row;",
+    "// 60 digits) on 64ths of the variable (RC_L64: 128ths), [c0_hi, c0_lo, c1, c2, …] per row, in",
+    "// the piece's own variable u = (v − centre)·(pieces per unit) ∈ [−1/2, 1/2];",
     "// RC_A: φ(e) from e = −1/2, RC_B: G(s) from s = 0, RC_C: M(r) from r = 0, RC_L: −½ ln m from",
     "// m = 1/2; suffix 64 / 32: the precision's degree and type; RC_*_W: pieces per unit.",
 ]

@@ -301,16 +301,13 @@ fn half_neg_ln<T: Real, C: Coef, const K: usize, const N: usize>(
     let (mant, ex, _) = r.integer_decode();
     // r = mant·2^ex, mant ∈ [2^(p−1), 2^p): m = mant·2^(−p), k = ex + p
     let shift = T::MANTISSA_DIGITS - 1 - N.trailing_zeros();
-    let row = ((mant >> shift) as usize)
-        .checked_sub(N)
-        .and_then(|i| tab.get(i));
-    let Some(row) = row else {
+    let Some(row) = tab.get(((mant >> shift) as usize) & (N - 1)) else {
         return (T::ZERO, (T::ZERO, T::ZERO));
     };
-    // δ = m − (centre of the row) = (low bits − half a row)·2^(−p), exact
+    // u = (m − centre of the row)·2N = (low bits − half a row)·2^(1−p)·N, exact
     let half = 1u64 << (shift - 1);
     let low = (mant & ((half << 1) - 1)) as i64 - half as i64;
-    let d = T::from(low).unwrap_or(T::ZERO) * (T::HALF * T::EPS);
+    let d = T::from(low).unwrap_or(T::ZERO) * (T::EPS * T::c(N as f64));
     let k = i32::from(ex) + T::MANTISSA_DIGITS as i32;
     (T::from_i32(-k), poly_row(row, d))
 }
@@ -357,14 +354,19 @@ fn piece_raw<T: Real, C: Coef, const K: usize, const N: usize>(
     lo: f64,
     w: f64,
 ) -> (T, T) {
-    let n = N as i32 - 1;
-    let i = ((v - T::c(lo)) * T::c(w)).to_i32_sat().clamp(0, n);
-    let c = T::c(lo) + (T::from_i32(i) + T::HALF) * T::c(1.0 / w);
-    let d = v - c;
-    let Some(row) = tab.get(i as usize) else {
+    // in units of a piece: v·w exact, the row n = round(v·w − lo·w − ½) (by the shift of
+    // 1.5·2^(p−1): no conversion on the way to u), u = v·w − (n + lo·w + ½) ∈ [−½, ½]
+    // exact where it matters (|u| ≥ ¼ or v·w near n; elsewhere its rounding is below ε/4)
+    let top = T::c((N - 1) as f64);
+    let vw = v * T::c(w);
+    let t = vw - T::c(lo * w + 0.5);
+    let n = (t + T::RINT_SHIFT) - T::RINT_SHIFT;
+    let n = if n > top { top } else { n };
+    let u = vw - (n + T::c(lo * w + 0.5));
+    let Some(row) = tab.get(n.to_i32_sat() as usize) else {
         return (T::ZERO, T::ZERO);
     };
-    poly_row(row, d)
+    poly_row(row, u)
 }
 
 /// One row (c0_hi, c0_lo, c1, …) at δ: (c0_hi, c0_lo + δ(c1 + c2 δ + …)).
