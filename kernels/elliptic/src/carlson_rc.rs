@@ -372,12 +372,12 @@ fn piece_raw<T: Real, C: Coef, const K: usize, const N: usize>(
 /// One row (c0_hi, c0_lo, c1, …) at δ: (c0_hi, c0_lo + δ(c1 + c2 δ + …)).
 #[inline(always)]
 fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
-    // Estrin's scheme on c1 + c2 δ + … (short dependency chains; the tail weighs ≤ 1/32·|F'|/F,
-    // so its evaluation order does not matter at this precision); an unpaired last term is
-    // carried to the next level as it is
+    // Estrin's scheme on c0_lo + c1 δ + c2 δ² + … (short dependency chains; these terms weigh
+    // ≤ 1/32·|F'|/F, so their evaluation order does not matter at this precision); an
+    // unpaired last term is carried to the next level as it is
     let mut b = [T::ZERO; 16];
     let mut m = 0;
-    let mut k = 2;
+    let mut k = 1;
     while k < K && m < 16 {
         let lo: T = row.get(k).copied().unwrap_or_default().get();
         let v = if k + 1 < K {
@@ -414,10 +414,9 @@ fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
         }
         level += 1;
     }
-    // the constant term's (hi, lo): each exact in its table's precision, which is T's
+    // the constant term's high word: exact in its table's precision, which is T's
     let h: T = row.first().copied().unwrap_or_default().get();
-    let l: T = row.get(1).copied().unwrap_or_default().get();
-    (h, l + b.first().copied().unwrap_or(T::ZERO) * d)
+    (h, b.first().copied().unwrap_or(T::ZERO))
 }
 
 /// (a_h + a_l)·(h + l)^(−1/2) for a double word a and a double word h + l > 0 (|l| ≪ h): with
