@@ -13,17 +13,17 @@ def M(r):
     return mp.log(1+mp.sqrt(1-r))
 def L(m):
     return -mp.log(m)/2
-# name: (function, left end, rows per precision, piece width per precision, error measure).
-# A, B, C: sixteenths, truncation relative to the function at the piece's centre. L (−½ ln m
-# on the mantissa range [1/2, 1) of r = y/x in rc_pos_in, rows selected by the leading
-# mantissa bits, so a power of two per unit): truncation absolute, against the smallest F it
-# is added to (F = M(r) − ½ ln r > 0.88 for r < 1/2), so the same target bounds it relative to F.
 # name: (function, domain [lo, hi], pieces per unit per precision, error measure). A, B, C:
 # truncation relative to the function at the piece's centre. L (−½ ln m on the mantissa range
 # [1/2, 1) of r = y/x in rc_pos_in, rows selected by the leading mantissa bits, so a power of
 # two per unit): truncation absolute, against the smallest F it is added to (F = M(r) − ½ ln r
 # > 0.88 for r < 1/2), so the same target bounds it relative to F. The widths trade table size
 # for degree: 1/64 gives degree 7 (f64) / 3 (f32) on A, B, C, where sixteenths need 10 / 5.
+# A, B, C are centred on lo + (i − o)/W, i = 0 … round((hi − lo)·W + o): rc_pos_in rounds
+# v·W + o to the nearest integer. o = 1/2 for B and C keeps the offset from the centre away
+# from 0 for tiny s and r (its powers would be subnormal); A's e is 0 or above 2^−p. L's rows
+# are the halves-offset intervals of the mantissa.
+OFF = {'A': 0, 'B': mp.mpf(1)/2, 'C': mp.mpf(1)/2}
 regions = {
  'A': (phi, (mp.mpf(-0.5), mp.mpf(1)), {'64': 64, '32': 64}, 'rel'),
  'B': (G, (mp.mpf(0), mp.sqrt(mp.mpf(1)/2)), {'64': 64, '32': 64}, 'rel'),
@@ -59,12 +59,13 @@ out = [
 for prec, tgt in (('64', mp.mpf(2)**-58), ('32', mp.mpf(2)**-29)):
     for name, (f, (lo, hi), ws, measure) in regions.items():
         W = mp.mpf(1)/ws[prec]
-        n = int(mp.ceil((hi - lo)/W))
+        grid = name != 'L'
+        n = int(mp.floor((hi - lo)/W + OFF[name] + mp.mpf(1)/2)) + 1 if grid else int(mp.ceil((hi - lo)/W))
         # find min degree meeting target on every interval
         for deg in range(3, 20):
             ok = True; rows = []; worst = 0
             for i in range(n):
-                c = lo + (i + mp.mpf(0.5))*W
+                c = lo + (i - OFF[name] if grid else i + mp.mpf(0.5))*W
                 p, err = fit(f, c, deg, W)
                 rel = err/abs(f(c)) if measure == 'rel' else err
                 worst = max(worst, rel)

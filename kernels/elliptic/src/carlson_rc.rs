@@ -245,18 +245,18 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     if y <= x + x && y + y >= x {
         let e = (y - x) / x;
         let f = if wide {
-            piece(&RC_A64, e, -0.5, RC_A64_W)
+            piece(&RC_A64, e, -0.5, RC_A64_W, 0.0)
         } else {
-            piece(&RC_A32, e, -0.5, RC_A32_W)
+            piece(&RC_A32, e, -0.5, RC_A32_W, 0.0)
         };
         return mul_rsqrt_dw2(f, x, None);
     }
     if y > x {
         let s = (x / y).sqrt();
         let f = if wide {
-            piece(&RC_B64, s, 0.0, RC_B64_W)
+            piece(&RC_B64, s, 0.0, RC_B64_W, 0.5)
         } else {
-            piece(&RC_B32, s, 0.0, RC_B32_W)
+            piece(&RC_B32, s, 0.0, RC_B32_W, 0.5)
         };
         return mul_rsqrt_dw2(f, y, None);
     }
@@ -271,9 +271,9 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
         half_neg_ln(&RC_L32, r)
     };
     let (mh, ml) = if wide {
-        piece_raw(&RC_C64, r, 0.0, RC_C64_W)
+        piece_raw(&RC_C64, r, 0.0, RC_C64_W, 0.5)
     } else {
-        piece_raw(&RC_C32, r, 0.0, RC_C32_W)
+        piece_raw(&RC_C32, r, 0.0, RC_C32_W, 0.5)
     };
     // F = ½kf·ln2_hi + mh + lh + the low words: the three high words lie on the grid
     // 2^−44 (`f64`) / 2^−18 (`f32`) below 2^8 / 2^6 (the tables' constant terms by
@@ -331,45 +331,55 @@ impl Coef for f32 {
     }
 }
 
-/// F(v) as a double word from the table `tab` of pieces on sixteenths from `lo`: row i holds
-/// (c0_hi, c0_lo, c1, …) of F(c + δ) ≈ Σ c_k δ^k, c = lo + (i + ½)/16, |δ| ≤ 1/32;
-/// renormalized (|tail| ≤ |c0|/32), so that the quotient by √z rounds at F's own scale.
+/// F(v) as a double word from the table `tab` of pieces of width 1/w: row i holds
+/// (c0_hi, c0_lo, c1, …) of F(c + u/w) ≈ c0_hi + c0_lo + Σ c_k u^k, centre
+/// c = lo + (i − o)/w, |u| ≤ ½; renormalized (|tail| ≤ |c0|/32), so that the quotient by √z
+/// rounds at F's own scale.
 #[inline(always)]
 fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
     tab: &[[C; K]; N],
     v: T,
     lo: f64,
     w: f64,
+    o: f64,
 ) -> (T, T) {
-    let (h, t) = piece_raw(tab, v, lo, w);
+    let (h, t) = piece_raw(tab, v, lo, w, o);
     let fh = h + t;
     (fh, t - (fh - h))
 }
 
-/// [`piece`] before the renormalization: (c0_hi, c0_lo + δ(c1 + c2 δ + …)).
+/// [`piece`] before the renormalization: (c0_hi, c0_lo + c1 u + c2 u² + …).
 #[inline(always)]
 fn piece_raw<T: Real, C: Coef, const K: usize, const N: usize>(
     tab: &[[C; K]; N],
     v: T,
     lo: f64,
     w: f64,
+    o: f64,
 ) -> (T, T) {
-    // in units of a piece: v·w exact, the row n = round(v·w − lo·w − ½) (by the shift of
-    // 1.5·2^(p−1): no conversion on the way to u), u = v·w − (n + lo·w + ½) ∈ [−½, ½]
-    // exact where it matters (|u| ≥ ¼ or v·w near n; elsewhere its rounding is below ε/4)
-    let top = T::c((N - 1) as f64);
-    let vw = v * T::c(w);
-    let t = vw - T::c(lo * w + 0.5);
-    let n = (t + T::RINT_SHIFT) - T::RINT_SHIFT;
-    let n = if n > top { top } else { n };
-    let u = vw - (n + T::c(lo * w + 0.5));
-    let Some(row) = tab.get(n.to_i32_sat() as usize) else {
+    // in units of a piece: t = v·w (exact), the row n = round(t + o) − lo·w (by the shift of
+    // 1.5·2^(p−1): no conversion on the way to u; lo·w an integer), u = t − (n − o) ∈ [−½, ½]
+    // (exact for |t| ≥ ¼, otherwise rounded by ε/8 of a piece at most); the caller's domain
+    // keeps the row within the table (a row beyond would give (0, 0)). o = 0 for A (its e is
+    // 0 or above 2^−p); o = ½ for B and C keeps u away from 0 for s, r → 0 (the powers of a
+    // tiny u would be subnormal)
+    let t = v * T::c(w);
+    let (n, c) = if o != 0.0 {
+        let n = ((t + T::c(o)) + T::RINT_SHIFT) - T::RINT_SHIFT;
+        (n, n - T::c(o))
+    } else {
+        let n = (t + T::RINT_SHIFT) - T::RINT_SHIFT;
+        (n, n)
+    };
+    let u = t - c;
+    let i = n.to_i32_sat().wrapping_sub((lo * w) as i32);
+    let Some(row) = tab.get(i as usize) else {
         return (T::ZERO, T::ZERO);
     };
     poly_row(row, u)
 }
 
-/// One row (c0_hi, c0_lo, c1, …) at δ: (c0_hi, c0_lo + δ(c1 + c2 δ + …)).
+/// One row (c0_hi, c0_lo, c1, …) at u: (c0_hi, c0_lo + c1 u + c2 u² + …).
 #[inline(always)]
 fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
     // Estrin's scheme on c0_lo + c1 δ + c2 δ² + … (short dependency chains; these terms weigh
