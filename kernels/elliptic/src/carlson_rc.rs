@@ -260,10 +260,12 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
         };
         return mul_rsqrt_dw2(f, y, None);
     }
+    // 1/(2y) first (independent of r): −½ ln(y/x) = −½ ln r − ρ/(2y) to first order, with the
+    // exact residual ρ = y − r x (y − p exact)
+    let h2y = T::HALF / y;
     let r = y / x;
     let (p, pe) = r.two_prod_in(x);
-    // ln(y/x) = ln r + corr to first order (y − p exact)
-    let corr = ((y - p) - pe) / y;
+    let corr = ((y - p) - pe) * h2y;
     // −½ ln r = −½ k ln 2 − ½ ln m, r = m·2^k, m ∈ [1/2, 1) (k ≤ −1: every term ≥ 0)
     let (kf, (lh, ll)) = if wide {
         half_neg_ln(&RC_L64, r)
@@ -279,9 +281,9 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     // 2^−44 (`f64`) / 2^−18 (`f32`) below 2^8 / 2^6 (the tables' constant terms by
     // construction, ½kf·ln2_hi as a multiple of 2^−33 / 2^−18 for |k| ≤ 600 / 112), so their
     // sum is exact; renormalized so that the quotient by √(x − y) rounds at F's scale
-    let kh = T::HALF * (kf * T::LN_2_HI);
-    let s = kh + (mh + lh);
-    let lo = (ml + ll) + T::HALF * (kf * T::LN_2_LO - corr);
+    let hk = T::HALF * kf;
+    let s = hk * T::LN_2_HI + (mh + lh);
+    let lo = (ml + ll) + (hk * T::LN_2_LO - corr);
     let fh = s + lo;
     let fe = lo - (fh - s);
     // x − y as a double word (x > 2y: the fast two-sum is exact)
