@@ -252,6 +252,10 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
         return mul_rsqrt_dw2(f, x, None);
     }
     if y > x {
+        if x == T::ZERO {
+            // R_C(0, y) = (π/2)·y^(−1/2): G(0) = π/2 without the quotient, root and piece
+            return mul_rsqrt_dw2(dw_const::<T>(HALF_PI_DW), y, None);
+        }
         let s = (x / y).sqrt();
         let f = if wide {
             piece(&RC_B64, s, 0.0, RC_B64_W, 0.5)
