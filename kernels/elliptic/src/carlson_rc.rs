@@ -266,10 +266,16 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     }
     // 1/(2y) first (independent of r): −½ ln(y/x) = −½ ln r − ρ/(2y) to first order, with the
     // exact residual ρ = y − r x (y − p exact)
-    let h2y = T::HALF / y;
     let r = y / x;
-    let (p, pe) = r.two_prod_in(x);
-    let corr = ((y - p) - pe) * h2y;
+    // the correction −ρ/(2y) of ln r (|ρ/y| ≤ 2^−p) only for r > 2^−21: below, F > 7.9
+    // (ulp(F) ≥ 2^(3−p)) and the correction weighs less than 1/16 ulp
+    let corr = if r > T::c(4.76837158203125e-7) {
+        let h2y = T::HALF / y;
+        let (p, pe) = r.two_prod_in(x);
+        ((y - p) - pe) * h2y
+    } else {
+        T::ZERO
+    };
     // −½ ln r = −½ k ln 2 − ½ ln m, r = m·2^k, m ∈ [1/2, 1) (k ≤ −1: every term ≥ 0)
     let (kf, (lh, ll)) = if wide {
         half_neg_ln(&RC_L64, r)
