@@ -282,7 +282,15 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     } else {
         half_neg_ln(&RC_L32, r)
     };
-    let (mh, ml) = if wide {
+    let (mh, ml) = if r < T::c(if wide {
+        7.450580596923828e-9
+    } else {
+        1.220703125e-4
+    }) {
+        // r < 2^−27 (`f64`) / 2^−13 (`f32`): M(r) = ln 2 − r/4 − 3r²/32 − …, where F > 9.7 / 4.8
+        // and the r² term weighs below 2^−8 ulp; ln2_hi lies on the grid of the exact sum
+        (T::LN_2_HI, T::LN_2_LO - T::c(0.25) * r)
+    } else if wide {
         piece_raw(&RC_C64, r, 0.0, RC_C64_W, 0.5)
     } else {
         piece_raw(&RC_C32, r, 0.0, RC_C32_W, 0.5)
