@@ -252,11 +252,21 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
         return mul_rsqrt_dw2(f, x, None);
     }
     if y > x {
-        if x == T::ZERO {
-            // R_C(0, y) = (π/2)·y^(−1/2): G(0) = π/2 without the quotient, root and piece
-            return mul_rsqrt_dw2(dw_const::<T>(HALF_PI_DW), y, None);
+        let t = x / y;
+        if t < T::c(if wide {
+            8.673617379884035e-19
+        } else {
+            2.3283064365386963e-10
+        }) {
+            // x/y < 2^−60 (`f64`) / 2^−32 (`f32`), x = 0 included: G(s) = π/2 − s + (π/4) s²
+            // − …, the s² term below 2^−8 ulp; R_C(0, y) = (π/2)·y^(−1/2). Renormalized (s
+            // reaches 2^−16 in `f32`) so that the quotient rounds at G's scale
+            let (p0, p1) = dw_const::<T>(HALF_PI_DW);
+            let lo = p1 - t.sqrt();
+            let fh = p0 + lo;
+            return mul_rsqrt_dw2((fh, lo - (fh - p0)), y, None);
         }
-        let s = (x / y).sqrt();
+        let s = t.sqrt();
         let f = if wide {
             piece(&RC_B64, s, 0.0, RC_B64_W, 0.5)
         } else {
