@@ -92,6 +92,8 @@ for prec, tgt in (('64', mp.mpf(2)**-58), ('32', mp.mpf(2)**-29)):
                 cs = [lit32(h), lit32(f32((hi - h) + lo_))] + [lit32(f32(f64(a))) for a in p[1:]]
             lines.append("    [" + ", ".join(cs) + "],")
         ty = 'f64' if prec == '64' else 'f32'
+        # (a centre at e = 1 has the constant term π/4, which clippy takes for a typo)
+        out.append("#[allow(clippy::approx_constant)]")
         out.append(f"const RC_{name}{prec}: [[{ty}; {deg+2}]; {n}] = [\n" + "\n".join(lines) + "\n];")
         if name != 'L':
             out.append(f"/// Pieces per unit of the variable of RC_{name}{prec}.")

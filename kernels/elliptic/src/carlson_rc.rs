@@ -14,23 +14,27 @@ use elastica_real::{Dd, Format, Real};
 /// integrand ~ 1/(t √x) at t = 0) is +∞, returned as a value (the C library's convention,
 /// like log(0) = −∞).
 ///
-/// Method (no iteration). For y > 0, R_C = F · z^(−1/2) with F a double word from a table of
-/// polynomial pieces (near-minimax fits to the closed forms on sixteenths of their variable)
-/// and z an exact argument:
+/// Method (no iteration). For y > 0, R_C = F · z^(−1/2) with F a double word from tables of
+/// polynomial pieces (near-minimax fits to the closed forms on 64ths of their variable) and z
+/// an exact argument:
 /// - x/2 ≤ y ≤ 2x: F = φ(e) = atan(√e)/√e (artanh for e < 0), e = (y − x)/x (y − x exact),
 ///   z = x (DLMF 19.2.18–19.2.19: R_C(x, y) = x^(−1/2) R_C(1, 1 + e));
 /// - y > 2x (x = 0 included): F = arccos(s)/√(1 − s²), s = √(x/y), z = y (DLMF 19.2.18);
+///   π/2 − s below x/y = 2^−60 (`f64`) / 2^−32 (`f32`);
 /// - y < x/2: F = ln(1 + √(1 − r)) − ½ ln r, r = y/x, z = x − y as a double word (DLMF
-///   19.2.19, artanh q = ln(1 + q) − ½ ln(1 − q²)); ln r from its exponent and libm's log of a
-///   mantissa in [2^(−1/2), 2^(1/2)), with the rounding of r removed by its exact residual.
+///   19.2.19, artanh q = ln(1 + q) − ½ ln(1 − q²)); ln r from its exponent and a table of
+///   −½ ln m on the mantissa m ∈ [1/2, 1), the rounding of r removed by its exact residual
+///   (for r > 2^−21, where it weighs more than 1/16 ulp); ln(1 + √(1 − r)) = ln 2 − r/4
+///   below r = 2^−27 (`f64`) / 2^−13 (`f32`).
 ///
 /// The argument of F reaches it with a weight below 0.4 (|v F'(v)/F| ≤ 0.31 for e, 0.28 for s,
 /// 0.24 for r), the pieces' truncation is below 2^−58 (`f64`) / 2^−29 (`f32`), and z^(−1/2)
 /// comes from fl(√z), its exact residual and one quotient, so that the quotient and the final
 /// addition are the only roundings of weight 1 (≤ 1 ulp, plus ≤ 0.42 ulp from F's argument: s
 /// carries up to 1.5 roundings).
-/// Ratios beyond ε^∓2 of y/x < 1 take the limit (ln 2 + ½ ln(x/y))/√x, and arguments outside
-/// 2^(±300) (`f64`) / 2^(±56) (`f32`) are first scaled by an exact power of 4. For y < 0 the
+/// Arguments with y or x outside 2^(±300) (`f64`) / 2^(±56) (`f32`) are scaled by an exact
+/// power of 4, or, for ratios beyond ε^∓2, take the limits (π/2 − √(x/y))/√y and
+/// (ln 2 + ½ ln(x/y))/√x. For y < 0 the
 /// principal value R_C(x, y) = artanh(√(x/(x−y)))/√(x−y) = ½ ln_1p(w)/√(x−y),
 /// w = 2√x(√x + √(x−y))/(−y) (DLMF 19.2.20), in double word.
 ///
@@ -154,9 +158,9 @@ fn rc_neg_dw<T: Real>(x: T, y: T) -> Option<T> {
     }
 }
 
-/// R_C(x, y) for y > 0, x ≥ 0: [`rc_pos_in`] where max(x, y) lies in the window where its
-/// error-free products stay finite and y/x ≥ ε² (x ≪ y, x = 0 included, is its y > 2x piece);
-/// the rest in [`rc_pos_edge`].
+/// R_C(x, y) for y > 0, x ≥ 0: [`rc_pos_in`] where y lies in the window where its error-free
+/// products stay exact and finite and x below its upper edge (then y/x ≥ 2^−600 / 2^−112 is
+/// normal; x ≪ y, x = 0 included, is its y > 2x branch); the rest in [`rc_pos_edge`].
 #[inline]
 fn rc_pos<T: Real>(x: T, y: T) -> T {
     if in_window(x, y) {
@@ -224,20 +228,26 @@ fn mul_rsqrt_dw<T: Real>(a: (T, T), h: T, l: T) -> T {
     p + (pe + (r * a.1 + p * (c - l / (h + h))))
 }
 
-/// R_C(x, y) for y > 0, x > 0 inside the range of [`rc_pos`] (ratios within ε^∓2, both in the
-/// unscaled window), as F · z^(−1/2) with z an exact argument (or exact double word), F a
-/// double word from a table of polynomial pieces whose argument's rounding reaches F with a
-/// weight below 0.4, and z^(−1/2) from fl(√z) and its exact residual ([`mul_rsqrt_dw2`]):
+/// R_C(x, y) for y > 0, x ≥ 0 inside the window of [`rc_pos`] (y in [2^−300, 2^300] / [2^−56,
+/// 2^56] for `f64` / `f32`, x ≤ the upper edge), as F · z^(−1/2) with z an exact argument (or
+/// exact double word), F a double word from tables of polynomial pieces whose argument's
+/// rounding reaches F with a weight below 0.4, and z^(−1/2) from fl(√z) and its exact residual
+/// ([`mul_rsqrt_dw2`]):
 /// - x/2 ≤ y ≤ 2x: F = φ(e) = atan(√e)/√e (atanh for e < 0), e = (y − x)/x ∈ [−1/2, 1]
 ///   (y − x exact), z = x (DLMF 19.2.18–19.2.19 with R_C(x, y) = x^(−1/2) R_C(1, 1 + e));
 /// - y > 2x: F = G(s) = arccos(s)/√(1 − s²), s = √(x/y) ∈ [0, 2^(−1/2)), z = y (DLMF 19.2.18);
+///   G = π/2 − s for x/y < 2^−60 / 2^−32 (the next term below 2^−8 ulp);
 /// - y < x/2: F = M(r) − ½ ln r, M(r) = ln(1 + √(1 − r)), r = y/x (its rounding removed from
-///   the logarithm by the exact residual y − r·x), z = x − y as a double word (DLMF 19.2.19:
-///   artanh(q) = ln(1 + q) − ½ ln(1 − q²), q² = 1 − r).
+///   the logarithm by the exact residual y − r·x where it weighs more than 1/16 ulp), z = x − y
+///   as a double word (DLMF 19.2.19: artanh(q) = ln(1 + q) − ½ ln(1 − q²), q² = 1 − r);
+///   −½ ln r = −½ k ln 2 − ½ ln m from r's exponent k and a table on its mantissa m;
+///   M = ln 2 − r/4 for r < 2^−27 / 2^−13 (the next term below 2^−8 ulp).
 ///
-/// The pieces are near-minimax polynomials in v − c on sixteenths of each variable (Chebyshev
-/// fits at 60 digits, `carlson_rc_tables.rs`; truncation below 2^−58 (`f64`) / 2^−29 (`f32`) relative); their constant terms are
-/// double words, the rest is evaluated in working precision (it weighs ≤ 1/32 · max |F'|/F).
+/// The pieces are near-minimax polynomials in their own scaled variable u ∈ [−½, ½] on 64ths
+/// of each variable (−½ ln m on 128ths in `f64`; Chebyshev fits at 60 digits,
+/// `carlson_rc_tables.rs`; truncation below 2^−58 (`f64`) / 2^−29 (`f32`) relative to F); their
+/// constant terms are double words, the rest is evaluated in working precision (it weighs
+/// ≤ 1/128 · max |F'|/F).
 #[inline]
 fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     // the tables of this precision (a constant: the other branch is not compiled in)
@@ -321,8 +331,10 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
 }
 
 /// (−k, (h, l)) with r = m·2^k, m ∈ [1/2, 1), and h + l = −½ ln m from the table `tab` of
-/// pieces on [1/2, 1) (N rows, a power of two: the row is read from the N leading bits of m
-/// below its first, δ from the rest, exactly), for a normal r > 0 (a subnormal r gives (0, 0)).
+/// pieces on [1/2, 1) (N rows, a power of two: the row is read from the log2 N bits of m below
+/// its leading one, the piece's variable u from the rest, exactly). Precondition: r normal and
+/// positive (in [`rc_pos_in`]'s window r ≥ 2^−600 / 2^−112); otherwise a meaningless value,
+/// never a panic.
 #[inline(always)]
 fn half_neg_ln<T: Real, C: Coef, const K: usize, const N: usize>(
     tab: &[[C; K]; N],
@@ -412,8 +424,8 @@ fn piece_raw<T: Real, C: Coef, const K: usize, const N: usize>(
 /// One row (c0_hi, c0_lo, c1, …) at u: (c0_hi, c0_lo + c1 u + c2 u² + …).
 #[inline(always)]
 fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
-    // Estrin's scheme on c0_lo + c1 δ + c2 δ² + … (short dependency chains; these terms weigh
-    // ≤ 1/32·|F'|/F, so their evaluation order does not matter at this precision); an
+    // Estrin's scheme on c0_lo + c1 u + c2 u² + … (short dependency chains; these terms weigh
+    // ≤ 1/128·|F'|/F, so their evaluation order does not matter at this precision); an
     // unpaired last term is carried to the next level as it is
     let mut b = [T::ZERO; 16];
     let mut m = 0;
@@ -459,10 +471,11 @@ fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
     (h, b.first().copied().unwrap_or(T::ZERO))
 }
 
-/// (a_h + a_l)·(h + l)^(−1/2) for a double word a and a double word h + l > 0 (|l| ≪ h): with
-/// s = fl(√h) and its exact residual ρ = h + l − s², (h + l)^(−1/2) = s^(−1)(1 − ρ/(2s²)) to
-/// second order, so the result is q + (a_l·s − ½ q ρ)/h with q = fl(a_h/s). The rounding of q
-/// and the final addition are the only ones that weigh 1 (≤ 1 ulp together).
+/// (a_h + a_l)·(h + l)^(−1/2) for a renormalized double word a and h + l > 0 (l = `None` for an
+/// exact argument h, otherwise |l| ≪ h): with s = fl(√h) and its exact residual
+/// ρ = h + l − s², (h + l)^(−1/2) = s^(−1)(1 − ρ/(2s²)) to second order, so the result is
+/// q + (a_l·s − ½ q ρ)/h with q = fl(a_h/s). The rounding of q and the final addition are the
+/// only ones that weigh 1 (≤ 1 ulp together).
 #[inline(always)]
 fn mul_rsqrt_dw2<T: Real>(a: (T, T), h: T, l: Option<T>) -> T {
     let s = h.sqrt();
