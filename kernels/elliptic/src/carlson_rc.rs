@@ -14,23 +14,27 @@ use elastica_real::{Dd, Format, Real};
 /// integrand ~ 1/(t √x) at t = 0) is +∞, returned as a value (the C library's convention,
 /// like log(0) = −∞).
 ///
-/// Method (no iteration). For y > 0, R_C = F · z^(−1/2) with F a double word from a table of
-/// polynomial pieces (near-minimax fits to the closed forms on sixteenths of their variable)
-/// and z an exact argument:
+/// Method (no iteration). For y > 0, R_C = F · z^(−1/2) with F a double word from tables of
+/// polynomial pieces (near-minimax fits to the closed forms on 64ths of their variable) and z
+/// an exact argument:
 /// - x/2 ≤ y ≤ 2x: F = φ(e) = atan(√e)/√e (artanh for e < 0), e = (y − x)/x (y − x exact),
 ///   z = x (DLMF 19.2.18–19.2.19: R_C(x, y) = x^(−1/2) R_C(1, 1 + e));
 /// - y > 2x (x = 0 included): F = arccos(s)/√(1 − s²), s = √(x/y), z = y (DLMF 19.2.18);
+///   π/2 − s below x/y = 2^−60 (`f64`) / 2^−32 (`f32`);
 /// - y < x/2: F = ln(1 + √(1 − r)) − ½ ln r, r = y/x, z = x − y as a double word (DLMF
-///   19.2.19, artanh q = ln(1 + q) − ½ ln(1 − q²)); ln r from its exponent and libm's log of a
-///   mantissa in [2^(−1/2), 2^(1/2)), with the rounding of r removed by its exact residual.
+///   19.2.19, artanh q = ln(1 + q) − ½ ln(1 − q²)); ln r from its exponent and a table of
+///   −½ ln m on the mantissa m ∈ [1/2, 1), the rounding of r removed by its exact residual
+///   (for r > 2^−21, where it weighs more than 1/16 ulp); ln(1 + √(1 − r)) = ln 2 − r/4
+///   below r = 2^−27 (`f64`) / 2^−13 (`f32`).
 ///
 /// The argument of F reaches it with a weight below 0.4 (|v F'(v)/F| ≤ 0.31 for e, 0.28 for s,
 /// 0.24 for r), the pieces' truncation is below 2^−58 (`f64`) / 2^−29 (`f32`), and z^(−1/2)
 /// comes from fl(√z), its exact residual and one quotient, so that the quotient and the final
 /// addition are the only roundings of weight 1 (≤ 1 ulp, plus ≤ 0.42 ulp from F's argument: s
 /// carries up to 1.5 roundings).
-/// Ratios beyond ε^∓2 of y/x < 1 take the limit (ln 2 + ½ ln(x/y))/√x, and arguments outside
-/// 2^(±300) (`f64`) / 2^(±56) (`f32`) are first scaled by an exact power of 4. For y < 0 the
+/// Arguments with y or x outside 2^(±300) (`f64`) / 2^(±56) (`f32`) are scaled by an exact
+/// power of 4, or, for ratios beyond ε^∓2, take the limits (π/2 − √(x/y))/√y and
+/// (ln 2 + ½ ln(x/y))/√x. For y < 0 the
 /// principal value R_C(x, y) = artanh(√(x/(x−y)))/√(x−y) = ½ ln_1p(w)/√(x−y),
 /// w = 2√x(√x + √(x−y))/(−y) (DLMF 19.2.20), in double word.
 ///
@@ -154,9 +158,9 @@ fn rc_neg_dw<T: Real>(x: T, y: T) -> Option<T> {
     }
 }
 
-/// R_C(x, y) for y > 0, x ≥ 0: [`rc_pos_in`] where max(x, y) lies in the window where its
-/// error-free products stay finite and y/x ≥ ε² (x ≪ y, x = 0 included, is its y > 2x piece);
-/// the rest in [`rc_pos_edge`].
+/// R_C(x, y) for y > 0, x ≥ 0: [`rc_pos_in`] where y lies in the window where its error-free
+/// products stay exact and finite and x below its upper edge (then y/x ≥ 2^−600 / 2^−112 is
+/// normal; x ≪ y, x = 0 included, is its y > 2x branch); the rest in [`rc_pos_edge`].
 #[inline]
 fn rc_pos<T: Real>(x: T, y: T) -> T {
     if in_window(x, y) {
@@ -165,11 +169,10 @@ fn rc_pos<T: Real>(x: T, y: T) -> T {
     rc_pos_edge(x, y)
 }
 
-/// y > 0 with max(x, y) in [`rc_pos_in`]'s window and y/x > ε² (false for NaN), given x ≥ 0.
+/// y in [`rc_pos_in`]'s window and x ≤ its upper edge (false for NaN), given x ≥ 0.
 #[inline(always)]
 fn in_window<T: Real>(x: T, y: T) -> bool {
-    let hi = if x > y { x } else { y };
-    hi <= T::CARLSON_HI_SAFE && hi >= T::CARLSON_LO_SAFE && y > x * (T::EPS * T::EPS)
+    y >= T::CARLSON_LO_SAFE && y <= T::CARLSON_HI_SAFE && x <= T::CARLSON_HI_SAFE
 }
 
 /// R_C(x, y), y > 0, outside [`rc_pos`]'s window. Ratios beyond ε^−2 take the limits (relative
@@ -225,20 +228,26 @@ fn mul_rsqrt_dw<T: Real>(a: (T, T), h: T, l: T) -> T {
     p + (pe + (r * a.1 + p * (c - l / (h + h))))
 }
 
-/// R_C(x, y) for y > 0, x > 0 inside the range of [`rc_pos`] (ratios within ε^∓2, both in the
-/// unscaled window), as F · z^(−1/2) with z an exact argument (or exact double word), F a
-/// double word from a table of polynomial pieces whose argument's rounding reaches F with a
-/// weight below 0.4, and z^(−1/2) from fl(√z) and its exact residual ([`mul_rsqrt_dw2`]):
+/// R_C(x, y) for y > 0, x ≥ 0 inside the window of [`rc_pos`] (y in [2^−300, 2^300] / [2^−56,
+/// 2^56] for `f64` / `f32`, x ≤ the upper edge), as F · z^(−1/2) with z an exact argument (or
+/// exact double word), F a double word from tables of polynomial pieces whose argument's
+/// rounding reaches F with a weight below 0.4, and z^(−1/2) from fl(√z) and its exact residual
+/// ([`mul_rsqrt_dw2`]):
 /// - x/2 ≤ y ≤ 2x: F = φ(e) = atan(√e)/√e (atanh for e < 0), e = (y − x)/x ∈ [−1/2, 1]
 ///   (y − x exact), z = x (DLMF 19.2.18–19.2.19 with R_C(x, y) = x^(−1/2) R_C(1, 1 + e));
 /// - y > 2x: F = G(s) = arccos(s)/√(1 − s²), s = √(x/y) ∈ [0, 2^(−1/2)), z = y (DLMF 19.2.18);
+///   G = π/2 − s for x/y < 2^−60 / 2^−32 (the next term below 2^−8 ulp);
 /// - y < x/2: F = M(r) − ½ ln r, M(r) = ln(1 + √(1 − r)), r = y/x (its rounding removed from
-///   the logarithm by the exact residual y − r·x), z = x − y as a double word (DLMF 19.2.19:
-///   artanh(q) = ln(1 + q) − ½ ln(1 − q²), q² = 1 − r).
+///   the logarithm by the exact residual y − r·x where it weighs more than 1/16 ulp), z = x − y
+///   as a double word (DLMF 19.2.19: artanh(q) = ln(1 + q) − ½ ln(1 − q²), q² = 1 − r);
+///   −½ ln r = −½ k ln 2 − ½ ln m from r's exponent k and a table on its mantissa m;
+///   M = ln 2 − r/4 for r < 2^−27 / 2^−13 (the next term below 2^−8 ulp).
 ///
-/// The pieces are near-minimax polynomials in v − c on sixteenths of each variable (Chebyshev
-/// fits at 60 digits, `carlson_rc_tables.rs`; truncation below 2^−58 (`f64`) / 2^−29 (`f32`) relative); their constant terms are
-/// double words, the rest is evaluated in working precision (it weighs ≤ 1/32 · max |F'|/F).
+/// The pieces are near-minimax polynomials in their own scaled variable u ∈ [−½, ½] on 64ths
+/// of each variable (−½ ln m on 128ths in `f64`; Chebyshev fits at 60 digits,
+/// `carlson_rc_tables.rs`; truncation below 2^−58 (`f64`) / 2^−29 (`f32`) relative to F); their
+/// constant terms are double words, the rest is evaluated in working precision (it weighs
+/// ≤ 1/128 · max |F'|/F).
 #[inline]
 fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     // the tables of this precision (a constant: the other branch is not compiled in)
@@ -246,48 +255,104 @@ fn rc_pos_in<T: Real>(x: T, y: T) -> T {
     if y <= x + x && y + y >= x {
         let e = (y - x) / x;
         let f = if wide {
-            piece(&RC_A64, e, -0.5)
+            piece(&RC_A64, e, -0.5, RC_A64_W, 0.0)
         } else {
-            piece(&RC_A32, e, -0.5)
+            piece(&RC_A32, e, -0.5, RC_A32_W, 0.0)
         };
-        return mul_rsqrt_dw2(f, x, T::ZERO);
+        return mul_rsqrt_dw2(f, x, None);
     }
     if y > x {
-        let s = (x / y).sqrt();
-        let f = if wide {
-            piece(&RC_B64, s, 0.0)
+        let t = x / y;
+        if t < T::c(if wide {
+            8.673617379884035e-19
         } else {
-            piece(&RC_B32, s, 0.0)
+            2.3283064365386963e-10
+        }) {
+            // x/y < 2^−60 (`f64`) / 2^−32 (`f32`), x = 0 included: G(s) = π/2 − s + (π/4) s²
+            // − …, the s² term below 2^−8 ulp; R_C(0, y) = (π/2)·y^(−1/2). Renormalized (s
+            // reaches 2^−16 in `f32`) so that the quotient rounds at G's scale
+            let (p0, p1) = dw_const::<T>(HALF_PI_DW);
+            let lo = p1 - t.sqrt();
+            let fh = p0 + lo;
+            return mul_rsqrt_dw2((fh, lo - (fh - p0)), y, None);
+        }
+        let s = t.sqrt();
+        let f = if wide {
+            piece(&RC_B64, s, 0.0, RC_B64_W, 0.5)
+        } else {
+            piece(&RC_B32, s, 0.0, RC_B32_W, 0.5)
         };
-        return mul_rsqrt_dw2(f, y, T::ZERO);
+        return mul_rsqrt_dw2(f, y, None);
     }
+    // 1/(2y) first (independent of r): −½ ln(y/x) = −½ ln r − ρ/(2y) to first order, with the
+    // exact residual ρ = y − r x (y − p exact)
     let r = y / x;
-    let (p, pe) = r.two_prod_in(x);
-    let corr = ((y - p) - pe) / y;
-    let (mut m, mut k) = r.frexp();
-    if m < T::c(core::f64::consts::FRAC_1_SQRT_2) {
-        m = m + m;
-        k -= 1;
-    }
-    let kf = T::from_i32(k);
-    // −½ ln r as lh + ll (k·ln2_hi exact)
-    let lh = T::HALF * (-kf * T::LN_2_HI);
-    let ll = -T::HALF * (m.ln() + (kf * T::LN_2_LO + corr));
-    let (mh, ml) = if wide {
-        piece(&RC_C64, r, 0.0)
+    // the correction −ρ/(2y) of ln r (|ρ/y| ≤ 2^−p) only for r > 2^−21: below, F > 7.9
+    // (ulp(F) ≥ 2^(3−p)) and the correction weighs less than 1/16 ulp
+    let corr = if r > T::c(4.76837158203125e-7) {
+        let h2y = T::HALF / y;
+        let (p, pe) = r.two_prod_in(x);
+        ((y - p) - pe) * h2y
     } else {
-        piece(&RC_C32, r, 0.0)
+        T::ZERO
     };
-    // F = lh + mh + (ll + ml) renormalized (|ll| ≤ ¼ ln 2 is not a low word: the quotient
-    // by √(x − y) must round at F's scale)
-    let (s1, e1) = lh.two_sum(mh);
-    let t = ll + ml;
-    let fh = s1 + t;
-    let fe = (t - (fh - s1)) + e1;
-    let (dh, dl) = x.two_sum(-y);
-    mul_rsqrt_dw2((fh, fe), dh, dl)
+    // −½ ln r = −½ k ln 2 − ½ ln m, r = m·2^k, m ∈ [1/2, 1) (k ≤ −1: every term ≥ 0)
+    let (kf, (lh, ll)) = if wide {
+        half_neg_ln(&RC_L64, r)
+    } else {
+        half_neg_ln(&RC_L32, r)
+    };
+    let (mh, ml) = if r < T::c(if wide {
+        7.450580596923828e-9
+    } else {
+        1.220703125e-4
+    }) {
+        // r < 2^−27 (`f64`) / 2^−13 (`f32`): M(r) = ln 2 − r/4 − 3r²/32 − …, where F > 9.7 / 4.8
+        // and the r² term weighs below 2^−8 ulp; ln2_hi lies on the grid of the exact sum
+        (T::LN_2_HI, T::LN_2_LO - T::c(0.25) * r)
+    } else if wide {
+        piece_raw(&RC_C64, r, 0.0, RC_C64_W, 0.5)
+    } else {
+        piece_raw(&RC_C32, r, 0.0, RC_C32_W, 0.5)
+    };
+    // F = ½kf·ln2_hi + mh + lh + the low words: the three high words lie on the grid
+    // 2^−44 (`f64`) / 2^−18 (`f32`) below 2^8 / 2^6 (the tables' constant terms by
+    // construction, ½kf·ln2_hi as a multiple of 2^−33 / 2^−18 for |k| ≤ 600 / 112), so their
+    // sum is exact; renormalized so that the quotient by √(x − y) rounds at F's scale
+    let hk = T::HALF * kf;
+    let s = hk * T::LN_2_HI + (mh + lh);
+    let lo = (ml + ll) + (hk * T::LN_2_LO - corr);
+    let fh = s + lo;
+    let fe = lo - (fh - s);
+    // x − y as a double word (x > 2y: the fast two-sum is exact)
+    let dh = x - y;
+    let dl = (x - dh) - y;
+    mul_rsqrt_dw2((fh, fe), dh, Some(dl))
 }
 
+/// (−k, (h, l)) with r = m·2^k, m ∈ [1/2, 1), and h + l = −½ ln m from the table `tab` of
+/// pieces on [1/2, 1) (N rows, a power of two: the row is read from the log2 N bits of m below
+/// its leading one, the piece's variable u from the rest, exactly). Precondition: r normal and
+/// positive (in [`rc_pos_in`]'s window r ≥ 2^−600 / 2^−112); otherwise a meaningless value,
+/// never a panic.
+#[inline(always)]
+fn half_neg_ln<T: Real, C: Coef, const K: usize, const N: usize>(
+    tab: &[[C; K]; N],
+    r: T,
+) -> (T, (T, T)) {
+    let (mant, ex, _) = r.integer_decode();
+    // r = mant·2^ex, mant ∈ [2^(p−1), 2^p): m = mant·2^(−p), k = ex + p
+    let shift = T::MANTISSA_DIGITS - 1 - N.trailing_zeros();
+    let Some(row) = tab.get(((mant >> shift) as usize) & (N - 1)) else {
+        return (T::ZERO, (T::ZERO, T::ZERO));
+    };
+    // u = (m − centre of the row)·2N = (low bits − half a row)·2^(1−p)·N, exact
+    let half = 1u64 << (shift - 1);
+    let low = (mant & ((half << 1) - 1)) as i64 - half as i64;
+    let d = T::from(low).unwrap_or(T::ZERO) * (T::EPS * T::c(N as f64));
+    let k = i32::from(ex) + T::MANTISSA_DIGITS as i32;
+    (T::from_i32(-k), poly_row(row, d))
+}
 /// A table coefficient: `f64` (the f64 tables, read by [`Real::c`]: exact, they serve f64 only)
 /// or `f32` (the f32 tables, read by [`Real::from_f32`]: exact, no run-time conversion).
 trait Coef: Copy + Default {
@@ -308,35 +373,73 @@ impl Coef for f32 {
     }
 }
 
-/// F(v) as a double word from the table `tab` of pieces on sixteenths from `lo`: row i holds
-/// (c0_hi, c0_lo, c1, …) of F(c + δ) ≈ Σ c_k δ^k, c = lo + (i + ½)/16, |δ| ≤ 1/32.
+/// F(v) as a double word from the table `tab` of pieces of width 1/w: row i holds
+/// (c0_hi, c0_lo, c1, …) of F(c + u/w) ≈ c0_hi + c0_lo + Σ c_k u^k, centre
+/// c = lo + (i − o)/w, |u| ≤ ½; renormalized (|tail| ≤ |c0|/32), so that the quotient by √z
+/// rounds at F's own scale.
 #[inline(always)]
 fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
     tab: &[[C; K]; N],
     v: T,
     lo: f64,
+    w: f64,
+    o: f64,
 ) -> (T, T) {
-    let n = N as i32 - 1;
-    let i = ((v - T::c(lo)) * T::c(16.0)).to_i32_sat().clamp(0, n);
-    let c = T::c(lo) + (T::from_i32(i) + T::HALF) * T::c(0.0625);
-    let d = v - c;
+    let (h, t) = piece_raw(tab, v, lo, w, o);
+    let fh = h + t;
+    (fh, t - (fh - h))
+}
+
+/// [`piece`] before the renormalization: (c0_hi, c0_lo + c1 u + c2 u² + …).
+#[inline(always)]
+fn piece_raw<T: Real, C: Coef, const K: usize, const N: usize>(
+    tab: &[[C; K]; N],
+    v: T,
+    lo: f64,
+    w: f64,
+    o: f64,
+) -> (T, T) {
+    // in units of a piece: t = v·w (exact), the row n = round(t + o) − lo·w (by the shift of
+    // 1.5·2^(p−1): no conversion on the way to u; lo·w an integer), u = t − (n − o) ∈ [−½, ½]
+    // (exact for |t| ≥ ¼, otherwise rounded by ε/8 of a piece at most); the caller's domain
+    // keeps the row within the table (a row beyond would give (0, 0)). o = 0 for A (its e is
+    // 0 or above 2^−p); o = ½ for B and C keeps u away from 0 for s, r → 0 (the powers of a
+    // tiny u would be subnormal)
+    let t = v * T::c(w);
+    let (n, c) = if o != 0.0 {
+        let n = ((t + T::c(o)) + T::RINT_SHIFT) - T::RINT_SHIFT;
+        (n, n - T::c(o))
+    } else {
+        let n = (t + T::RINT_SHIFT) - T::RINT_SHIFT;
+        (n, n)
+    };
+    let u = t - c;
+    let i = n.to_i32_sat().wrapping_sub((lo * w) as i32);
     let Some(row) = tab.get(i as usize) else {
         return (T::ZERO, T::ZERO);
     };
-    // Estrin's scheme on c1 + c2 δ + … (short dependency chains; the tail weighs ≤ 1/32·|F'|/F,
-    // so its evaluation order does not matter at this precision)
+    poly_row(row, u)
+}
+
+/// One row (c0_hi, c0_lo, c1, …) at u: (c0_hi, c0_lo + c1 u + c2 u² + …).
+#[inline(always)]
+fn poly_row<T: Real, C: Coef, const K: usize>(row: &[C; K], d: T) -> (T, T) {
+    // Estrin's scheme on c0_lo + c1 u + c2 u² + … (short dependency chains; these terms weigh
+    // ≤ 1/128·|F'|/F, so their evaluation order does not matter at this precision); an
+    // unpaired last term is carried to the next level as it is
     let mut b = [T::ZERO; 16];
     let mut m = 0;
-    let mut k = 2;
+    let mut k = 1;
     while k < K && m < 16 {
         let lo: T = row.get(k).copied().unwrap_or_default().get();
-        let hi = if k + 1 < K {
-            row.get(k + 1).copied().unwrap_or_default().get()
+        let v = if k + 1 < K {
+            let hi: T = row.get(k + 1).copied().unwrap_or_default().get();
+            lo + hi * d
         } else {
-            T::ZERO
+            lo
         };
         if let Some(slot) = b.get_mut(m) {
-            *slot = lo + hi * d;
+            *slot = v;
         }
         m += 1;
         k += 2;
@@ -347,41 +450,48 @@ fn piece<T: Real, C: Coef, const K: usize, const N: usize>(
         let mut j = 0;
         while 2 * j < m {
             let lo = b.get(2 * j).copied().unwrap_or(T::ZERO);
-            let hi = if 2 * j + 1 < m {
-                b.get(2 * j + 1).copied().unwrap_or(T::ZERO)
+            let v = if 2 * j + 1 < m {
+                lo + b.get(2 * j + 1).copied().unwrap_or(T::ZERO) * p
             } else {
-                T::ZERO
+                lo
             };
             if let Some(slot) = b.get_mut(j) {
-                *slot = lo + hi * p;
+                *slot = v;
             }
             j += 1;
         }
         m = m.div_ceil(2);
-        p = p * p;
+        if m > 1 {
+            p = p * p;
+        }
         level += 1;
     }
-    // the constant term's (hi, lo): each exact in its table's precision, which is T's
+    // the constant term's high word: exact in its table's precision, which is T's
     let h: T = row.first().copied().unwrap_or_default().get();
-    let l: T = row.get(1).copied().unwrap_or_default().get();
-    // renormalized (|tail| ≤ |c0|/32), so that the quotient by √z rounds at F's own scale
-    let t = l + b.first().copied().unwrap_or(T::ZERO) * d;
-    let fh = h + t;
-    (fh, t - (fh - h))
+    (h, b.first().copied().unwrap_or(T::ZERO))
 }
 
-/// (a_h + a_l)·(h + l)^(−1/2) for a double word a and a double word h + l > 0 (|l| ≪ h): with
-/// s = fl(√h) and its exact residual ρ = h + l − s², (h + l)^(−1/2) = s^(−1)(1 − ρ/(2s²)) to
-/// second order, so the result is q + (a_l·s − ½ q ρ)/h with q = fl(a_h/s). The rounding of q
-/// and the final addition are the only ones that weigh 1 (≤ 1 ulp together).
+/// (a_h + a_l)·(h + l)^(−1/2) for a renormalized double word a and h + l > 0 (l = `None` for an
+/// exact argument h, otherwise |l| ≪ h): with s = fl(√h) and its exact residual
+/// ρ = h + l − s², (h + l)^(−1/2) = s^(−1)(1 − ρ/(2s²)) to second order, so the result is
+/// q + (a_l·s − ½ q ρ)/h with q = fl(a_h/s). The rounding of q and the final addition are the
+/// only ones that weigh 1 (≤ 1 ulp together).
 #[inline(always)]
-fn mul_rsqrt_dw2<T: Real>(a: (T, T), h: T, l: T) -> T {
+fn mul_rsqrt_dw2<T: Real>(a: (T, T), h: T, l: Option<T>) -> T {
     let s = h.sqrt();
-    let (ss, se) = s.two_prod_in(s);
-    let rho = ((h - ss) - se) + l;
-    let q = a.0 / s;
+    // ρ = h − s² from Veltkamp's halves of s: h − s_h² is exact (Sterbenz), 2 s_h s_l and
+    // s_h² exact products; ρ is needed to a few bits only (it weighs ε)
+    let (sh, sl) = s.split();
+    let rho = ((h - sh * sh) - (sh + sh) * sl) - sl * sl;
+    // (an exact argument adds no zero: x + 0 is not folded)
+    let rho = if let Some(l) = l { rho + l } else { rho };
+    // the factors of the correction first, so that only q·g, a subtraction and the final
+    // addition follow the quotient
     let ih = T::ONE / h;
-    q + (a.1 * s - T::HALF * q * rho) * ih
+    let g = T::HALF * rho * ih;
+    let w = s * ih;
+    let q = a.0 / s;
+    q + (a.1 * w - q * g)
 }
 
 include!("carlson_rc_tables.rs");
