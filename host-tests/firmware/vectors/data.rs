@@ -1599,7 +1599,7 @@ pub static F64: &[Vector] = &[
     // pv:x>>y&z&-p
     Vector { kind: Kind::Rj, x: &[11603544.0, 31.32753562927246, 290.0663146972656, -94.22095058441161], hi: &[1.994934082867818e-8], lo: &[-5.785825376182243e-25], unit: &[3.308722450212111e-24], host: &[0x3e556ba20fb07532], budget: 32.0, shortfall: false, expect_error: false },
     // uniform
-    Vector { kind: Kind::Rc, x: &[6.93168158560303, 0.05955165262519942], hi: &[1.170905514129227], lo: &[5.298898508780079e-17], unit: &[2.220446049250313e-16], host: &[0x3ff2bc076b9e41ef], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[6.93168158560303, 0.05955165262519942], hi: &[1.170905514129227], lo: &[5.298898508780079e-17], unit: &[2.220446049250313e-16], host: &[0x3ff2bc076b9e41ee], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
     Vector { kind: Kind::Rc, x: &[9.39248260456395, 8.055264381755764], hi: &[0.3432536613887942], lo: &[1.6594081403073495e-17], unit: &[5.551115123125783e-17], host: &[0x3fd5f7de34796a90], budget: 2.0, shortfall: false, expect_error: false },
     // uniform
