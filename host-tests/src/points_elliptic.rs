@@ -799,6 +799,49 @@ pub fn carlson_rc<T: Real>(n: usize) -> Vec<Set<[f64; 2]>> {
     let mid = drawn(0x8308, 0..n, |_, r| {
         [rt::<T>(r.uniform(1.0, 8.0)), rt::<T>(r.uniform(1.0, 8.0))]
     });
+    // Held-out misses of a dense sweep (400,000 points a region): principal values at
+    // moderate ratios x/(−y) (the rounding of log1p and of the sum after it), −y ≪ x and
+    // y ≪ x beyond ε^−2 (the logarithmic limit; with y below the window in f32). Fixed sizes
+    // (a few thousand points: a point over 2 ulp was rare there).
+    let mut pv_dense = drawn(0x8309, 0..3000, |_, r| {
+        let ny = rt::<T>(r.log_uniform(1e-10, 1e10));
+        [rt::<T>(ny * r.log_uniform(1e-3, 1e1)), -ny]
+    });
+    // the sweep's worst points (f64, f32), exact in their precision
+    pv_dense.extend(if is_f32::<T>() {
+        [
+            [0.020606866106390953, -1.153361439704895],
+            [2117622144.0, -4751218176.0],
+        ]
+    } else {
+        [
+            [1.1175762259942466, -3.811815702580218],
+            [2.464419716588773e-7, -8.801539559228031e-7],
+        ]
+    });
+    let eps2 = T::EPS.to_f64() * T::EPS.to_f64();
+    let (lo, hi) = wide::<T>();
+    // x log-uniform in [1, max], −y/x log-uniform from ε² down to the range's end
+    let mut pv_log = drawn(0x830a, 0..2000, |_, r| {
+        let x = rt::<T>(r.log_uniform(1.0, hi));
+        let q = r.log_uniform((lo / x).max(1e-300), eps2);
+        [x, -rt::<T>(x * q)]
+    });
+    // y below the window (2^−300 / 2^−56, subnormal y included), x log-uniform from
+    // max(1, y/ε²) to the largest finite value
+    let lo_safe = T::CARLSON_LO_SAFE.to_f64();
+    let mut edge_log = drawn(0x830b, 0..2000, |_, r| {
+        let y = rt::<T>(r.log_uniform(T::MIN_POSITIVE.to_f64() * 1e-3, lo_safe));
+        [
+            rt::<T>(r.log_uniform((y / eps2).max(1.0), T::MAX.to_f64())),
+            y,
+        ]
+    });
+    // the sweep's worst f32 points of the two limits
+    if is_f32::<T>() {
+        pv_log.push([6.395540368955225e30, -4.103309302313669e-28]);
+        edge_log.push([1.591099912191943e30, 3.970069011286382e-31]);
+    }
     vec![
         set("uniform", uniform),
         set("wide", widev),
@@ -808,6 +851,9 @@ pub fn carlson_rc<T: Real>(n: usize) -> Vec<Set<[f64; 2]>> {
         pv_set("pv:wide", pv_wide),
         set("[3,7]:x<y", mid_lt),
         set("[1,8]^2", mid),
+        pv_set("pv:dense", pv_dense),
+        pv_set("pv:-y<<x", pv_log),
+        set("edge:y<<x", edge_log),
     ]
 }
 
