@@ -34,14 +34,6 @@ const SHORTFALLS: &[Shortfall] = &[
     // (the worst f64 point, [6.506, 5.045, 3.058, −2.015], keeps 0.92 ulp/κ).
     ("carlson_rj", "f32", "pv:p<0", 42.1),  // measured 42.042
     ("carlson_rj", "f64", "pv:p<0", 735.2), // measured 735.140
-    // R_C's held-out misses (dense sweep), kernel at 1cddc96: the principal value's rounded
-    // log1p plus the addition of its low part (pv:dense), and the logarithmic limit y ≪ x whose
-    // ln x − ln y and ln 2 are rounded at the coefficient's scale (f32 edge:y<<x, and the
-    // principal value −y ≪ x through it). To be removed with the kernel's fix.
-    ("carlson_rc", "f32", "pv:dense", 2.2),  // measured 2.144
-    ("carlson_rc", "f64", "pv:dense", 2.3),  // measured 2.240
-    ("carlson_rc", "f32", "pv:-y<<x", 2.1),  // measured 2.059
-    ("carlson_rc", "f32", "edge:y<<x", 2.2), // measured 2.145
 ];
 
 /// The justification of the principal-value shortfalls above, asserted: next to a zero of R_J

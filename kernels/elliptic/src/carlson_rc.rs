@@ -1,8 +1,7 @@
 //! Carlson's degenerate integral R_C (DLMF 19.2.17): for y > 0 from tabulated polynomial pieces
 //! of its closed forms (DLMF 19.2.18–19.2.19) times one compensated reciprocal root; the Cauchy
-//! principal value for y < 0 (DLMF 19.2.20) through `log1p` in double-word arithmetic.
+//! principal value for y < 0 (DLMF 19.2.20) from its logarithm in double-word arithmetic.
 use crate::carlson_common::rsqrt_parts;
-use crate::compensated::ln_dw;
 use crate::{Error, Result};
 use elastica_real::{Dd, Format, Real};
 
@@ -34,9 +33,11 @@ use elastica_real::{Dd, Format, Real};
 /// carries up to 1.5 roundings).
 /// Arguments with y or x outside 2^(±300) (`f64`) / 2^(±56) (`f32`) are scaled by an exact
 /// power of 4, or, for ratios beyond ε^∓2, take the limits (π/2 − √(x/y))/√y and
-/// (ln 2 + ½ ln(x/y))/√x. For y < 0 the
-/// principal value R_C(x, y) = artanh(√(x/(x−y)))/√(x−y) = ½ ln_1p(w)/√(x−y),
-/// w = 2√x(√x + √(x−y))/(−y) (DLMF 19.2.20), in double word.
+/// (ln 2 + ½ ln(x/y))/√x (its coefficient a double word). For y < 0 the principal value
+/// R_C(x, y) = artanh(√(x/(x−y)))/√(x−y) = ½ ln(1 + w)/√(x−y), w = 2√x(√x + √(x−y))/(−y)
+/// (DLMF 19.2.20), with w, ln(1 + w) (a reduction to f ∈ [1/√2, √2) and the artanh series)
+/// and (x − y)^(−1/2) as double words, so that the final addition is the one rounding of
+/// weight 1; for −y ≤ ε²x the limit (ln 2 + ½ ln(x/−y))/√x, for x ≤ ε²(−y) the limit √x/(−y).
 ///
 /// Accuracy: the `carlson_rc` rows of `docs/accuracy.md` (host-tests `elliptic_carlson`,
 /// against the MPFR closed form; budget 2 ulp, principal values included).
@@ -96,6 +97,10 @@ fn rc_neg<T: Real>(x: T, y: T) -> T {
     if x == T::ZERO {
         return T::ZERO;
     }
+    if -y <= x * (T::EPS * T::EPS) {
+        // −y ≪ x: the limit of R_C(x, |y|) (artanh q = ½ ln(4x/−y) + O(−y/x))
+        return rc_log_limit(x, -y);
+    }
     if let Some(v) = rc_neg_dw(x, y) {
         return v;
     }
@@ -106,10 +111,11 @@ fn rc_neg<T: Real>(x: T, y: T) -> T {
 /// The principal value R_C(x, y), x > 0 > y, with the roundings of its pieces removed:
 /// R_C(x, y) = (x − y)^(−1/2) artanh(√(x/(x − y))) = ½ ln(1 + w) / √(x − y) with
 /// w = 2√x (√x + √(x − y)) / (−y) (DLMF 19.2.20; (√x + √(x−y))² = −y (1 + w)).
-/// x − y, the square roots, w and (x − y)^(−1/2) are formed as double words, so the only
-/// roundings that reach the result are those of `ln_1p` and of the final product (the
-/// plain form √(x/(x−y))·R_C(x−y, −y) adds the roundings of the quotient and its root). The arguments are first scaled by
-/// an exact power of 4 that puts −y or x near 1 (R_C(4^j x, 4^j y) = 2^−j R_C(x, y));
+/// x − y, the square roots, w, ln(1 + w) ([`ln_1p_dw`]) and (x − y)^(−1/2) are formed as
+/// double words, so the only rounding of weight 1 that reaches the result is the final
+/// addition (the plain form √(x/(x−y))·R_C(x−y, −y) adds the roundings of the quotient and its
+/// root). The arguments are first scaled by an exact power of 4 that puts −y or x near 1
+/// (R_C(4^j x, 4^j y) = 2^−j R_C(x, y));
 /// `None` where that leaves x or −y outside [2^(−emax/2), 2^(emax/2)] (the caller's plain
 /// form then applies). For x ≤ ε²·(−y) the limit √x/(−y) (relative error below ε²).
 #[inline]
@@ -144,18 +150,58 @@ fn rc_neg_dw<T: Real>(x: T, y: T) -> Option<T> {
     let wh = p2h / ys;
     let (q, qe) = wh.two_prod(ys);
     let wl = (((p2h - q) - qe) + p2l) / ys;
-    // ln(1 + wh + wl) = ln_1p(wh) + wl/(1 + wh)
-    let l = wh.ln_1p() + wl / (T::ONE + wh);
-    // (x − y)^(−1/2) = r (1 + c − xe/(2 xm))
+    // ln(1 + w) as a double word, (x − y)^(−1/2) = r (1 + c − xe/(2 xm))
+    let (lh, ll) = ln_1p_dw(wh, wl);
     let (r, c) = rsqrt_parts(xm);
-    let (h, hl) = r.two_prod(l);
-    let v = T::HALF * (h + (hl + h * (c - xe / (xm + xm))));
+    let (h, hl) = r.two_prod(lh);
+    let v = T::HALF * (h + (hl + (r * ll + h * (c - xe / (xm + xm)))));
     let v = if j == 0 { v } else { v.scalbn(-j) };
     if v.is_finite() {
         Some(v)
     } else {
         None
     }
+}
+
+/// ln(1 + a_h + a_l) as a double word (h, l), for a_h ≥ 0 finite and |a_l| ≤ ulp(a_h):
+/// 1 + a = S + t (S = fl(1 + a_h), t its exact remainder plus a_l), S = f·2^e with
+/// f ∈ [1/√2, √2), and ln(1 + a) = e·ln 2 + 2 artanh(u) + ln(1 + t/S), u = (f − 1)/(f + 1)
+/// (f − 1 exact, |u| ≤ 0.172) as a double word; 2 artanh(u) = 2u + 2u³ Σ_{k<11} u^(2k)/(2k+3)
+/// (truncation below 2^−57 relative), ln(1 + δ) = δ − δ²/2 (|δ| ≤ ε). Every term but the
+/// exact e·ln2_hi and 2u_h weighs below 1/50 of the result, so h + l is ln(1 + a) to a few
+/// units of ε² relative (a rounded `ln_1p` plus one addition would cost up to 1.5 ulp).
+#[inline]
+fn ln_1p_dw<T: Real>(ah: T, al: T) -> (T, T) {
+    let (s, se) = T::ONE.two_sum(ah);
+    let t = se + al;
+    let (mut f, mut e) = s.frexp();
+    if f < T::c(core::f64::consts::FRAC_1_SQRT_2) {
+        f = f + f;
+        e -= 1;
+    }
+    // u = n/(f + 1) with n = f − 1 exact (Sterbenz), as uh + ul
+    let n = f - T::ONE;
+    let (dh, dl) = f.two_sum(T::ONE);
+    let uh = n / dh;
+    let (p, pe) = uh.two_prod(dh);
+    let ul = (((n - p) - pe) - uh * dl) / dh;
+    let u2 = uh * uh;
+    // Σ_{k=0}^{10} u^(2k)/(2k+3) by Horner (fixed bound)
+    let mut q = T::c(1.0 / 23.0);
+    let mut k = 10;
+    while k > 0 {
+        k -= 1;
+        q = T::c(1.0 / (2 * k + 3) as f64) + u2 * q;
+    }
+    let tail = uh * u2 * q;
+    // ln(1 + δ), δ = t/S
+    let d = t / s;
+    let d = d - T::HALF * d * d;
+    let ef = T::from_i32(e);
+    let (h0, h0e) = (ef * T::LN_2_HI).two_sum(uh + uh);
+    let lo = h0e + (((ul + ul) + (tail + tail)) + (ef * T::LN_2_LO + d));
+    let h = h0 + lo;
+    (h, lo - (h - h0))
 }
 
 /// R_C(x, y) for y > 0, x ≥ 0: [`rc_pos_in`] where y lies in the window where its error-free
@@ -176,9 +222,9 @@ fn in_window<T: Real>(x: T, y: T) -> bool {
 }
 
 /// R_C(x, y), y > 0, outside [`rc_pos`]'s window. Ratios beyond ε^−2 take the limits (relative
-/// error below ε²): x ≪ y: (π/2 − √(x/y))/√y; y ≪ x: (ln 2 + ½ ln(x/y))/√x (both logarithms
-/// split, [`ln_dw`]). Otherwise the arguments are scaled by an exact power of 4 into the window
-/// (R_C(4^j x, 4^j y) = 2^−j R_C(x, y)).
+/// error below ε²): x ≪ y: (π/2 − √(x/y))/√y; y ≪ x: (ln 2 + ½ ln(x/y))/√x
+/// ([`rc_log_limit`], its coefficient a double word). Otherwise the arguments are scaled by an
+/// exact power of 4 into the window (R_C(4^j x, 4^j y) = 2^−j R_C(x, y)).
 #[cold]
 #[inline(never)]
 fn rc_pos_edge<T: Real>(x: T, y: T) -> T {
@@ -190,14 +236,39 @@ fn rc_pos_edge<T: Real>(x: T, y: T) -> T {
         return mul_rsqrt_scaled((p0, p1 - v), y);
     }
     if y <= x * tiny {
-        let (lx, lxl) = ln_dw(x);
-        let (ly, lyl) = ln_dw(y);
-        let a = T::HALF * (lx - ly) + (T::HALF * (lxl - lyl) + T::LN_2);
-        return mul_rsqrt_scaled((a, T::ZERO), x);
+        return rc_log_limit(x, y);
     }
     let hi = if x > y { x } else { y };
     let j = hi.frexp().1.div_euclid(2);
     rc_pos_in(x.scalbn(-2 * j), y.scalbn(-2 * j)).scalbn(-j)
+}
+
+/// The limit R_C(x, ±y) = (ln 2 + ½ ln(x/y))·x^(−1/2) for 0 < y ≤ ε²·x (relative error
+/// below ε²; the principal value R_C(x, −y) has the same limit): with x = f_x·2^(e_x),
+/// y = f_y·2^(e_y), f ∈ [1/√2, √2), the coefficient is
+/// ½(e_x − e_y + 2)·ln 2 + ½(ln f_x − ln f_y), its first term a double word (k·ln2_hi by an
+/// error-free product, plus k·ln2_lo), so that neither the difference of the two logarithms nor
+/// ln 2 is rounded at the coefficient's scale; the second is below ln 2 in magnitude beside a
+/// coefficient above 16. Then one compensated reciprocal root ([`mul_rsqrt_scaled`]): the
+/// final addition is the one rounding of weight 1.
+#[inline]
+fn rc_log_limit<T: Real>(x: T, y: T) -> T {
+    let fe = |v: T| {
+        let (f, e) = v.frexp();
+        if f < T::c(core::f64::consts::FRAC_1_SQRT_2) {
+            (f + f, e - 1)
+        } else {
+            (f, e)
+        }
+    };
+    let (fx, ex) = fe(x);
+    let (fy, ey) = fe(y);
+    let k = T::from_i32(ex - ey + 2);
+    let (ph, pl) = k.two_prod(T::LN_2_HI);
+    let lo = pl + (k * T::LN_2_LO + (fx.ln() - fy.ln()));
+    let h = ph + lo;
+    let a = (T::HALF * h, T::HALF * (lo - (h - ph)));
+    mul_rsqrt_scaled(a, x)
 }
 
 /// a·z^(−1/2) for a double word a and any finite z > 0 ([`mul_rsqrt_dw`] after an exact
