@@ -637,7 +637,7 @@ pub static F32: &[Vector] = &[
     // x~y
     Vector { kind: Kind::Rc, x: &[25.95955467224121, 25.96236228942871], hi: &[0.19626177617417886], lo: &[9.469148196095284e-18], unit: &[1.4901161193847656e-8], host: &[0x3e48f8d9], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
-    Vector { kind: Kind::Rc, x: &[6.203882694244385, -6.049596309661865], hi: &[0.25433685014412705], lo: &[1.4587392006752678e-17], unit: &[2.9802322387695313e-8], host: &[0x3e823870], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[6.203882694244385, -6.049596309661865], hi: &[0.25433685014412705], lo: &[1.4587392006752678e-17], unit: &[2.9802322387695313e-8], host: &[0x3e823871], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
     Vector { kind: Kind::Rc, x: &[7.808135509490967, -3.115783214569092], hi: &[0.3751606209683604], lo: &[-1.0238541108475511e-18], unit: &[2.9802322387695313e-8], host: &[0x3ec0150e], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
@@ -645,13 +645,13 @@ pub static F32: &[Vector] = &[
     // pv:y<0
     Vector { kind: Kind::Rc, x: &[3.007138729095459, -0.6685629487037659], hi: &[0.780509289534452], lo: &[-9.127930956523647e-18], unit: &[5.960464477539063e-8], host: &[0x3f47cf75], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rc, x: &[5.078093657716647e22, -7.257109538716579e34], hi: &[3.1051792465067937e-24], lo: &[-7.388687763260839e-41], unit: &[1.9721522630525295e-31], host: &[0x1870406a], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[5.078093657716647e22, -7.257109538716579e34], hi: &[3.1051792465067937e-24], lo: &[-7.388687763260839e-41], unit: &[1.9721522630525295e-31], host: &[0x18704069], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
     Vector { kind: Kind::Rc, x: &[57698.92578125, -3.574486995378477e34], hi: &[6.720013452947538e-33], lo: &[-1.7062514532115962e-49], unit: &[7.346839692639297e-40], host: &[0xa0b91b8], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
     Vector { kind: Kind::Rc, x: &[1.075045157595775e18, -1.8461857843677412e34], hi: &[5.616140331831278e-26], lo: &[4.046222615973412e-42], unit: &[6.162975822039155e-33], host: &[0x158b0c85], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
-    Vector { kind: Kind::Rc, x: &[5.040920586907305e-5, -5.145462269594499e-31], hi: &[4312.215676597379], lo: &[2.078594473723391e-13], unit: &[0.00048828125], host: &[0x4586c1b9], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[5.040920586907305e-5, -5.145462269594499e-31], hi: &[4312.215676597379], lo: &[2.078594473723391e-13], unit: &[0.00048828125], host: &[0x4586c1ba], budget: 2.0, shortfall: false, expect_error: false },
     // [3&7]:x<y
     Vector { kind: Kind::Rc, x: &[4.615649223327637, 5.775442600250244], hi: &[0.43146916433763716], lo: &[1.0851199449872286e-17], unit: &[2.9802322387695313e-8], host: &[0x3edce987], budget: 2.0, shortfall: false, expect_error: false },
     // [3&7]:x<y
@@ -1377,7 +1377,7 @@ pub static F64: &[Vector] = &[
     // pv:n*sin2>1
     Vector { kind: Kind::Piinc, x: &[8.47967835505661, -1.3457992474675198, -0.6066285243792282], hi: &[-0.06874243689643222], lo: &[-3.0557686720830765e-18], unit: &[1.3877787807814457e-17], host: &[0xbfb1991ab6514900], budget: 32.0, shortfall: false, expect_error: false },
     // pv:n*sin2>1
-    Vector { kind: Kind::Piinc, x: &[47.1983506253455, 1.0578676295357323, -0.3836284810344974], hi: &[0.016125423246823017], lo: &[-3.864947465983804e-19], unit: &[3.469446951953614e-18], host: &[0x3f90832ed5eac3eb], budget: 32.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Piinc, x: &[47.1983506253455, 1.0578676295357323, -0.3836284810344974], hi: &[0.016125423246823017], lo: &[-3.864947465983804e-19], unit: &[3.469446951953614e-18], host: &[0x3f90832ed5eac3ea], budget: 32.0, shortfall: false, expect_error: false },
     // pv:large_phi
     Vector { kind: Kind::Piinc, x: &[84.97178436857772, 130.25443882366847, 0.613986878859383], hi: &[-0.6599392183740143], lo: &[-1.8765567717779777e-17], unit: &[1.1102230246251565e-16], host: &[0xbfe51e38da087448], budget: 32.0, shortfall: false, expect_error: false },
     // pv:large_phi
@@ -1637,7 +1637,7 @@ pub static F64: &[Vector] = &[
     // pv:y<0
     Vector { kind: Kind::Rc, x: &[1.056179900943206, -2.0316613602042883], hi: &[0.3811670134111071], lo: &[2.4921943230861674e-17], unit: &[5.551115123125783e-17], host: &[0x3fd8650a543a8a6b], budget: 2.0, shortfall: false, expect_error: false },
     // pv:y<0
-    Vector { kind: Kind::Rc, x: &[3.0071388140439503, -0.6685629546405923], hi: &[0.7805092844539367], lo: &[-4.470594635435098e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe8f9ee9b5e8753], budget: 2.0, shortfall: false, expect_error: false },
+    Vector { kind: Kind::Rc, x: &[3.0071388140439503, -0.6685629546405923], hi: &[0.7805092844539367], lo: &[-4.470594635435098e-17], unit: &[1.1102230246251565e-16], host: &[0x3fe8f9ee9b5e8754], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
     Vector { kind: Kind::Rc, x: &[1.2597254342466886e184, -4.5169004217710353e282], hi: &[2.484834296217907e-191], lo: &[5.8899120353905304e-208], unit: &[3.11474842221799e-207], host: &[0x185c579f285ae8ad], budget: 2.0, shortfall: false, expect_error: false },
     // pv:wide
