@@ -68,6 +68,7 @@ fn real<T: Real>() {
         Real::cos(x),
         Real::sin_cos(x)
     );
+    keep!(elastica_real::sin_cos_half_pi(x));
     keep!(
         Real::tan(x),
         Real::asin(x),

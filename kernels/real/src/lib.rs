@@ -30,7 +30,7 @@ use num_traits::float::FloatCore;
 pub mod dd;
 mod precision;
 pub mod trig_f32;
-pub mod trig_half_pi;
+mod trig_half_pi;
 
 pub use dd::Dd;
 pub use precision::{Format, Precision};

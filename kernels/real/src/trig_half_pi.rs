@@ -1,43 +1,4 @@
-//! sin x and cos x together for |x| ≤ π/2 (the amplitude range of the Legendre elliptic
-//! integrals): for `f32` without the general argument reduction of [`crate::trig_f32`] and
-//! with a cheaper cosine; for `f64` libm's `sincos` (libm's own reduction is already short
-//! there, and on the host its latency measured below this kernel's in `f64`).
-//!
-//! # Method (`f32`)
-//! 1. a = |x|. For a > π/4 the complement r = π/2 − a, with π/2 = P0 + P1 + P2 (the format's
-//!    π/2 to about 3p bits): P0 − a is exact (Sterbenz: P0/2 ≤ a ≤ 2 P0 for a ∈ [π/4, 3π/4]),
-//!    rh = fl((P0 − a) + P1), and rl = (P1 − (rh − (P0 − a))) + P2 its exact rounding error
-//!    (Fast2Sum, |P0 − a| ≥ |P1| or P0 − a = 0) plus the tail, so rh + rl = π/2 − a to about
-//!    2^−(3p−2) absolute. Otherwise r = a, rl = 0.
-//! 2. On |r| ≤ π/4 (z = rh²), with polynomials fitted here (mpmath `chebyfit` at 60 digits
-//!    on z ∈ [0, (π/4)²], the coefficients then rounded to `f32`; error = the maximum over
-//!    2000 points of the rounded polynomial against mpmath, relative to the function), both
-//!    by Estrin's scheme:
-//!    - sin r ≈ rh + (rh·z·S(z) + rl·(1 − z/2)), S of degree 3: relative error 2^−28.1;
-//!    - cos r ≈ w + (((1 − w) − z/2) + (z²·C(z) − rh·rl)) with w = 1 − z/2 (its rounding
-//!      recovered by the bracket, exact by Sterbenz), C of degree 2: relative error 2^−30.2.
-//! 3. sin x = ±cos r, cos x = sin r for a > π/4 (sin x = ±sin r, cos x = cos r otherwise),
-//!    the sign of sin x that of x; the swap and the sign are exact products with 0, 1 and
-//!    ±1 (selections of constants, no branch on the result).
-//!
-//! The last addition of each result rounds once (½ ulp); what is added to it is at most
-//! 0.11 |sin r| resp. 0.31 |cos r| (before the compensation of 1 − z/2) and carries a few
-//! roundings of its own, so both results stay within 1 ulp. Measured against MPFR by the
-//! host test `trig_half_pi` (`cargo test -p host-tests --release --test trig_half_pi`):
-//! uniform on [−π/2, π/2], next to the seam π/4, next to ±π/2 and small |x|, in `f32` and
-//! `f64`; the test asserts ≤ 1 ulp and prints the figures (the `sin_cos_half_pi` rows of
-//! `docs/accuracy.md`).
-//!
-//! Domain: finite |x| ≤ π/2 (and up to 3π/4 with the same accuracy, where cos x < 0). NaN
-//! gives NaN; other inputs give finite values without meaning (the callers reduce first).
-//!
-//! ```
-//! use elastica_real::sin_cos_half_pi;
-//! let (s, c) = sin_cos_half_pi(1.2f64);
-//! assert_eq!((s, c), libm::sincos(1.2));
-//! let (s, c) = sin_cos_half_pi(-0.3f32);
-//! assert!((s + 0.295_520_2).abs() <= 3e-8 && (c - 0.955_336_5).abs() <= 6e-8);
-//! ```
+//! sin and cos on |x| ≤ π/2 for the Legendre amplitudes: [`sin_cos_half_pi`].
 use crate::{Format, Real};
 
 /// π/2 − P0 − P1 for `f32` (P0 = fl32(π/2), P1 = `FRAC_PI_2_LO` of `f32`), an `f32` value.
@@ -76,7 +37,46 @@ fn estrin<T: Real, const N: usize>(c: &[f64; N], z: T) -> T {
     lo + hi * (z2 * z2)
 }
 
-/// (sin x, cos x) for finite |x| ≤ π/2 (see the module documentation: method, ≤ 1 ulp each).
+/// sin x and cos x together for |x| ≤ π/2 (the amplitude range of the Legendre elliptic
+/// integrals): for `f32` without the general argument reduction of [`crate::trig_f32`] and
+/// with a cheaper cosine; for `f64` libm's `sincos` (libm's own reduction is already short
+/// there, and on the host its latency measured below this kernel's in `f64`).
+///
+/// # Method (`f32`)
+/// 1. a = |x|. For a > π/4 the complement r = π/2 − a, with π/2 = P0 + P1 + P2 (the format's
+///    π/2 to about 3p bits): P0 − a is exact (Sterbenz: P0/2 ≤ a ≤ 2 P0 for a ∈ [π/4, 3π/4]),
+///    rh = fl((P0 − a) + P1), and rl = (P1 − (rh − (P0 − a))) + P2 its exact rounding error
+///    (Fast2Sum, |P0 − a| ≥ |P1| or P0 − a = 0) plus the tail, so rh + rl = π/2 − a to about
+///    2^−(3p−2) absolute. Otherwise r = a, rl = 0.
+/// 2. On |r| ≤ π/4 (z = rh²), with polynomials fitted here (mpmath `chebyfit` at 60 digits
+///    on z ∈ [0, (π/4)²], the coefficients then rounded to `f32`; error = the maximum over
+///    2000 points of the rounded polynomial against mpmath, relative to the function), both
+///    by Estrin's scheme:
+///    - sin r ≈ rh + (rh·z·S(z) + rl·(1 − z/2)), S of degree 3: relative error 2^−28.1;
+///    - cos r ≈ w + (((1 − w) − z/2) + (z²·C(z) − rh·rl)) with w = 1 − z/2 (its rounding
+///      recovered by the bracket, exact by Sterbenz), C of degree 2: relative error 2^−30.2.
+/// 3. sin x = ±cos r, cos x = sin r for a > π/4 (sin x = ±sin r, cos x = cos r otherwise),
+///    the sign of sin x that of x; the swap and the sign are exact products with 0, 1 and
+///    ±1 (selections of constants, no branch on the result).
+///
+/// The last addition of each result rounds once (½ ulp); what is added to it is at most
+/// 0.11 |sin r| resp. 0.31 |cos r| (before the compensation of 1 − z/2) and carries a few
+/// roundings of its own, so both results stay within 1 ulp. Measured against MPFR by the
+/// host test `trig_half_pi` (`cargo test -p host-tests --release --test trig_half_pi`):
+/// uniform on [−π/2, π/2], next to the seam π/4, next to ±π/2 and small |x|, in `f32` and
+/// `f64`; the test asserts ≤ 1 ulp and prints the figures (the `sin_cos_half_pi` rows of
+/// `docs/accuracy.md`).
+///
+/// Domain: finite |x| ≤ π/2 (and up to 3π/4 with the same accuracy, where cos x < 0). NaN
+/// gives NaN; other inputs give finite values without meaning (the callers reduce first).
+///
+/// ```
+/// use elastica_real::sin_cos_half_pi;
+/// let (s, c) = sin_cos_half_pi(1.2f64);
+/// assert_eq!((s, c), libm::sincos(1.2));
+/// let (s, c) = sin_cos_half_pi(-0.3f32);
+/// assert!((s + 0.295_520_2).abs() <= 3e-8 && (c - 0.955_336_5).abs() <= 6e-8);
+/// ```
 #[inline(always)]
 pub fn sin_cos_half_pi<T: Real>(x: T) -> (T, T) {
     if T::FORMAT == Format::Binary64 {
