@@ -186,13 +186,21 @@ fn ln_1p_dw<T: Real>(ah: T, al: T) -> (T, T) {
     let (p, pe) = uh.two_prod(dh);
     let ul = (((n - p) - pe) - uh * dl) / dh;
     let u2 = uh * uh;
-    // Σ_{k=0}^{10} u^(2k)/(2k+3) by Horner (fixed bound)
-    let mut q = T::c(1.0 / 23.0);
-    let mut k = 10;
-    while k > 0 {
-        k -= 1;
-        q = T::c(1.0 / (2 * k + 3) as f64) + u2 * q;
-    }
+    // Σ_{k=0}^{10} u^(2k)/(2k+3) by Horner, written out: each coefficient a literal folded at
+    // compile time (a loop over k computed 1/(2k+3) in f64 and converted it at run time where
+    // the loop is not unrolled, soft-float f64 on a Cortex-M4F)
+    let c = |k: f64| T::c(1.0 / (2.0 * k + 3.0));
+    let q = c(10.0);
+    let q = c(9.0) + u2 * q;
+    let q = c(8.0) + u2 * q;
+    let q = c(7.0) + u2 * q;
+    let q = c(6.0) + u2 * q;
+    let q = c(5.0) + u2 * q;
+    let q = c(4.0) + u2 * q;
+    let q = c(3.0) + u2 * q;
+    let q = c(2.0) + u2 * q;
+    let q = c(1.0) + u2 * q;
+    let q = c(0.0) + u2 * q;
     let tail = uh * u2 * q;
     // ln(1 + δ), δ = t/S
     let d = t / s;
