@@ -2,6 +2,7 @@
 //! of its closed forms (DLMF 19.2.18–19.2.19) times one compensated reciprocal root; the Cauchy
 //! principal value for y < 0 (DLMF 19.2.20) from its logarithm in double-word arithmetic.
 use crate::carlson_common::rsqrt_parts;
+use crate::compensated::frexp_sqrt2;
 use crate::{Error, Result};
 use elastica_real::{Dd, Format, Real};
 
@@ -174,11 +175,7 @@ fn rc_neg_dw<T: Real>(x: T, y: T) -> Option<T> {
 fn ln_1p_dw<T: Real>(ah: T, al: T) -> (T, T) {
     let (s, se) = T::ONE.two_sum(ah);
     let t = se + al;
-    let (mut f, mut e) = s.frexp();
-    if f < T::c(core::f64::consts::FRAC_1_SQRT_2) {
-        f = f + f;
-        e -= 1;
-    }
+    let (f, e) = frexp_sqrt2(s);
     // u = n/(f + 1) with n = f − 1 exact (Sterbenz), as uh + ul
     let n = f - T::ONE;
     let (dh, dl) = f.two_sum(T::ONE);
@@ -261,16 +258,8 @@ fn rc_pos_edge<T: Real>(x: T, y: T) -> T {
 /// final addition is the one rounding of weight 1.
 #[inline]
 fn rc_log_limit<T: Real>(x: T, y: T) -> T {
-    let fe = |v: T| {
-        let (f, e) = v.frexp();
-        if f < T::c(core::f64::consts::FRAC_1_SQRT_2) {
-            (f + f, e - 1)
-        } else {
-            (f, e)
-        }
-    };
-    let (fx, ex) = fe(x);
-    let (fy, ey) = fe(y);
+    let (fx, ex) = frexp_sqrt2(x);
+    let (fy, ey) = frexp_sqrt2(y);
     let k = T::from_i32(ex - ey + 2);
     let (ph, pl) = k.two_prod(T::LN_2_HI);
     let lo = pl + (k * T::LN_2_LO + (fx.ln() - fy.ln()));

@@ -11,16 +11,24 @@ pub(crate) fn half_pi_plus<T: Real>(d: T) -> T {
     T::FRAC_PI_2 + (T::FRAC_PI_2_LO + d)
 }
 
+/// x = f·2^e with f ∈ [1/√2, √2) for finite x > 0 (exact: frexp's mantissa, doubled below
+/// 1/√2), the reduction of the logarithms here and in `carlson_rc` (|ln f| ≤ ½ ln 2).
+#[inline(always)]
+pub(crate) fn frexp_sqrt2<T: Real>(x: T) -> (T, i32) {
+    let (f, e) = x.frexp();
+    if f < T::c(core::f64::consts::FRAC_1_SQRT_2) {
+        (f + f, e - 1)
+    } else {
+        (f, e)
+    }
+}
+
 /// ln x for finite x > 0 as (hi, lo): hi = e·ln2_hi exact (ln2_hi with trailing zeros, fdlibm's
 /// split), lo = e·ln2_lo + ln f with x = f·2^e, f ∈ [1/√2, √2) (|ln f| ≤ 0.35, so the rounding
 /// of ln is ~2^-p of lo, not of ln x).
 #[inline]
 pub(crate) fn ln_dw<T: Real>(x: T) -> (T, T) {
-    let (mut f, mut e) = x.frexp();
-    if f < T::c(core::f64::consts::FRAC_1_SQRT_2) {
-        f = f + f;
-        e -= 1;
-    }
+    let (f, e) = frexp_sqrt2(x);
     let ef = T::from_i32(e);
     (ef * T::LN_2_HI, ef * T::LN_2_LO + f.ln())
 }
