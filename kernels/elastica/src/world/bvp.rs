@@ -36,9 +36,13 @@
 //!   forward-difference error, ≈ 3e-3, is above the weak singular values of nearly straight
 //!   rods, where the f32 solve then stalls). A clamped Jacobian costs 3 rods (f64) or 6 (f32).
 //! - **Broyden's** rank-one secant update after every step (accepted or not; no rod
-//!   construction) keeps J current while the iteration converges fast; a fresh difference
-//!   Jacobian is taken when a step with an updated J is rejected or when |r| falls by less
-//!   than 4 in a step (the secant model is then outside its superlinear range).
+//!   construction) keeps J current while the iteration converges fast. After an accepted
+//!   step the secant and the three exact directions at the new point are imposed together
+//!   (the exact directions taken ⟂ the step), so that neither undoes the other. A fresh
+//!   difference Jacobian is taken when a step with an updated J is rejected (the radius then
+//!   kept: the model is blamed, not the radius) or when |r| falls by less than 4 in a step
+//!   inside the trust region (the secant model is then outside its superlinear range; a step
+//!   cut at the region's edge is slow because of the radius).
 //! - **Steps.** The Newton step J δ = −r by Householder QR (J's conditioning, not JᵀJ's). Two
 //!   globalizations: Powell's *dogleg* in a trust region Δ (the full Newton step whenever it
 //!   fits, else the dogleg path to the Cauchy point; Δ halved after a poor step, doubled after
@@ -49,7 +53,9 @@
 //!   iterations), ÷10 after a good step, ×4 after a rejection, capped at Δ) for warm starts and
 //!   continuation steps, which then stay near their start where J is nearly singular (the
 //!   axial force of a nearly straight rod hardly moves its tip: the dogleg's full step there
-//!   can jump to another point of that family).
+//!   can jump to another point of that family). The first radius Δ is 2 max(1, |x|), and
+//!   ½ max(1, |x|) from a warm start or a guess of loads (a longer first move is no local
+//!   correction there, and each rejection costs a difference Jacobian).
 //!
 //! The iteration stops at the metric ≤ `tol` (default max(ε^(3/4), 256 ε): 1.8e-12 in f64,
 //! 3.0e-5 in f32).

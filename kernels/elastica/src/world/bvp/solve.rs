@@ -87,8 +87,12 @@ enum Step {
     /// rough start; it may move far along a nearly singular direction).
     Dogleg,
     /// Levenberg–Marquardt with damping μ from 1e-10 |J|², ÷10 after a good step, ×4 after a
-    /// rejected one (stays near its start along nearly singular directions: warm starts).
+    /// rejected one (stays near its start along nearly singular directions: continuation
+    /// steps).
     Damped,
+    /// `Damped` from a start the caller puts near the solution (a warm start or a guess of
+    /// loads): the first trust radius ½ max(1, |x|) instead of 2 max(1, |x|).
+    DampedNear,
 }
 
 /// Central differences (step ε^(1/3)) where the working precision is too coarse for forward
@@ -331,18 +335,59 @@ impl<T: Real> Problem<T> {
     ///
     /// with Δr = r(L) − r0 and the Darboux vector Ω = M/K0 + (M·t)(1/K3 − 1/K0) t (ERRATA
     /// B20). In residual coordinates δω = J_l⁻¹(ω) δθ (the inverse left Jacobian of SO(3) at
-    /// the residual rotation ω). The update J ← J + Σ (b_i − J q_i) q_iᵀ over the
-    /// orthonormalized directions q_i (b_i their images) makes J exact along them at no rod
-    /// construction; directions shorter than 1e-3 of their input are dropped (F = 0, or
-    /// F ∥ t0 ∥ M0, where they vanish).
-    fn exact_directions(&self, j: &mut M6<T>, pt: &Point<T>) {
+    /// the residual rotation ω); directions shorter than 1e-3 of their input are dropped
+    /// (F = 0, or F ∥ t0 ∥ M0, where they vanish).
+    ///
+    /// After an accepted step d with residual change Δr (`secant`), Broyden's secant
+    /// J d = Δr and the exact directions hold together: the set is u = d/|d| (image Δr/|d|)
+    /// and the q_i taken ⟂ u and orthonormalized, their images b_i corrected by the same
+    /// combinations of Δr/|d| (q_i below 0.1 after that are dropped: nearly along d). The
+    /// update J ← J + Σ (c_k − J u_k) u_kᵀ over that orthonormal set makes J reproduce every
+    /// c_k at no rod construction. Applied one after the other instead, each would undo part
+    /// of the other where d is not ⟂ the q_i: the exact directions broke the secant and warm
+    /// starts fell back to linear convergence.
+    fn secant_and_exact(&self, j: &mut M6<T>, pt: &Point<T>, secant: Option<(&V6<T>, &V6<T>)>) {
         let (qs, bs, nq) = self.exact_pairs(pt);
+        let mut us = [[T::ZERO; 6]; 4];
+        let mut cs = [[T::ZERO; 6]; 4];
+        let mut nu = 0usize;
+        if let (Some((d, dr)), Some(u0), Some(c0)) = (secant, us.first_mut(), cs.first_mut()) {
+            let dn = norm2(d).sqrt();
+            if dn > T::ZERO {
+                *u0 = d.map(|v| v / dn);
+                *c0 = dr.map(|v| v / dn);
+                nu = 1;
+            }
+        }
         for (q, b) in qs.iter().zip(bs.iter()).take(nq) {
-            let jq = mat_vec(j, q);
-            for ((row, &bi), &jqi) in j.iter_mut().zip(b.iter()).zip(jq.iter()) {
-                let c = bi - jqi;
-                for (e, &qe) in row.iter_mut().zip(q.iter()) {
-                    *e = *e + c * qe;
+            let (mut q, mut b) = (*q, *b);
+            for (u, cu) in us.iter().zip(cs.iter()).take(nu) {
+                let p = q
+                    .iter()
+                    .zip(u.iter())
+                    .fold(T::ZERO, |a, (&x, &y)| a + x * y);
+                for ((qe, be), (&ue, &ce)) in
+                    q.iter_mut().zip(b.iter_mut()).zip(u.iter().zip(cu.iter()))
+                {
+                    *qe = *qe - p * ue;
+                    *be = *be - p * ce;
+                }
+            }
+            let nn = norm2(&q).sqrt();
+            if nn > T::c(0.1) {
+                if let (Some(u), Some(cu)) = (us.get_mut(nu), cs.get_mut(nu)) {
+                    *u = q.map(|v| v / nn);
+                    *cu = b.map(|v| v / nn);
+                    nu += 1;
+                }
+            }
+        }
+        for (u, cu) in us.iter().zip(cs.iter()).take(nu) {
+            let ju = mat_vec(j, u);
+            for ((row, &ci), &jui) in j.iter_mut().zip(cu.iter()).zip(ju.iter()) {
+                let c = ci - jui;
+                for (e, &ue) in row.iter_mut().zip(u.iter()) {
+                    *e = *e + c * ue;
                 }
             }
         }
@@ -482,7 +527,14 @@ impl<T: Real> Problem<T> {
             },
         };
         let mut best = start;
-        let mut delta = T::TWO * norm2(&pt.x).sqrt().max(T::ONE);
+        // the first trust radius: 2 max(1, |x|), and ½ max(1, |x|) from a start near the
+        // solution (warm starts, guesses: a longer first move is no local correction there,
+        // and each of its rejections costs a difference Jacobian)
+        let radius = match step {
+            Step::Dogleg | Step::Damped => T::TWO,
+            Step::DampedNear => T::HALF,
+        };
+        let mut delta = radius * norm2(&pt.x).sqrt().max(T::ONE);
         let scale0 = super::linalg::max_col2(&j).max(T::EPS);
         let mut mu = T::c(1e-10) * scale0;
         for _ in 0..max_it {
@@ -498,7 +550,7 @@ impl<T: Real> Problem<T> {
             }
             c.iterations = c.iterations.saturating_add(1);
             let used_fresh = fresh;
-            let d = if step == Step::Damped {
+            let d = if step != Step::Dogleg {
                 let mut d = [T::ZERO; 6];
                 for _ in 0..4 {
                     if let Some(x) = super::linalg::lm_step(&j, &pt.r, n, mu) {
@@ -517,6 +569,9 @@ impl<T: Real> Problem<T> {
                 dogleg(&j, &pt.r, n, delta)
             };
             let dn = norm2(&d).sqrt();
+            // the step reaches the trust region's edge: slow progress is then the radius's,
+            // not the model's
+            let at_edge = dn >= T::c(0.999) * delta;
             let mut accepted = false;
             if dn > T::ZERO {
                 let x: V6<T> = core::array::from_fn(|i| vg(&pt.x, i) + vg(&d, i));
@@ -534,14 +589,14 @@ impl<T: Real> Problem<T> {
                     };
                     // the secant holds whether or not the step is taken; one shorter than the
                     // difference step is dominated by the residual's rounding
-                    if dn >= fd_step::<T>() {
-                        broyden(&mut j, &d, &dr);
-                        fresh = false;
-                    }
+                    let secant = dn >= fd_step::<T>();
                     if rho > T::c(1e-4) && f1 < f0 {
                         pt = np;
                         accepted = true;
-                        self.exact_directions(&mut j, &pt);
+                        // the secant along d and the exact directions at the new point
+                        // together (the latter taken ⟂ d, so neither undoes the other)
+                        self.secant_and_exact(&mut j, &pt, secant.then_some((&d, &dr)));
+                        fresh = fresh && !secant;
                         if rho < T::c(0.25) {
                             mu = mu * T::TWO;
                         } else if rho > T::c(0.75) {
@@ -552,12 +607,16 @@ impl<T: Real> Problem<T> {
                         } else if rho > T::c(0.75) || dn < T::HALF * delta {
                             delta = delta.max(T::TWO * dn);
                         }
-                        // slow progress (|r| down by less than 4): the secant model is not
-                        // in its superlinear range, a fresh difference Jacobian
-                        if f1 > T::c(0.0625) * f0 && self.metric(&pt.x, &pt.r) > tol {
+                        // slow progress (|r| down by less than 4) on a step inside the trust
+                        // region: the secant model is not in its superlinear range, a fresh
+                        // difference Jacobian
+                        if f1 > T::c(0.0625) * f0 && !at_edge && self.metric(&pt.x, &pt.r) > tol {
                             j = self.jacobian(&pt, tg, c)?;
                             fresh = true;
                         }
+                    } else if secant {
+                        broyden(&mut j, &d, &dr);
+                        fresh = false;
                     }
                 }
             }
@@ -567,8 +626,7 @@ impl<T: Real> Problem<T> {
                     delta = delta.min(dn) * T::c(0.25);
                 } else {
                     // the secant model misled: a fresh difference Jacobian at the current
-                    // point, the radius kept to this step's
-                    delta = delta.min(dn);
+                    // point, the radius kept (the model is blamed, not the radius)
                     j = self.jacobian(&pt, tg, c)?;
                     fresh = true;
                 }
@@ -820,7 +878,7 @@ impl<T: Real> Problem<T> {
         };
         // a damped direct solve from a start, continuation from it where that does not converge
         let damped = |start, jac, c: &mut Counters, best: &mut T| {
-            let r = self.attempt(start, jac, direct_budget, Step::Damped, opts, c, best);
+            let r = self.attempt(start, jac, direct_budget, Step::DampedNear, opts, c, best);
             match r {
                 Some(r) => Ok(r),
                 None => self.continuation(start, jac, T::HALF, opts, c, best),
