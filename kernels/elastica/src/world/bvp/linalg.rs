@@ -117,60 +117,65 @@ pub(crate) fn broyden<T: Real>(j: &mut M6<T>, delta: &V6<T>, dr: &V6<T>) {
 /// working precision (|R_kk| ≤ 64 ε max |R_jj|).
 pub(crate) fn lm_step<T: Real>(j: &M6<T>, r: &V6<T>, n: usize, mu: T) -> Option<V6<T>> {
     let n = n.min(6);
-    let m = 2 * n;
-    let mut a = [[T::ZERO; 6]; 12];
+    // the stacked matrix by columns, 12 rows whatever n (rows ≥ 2n stay zero): each
+    // reflection then runs over whole fixed-length columns, with its vector zero above row k
+    // (the sums and updates are those over rows k..2n: the extra terms are exact zeros)
+    let mut cols = [[T::ZERO; 12]; 6];
     let mut b = [T::ZERO; 12];
     let sq = mu.max(T::ZERO).sqrt();
-    for i in 0..n {
-        for c in 0..n {
-            ms(&mut a, i, c, mg(j, i, c));
+    for (c, col) in cols.iter_mut().enumerate().take(n) {
+        for (e, row) in col.iter_mut().zip(j.iter()).take(n) {
+            *e = vg(row, c);
         }
-        vs(&mut b, i, -vg(r, i));
-        ms(&mut a, n + i, i, sq);
+        vs(col, n + c, sq);
     }
+    for (e, &ri) in b.iter_mut().zip(r.iter()).take(n) {
+        *e = -ri;
+    }
+    let dot = |x: &[T; 12], y: &[T; 12]| {
+        x.iter()
+            .zip(y.iter())
+            .fold(T::ZERO, |a, (&p, &q)| a + p * q)
+    };
+    let axpy = |y: &mut [T; 12], f: T, x: &[T; 12]| {
+        for (e, &xi) in y.iter_mut().zip(x.iter()) {
+            *e = *e - f * xi;
+        }
+    };
     let mut diag = [T::ZERO; 6];
     for k in 0..n {
-        // Householder vector for column k, rows k..m
-        let mut s = T::ZERO;
-        for i in k..m {
-            let x = mg(&a, i, k);
-            s = s + x * x;
+        let (left, right) = cols.split_at_mut(k + 1);
+        let (Some(colk), Some(dk)) = (left.last_mut(), diag.get_mut(k)) else {
+            break;
+        };
+        // Householder vector for column k: its rows k..2n, zero above
+        let mut v = [T::ZERO; 12];
+        for (i, (e, &a)) in v.iter_mut().zip(colk.iter()).enumerate() {
+            if i >= k {
+                *e = a;
+            }
         }
-        let nrm = s.sqrt();
+        let nrm = dot(&v, &v).sqrt();
         if !(nrm > T::ZERO) {
-            vs(&mut diag, k, T::ZERO);
+            *dk = T::ZERO;
             continue;
         }
-        let akk = mg(&a, k, k);
-        let alpha = if akk > T::ZERO { -nrm } else { nrm };
+        let a0 = vg(&v, k);
+        let alpha = if a0 > T::ZERO { -nrm } else { nrm };
         // v = a[k..m, k] − alpha e_k, vᵀv = 2 nrm (nrm + |akk|)
-        ms(&mut a, k, k, akk - alpha);
-        let vtv = T::TWO * nrm * (nrm + akk.abs());
+        vs(&mut v, k, a0 - alpha);
+        vs(colk, k, a0 - alpha);
+        let vtv = T::TWO * nrm * (nrm + a0.abs());
+        *dk = alpha;
         if !(vtv > T::ZERO) {
-            vs(&mut diag, k, alpha);
             continue;
         }
-        for c in (k + 1)..n {
-            let mut dotv = T::ZERO;
-            for i in k..m {
-                dotv = dotv + mg(&a, i, k) * mg(&a, i, c);
-            }
-            let f = T::TWO * dotv / vtv;
-            for i in k..m {
-                let x = mg(&a, i, c) - f * mg(&a, i, k);
-                ms(&mut a, i, c, x);
-            }
+        for col in right.iter_mut().take(n.saturating_sub(k + 1)) {
+            let f = T::TWO * dot(&v, col) / vtv;
+            axpy(col, f, &v);
         }
-        let mut dotb = T::ZERO;
-        for i in k..m {
-            dotb = dotb + mg(&a, i, k) * vg(&b, i);
-        }
-        let f = T::TWO * dotb / vtv;
-        for i in k..m {
-            let x = vg(&b, i) - f * mg(&a, i, k);
-            vs(&mut b, i, x);
-        }
-        vs(&mut diag, k, alpha);
+        let f = T::TWO * dot(&v, &b) / vtv;
+        axpy(&mut b, f, &v);
     }
     let dmax = diag.iter().fold(T::ZERO, |x, &d| x.max(d.abs()));
     let tiny = T::c(64.0) * T::EPS * dmax;
@@ -181,8 +186,8 @@ pub(crate) fn lm_step<T: Real>(j: &M6<T>, r: &V6<T>, n: usize, mu: T) -> Option<
             return None;
         }
         let mut s = vg(&b, k);
-        for c in (k + 1)..n {
-            s = s - mg(&a, k, c) * vg(&x, c);
+        for (c, col) in cols.iter().enumerate().take(n).skip(k + 1) {
+            s = s - vg(col, k) * vg(&x, c);
         }
         vs(&mut x, k, s / rkk);
     }

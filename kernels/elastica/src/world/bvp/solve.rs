@@ -208,8 +208,30 @@ impl<T: Real> Problem<T> {
         self.point(x, rod, tg)
     }
 
+    /// The residual of x alone (difference columns: the rod is not kept, nor moved).
+    fn eval_residual(
+        &self,
+        x: &V6<T>,
+        tg: &Target<T>,
+        c: &mut Counters,
+    ) -> Result<V6<T>, WorldError> {
+        c.evaluations = c.evaluations.saturating_add(1);
+        let rod = self.rod(x, tg)?;
+        self.residual(&rod, tg).map(|(r, _)| r)
+    }
+
     /// The residual of `rod` (built from the unknowns `x`) against the target `tg`.
     fn point(&self, x: &V6<T>, rod: WorldRod<T>, tg: &Target<T>) -> Result<Point<T>, WorldError> {
+        let (r, tip) = self.residual(&rod, tg)?;
+        Ok(Point { x: *x, r, rod, tip })
+    }
+
+    /// The residual of `rod` against the target `tg`, and its tip state (clamped targets).
+    fn residual(
+        &self,
+        rod: &WorldRod<T>,
+        tg: &Target<T>,
+    ) -> Result<(V6<T>, Option<WorldState<T>>), WorldError> {
         let inv = T::ONE / self.len;
         let mut r = [T::ZERO; 6];
         let mut tip = None;
@@ -232,7 +254,7 @@ impl<T: Real> Problem<T> {
         if !r.iter().all(|v| v.is_finite()) {
             return Err(WorldError::NotFinite);
         }
-        Ok(Point { x: *x, r, rod, tip })
+        Ok((r, tip))
     }
 
     /// Difference Jacobian at `pt`: along the directions the closed-form Jacobi fields leave
@@ -294,7 +316,7 @@ impl<T: Real> Problem<T> {
             } else {
                 let at = |sgn: T, c: &mut Counters| {
                     let x: V6<T> = core::array::from_fn(|i| vg(&pt.x, i) + sgn * h * vg(w, i));
-                    self.eval(&x, tg, c).ok()
+                    self.eval_residual(&x, tg, c).ok()
                 };
                 let plus = at(T::ONE, c);
                 let minus = if central || plus.is_none() {
@@ -306,9 +328,9 @@ impl<T: Real> Problem<T> {
                     core::array::from_fn(|i| (vg(a, i) - vg(b, i)) / den)
                 };
                 match (plus, minus) {
-                    (Some(p), Some(m)) => Some(diff(&p.r, &m.r, T::TWO * h)),
-                    (Some(p), None) => Some(diff(&p.r, &pt.r, h)),
-                    (None, Some(m)) => Some(diff(&pt.r, &m.r, h)),
+                    (Some(p), Some(m)) => Some(diff(&p, &m, T::TWO * h)),
+                    (Some(p), None) => Some(diff(&p, &pt.r, h)),
+                    (None, Some(m)) => Some(diff(&pt.r, &m, h)),
                     (None, None) => None,
                 }
             };
