@@ -33,7 +33,7 @@ use elastica_polyroots::{cubic_roots, quartic_roots};
 use elastica_real::Real;
 
 /// Every case, without its precision prefix (`f32/` or `f64/`).
-const CASES: [&str; 37] = [
+const CASES: [&str; 43] = [
     "empty",
     "sin_cos",
     "ellip_k",
@@ -54,6 +54,12 @@ const CASES: [&str; 37] = [
     "carlson_rj_heldout_hard",
     "carlson_rc_heldout_uniform",
     "carlson_rc_heldout_hard",
+    "ellip_f_heldout_uniform",
+    "ellip_f_heldout_hard",
+    "ellip_einc_heldout_uniform",
+    "ellip_einc_heldout_hard",
+    "ellip_piinc_heldout_uniform",
+    "ellip_piinc_heldout_hard",
     "jacobi_sncndn",
     "jacobi_param_new",
     "jacobi_param_sncndn",
@@ -205,6 +211,18 @@ fn case<T: Real>(name: &str) -> Option<usize> {
                 "carlson_rc" => run(
                     &cast::<T, 2>(&benches::heldout_set(&file("elliprc"), prec, set)),
                     |[x, y]| ee::carlson_rc(x, y),
+                ),
+                "ellip_f" => run(
+                    &cast::<T, 2>(&benches::heldout_set(&file("ellipf"), prec, set)),
+                    |[p, m]| ee::ellip_f(p, m),
+                ),
+                "ellip_einc" => run(
+                    &cast::<T, 2>(&benches::heldout_set(&file("ellipeinc"), prec, set)),
+                    |[p, m]| ee::ellip_einc(p, m),
+                ),
+                "ellip_piinc" => run(
+                    &cast::<T, 3>(&benches::heldout_set(&file("ellippiinc"), prec, set)),
+                    |[n, p, m]| ee::ellip_piinc(n, p, m),
                 ),
                 _ => return None,
             }

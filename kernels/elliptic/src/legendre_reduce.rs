@@ -338,11 +338,16 @@ pub(crate) fn tiny_r<T: Real>(s2: T, m: T) -> bool {
 /// Where F's and E's complementary-amplitude forms near m = 1, φ = π/2 apply (0 < m < 1, the
 /// spread test √m_c (1 + |s|) ≥ 4 (c + Δ) Δ in squares, r not tiny, the roots √m_c |s|, √m_c,
 /// Δ within the closed-form first step's range): those two roots (√m_c |s|, √m_c), else `None`.
+/// The spread test implies m_c ≤ 1/4 ((1 + |s|)² ≤ 4, (c + Δ)² ≥ Δ² ≥ m_c give
+/// 4 m_c ≥ 16 m_c²), so m_c ≤ 0.3 (room for the roundings) screens it with one comparison.
 #[inline(always)]
 pub(crate) fn corner_roots<T: Real>(s: T, c: T, d2: T, d: T, m: T, mc: T) -> Option<(T, T)> {
+    if !(m > T::ZERO && mc > T::ZERO && mc <= T::c(0.3)) {
+        return None;
+    }
     let s1 = T::ONE + s.abs();
     let w = c + d;
-    if !(m > T::ZERO && mc > T::ZERO) || mc * (s1 * s1) < T::c(16.0) * (w * w) * d2 {
+    if mc * (s1 * s1) < T::c(16.0) * (w * w) * d2 {
         return None;
     }
     let sm = mc.sqrt();

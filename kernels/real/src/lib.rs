@@ -154,7 +154,7 @@ pub trait Real:
     /// (Dekker/Veltkamp splitting; no FMA needed; exact barring over/underflow). For operands
     /// beyond [`Precision::SPLIT_LIMIT`] (where the split would overflow) `e` is 0: the product is
     /// then only correctly rounded, never NaN.
-    #[inline]
+    #[inline(always)]
     fn two_prod(self, b: Self) -> (Self, Self) {
         let p = self * b;
         if !(self.abs() < Self::SPLIT_LIMIT && b.abs() < Self::SPLIT_LIMIT) {
