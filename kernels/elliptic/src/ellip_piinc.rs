@@ -8,7 +8,7 @@ use crate::ellip_pi::pi_c;
 use crate::legendre_reduce::{big_m_args, delta2, reduce, reduce_dw, tiny_r};
 use crate::legendre_rfrj::{fused_ok, rf_rj_legendre};
 use crate::{Error, Result};
-use elastica_real::{Dd, Real};
+use elastica_real::{sin_cos_half_pi, Dd, Real};
 
 /// Incomplete elliptic integral of the third kind
 /// Π(n; φ|m) = ∫₀^φ dθ / ((1 − n sin²θ) √(1 − m sin²θ)); Cauchy principal value where
@@ -119,8 +119,24 @@ fn piinc_c<T: Real>(n: T, nc: T, phi: T, m: T, mcd: Dd<T>) -> Result<T> {
         let r = reduce_dw(phi);
         (r.k, r.s.hi, r.s.lo, r.c.hi, r.c.lo)
     } else {
-        let r = reduce(phi);
-        (r.k, r.s, T::ZERO, r.c, T::ZERO)
+        // |φ| ≤ π/2 with cos φ ≥ 0 is `reduce`'s own first case, taken here without the call
+        let direct = if phi.abs() <= T::FRAC_PI_2 {
+            let (s, c) = sin_cos_half_pi(phi);
+            if c >= T::ZERO {
+                Some((s, c))
+            } else {
+                None
+            }
+        } else {
+            None
+        };
+        match direct {
+            Some((s, c)) => (T::ZERO, s, T::ZERO, c, T::ZERO),
+            None => {
+                let r = reduce(phi);
+                (r.k, r.s, T::ZERO, r.c, T::ZERO)
+            }
+        }
     };
     if mc < T::ZERO {
         // m > 1: the reciprocal-modulus domain |φ| ≤ arcsin(1/√m) (DLMF 19.7.4: the Carlson
