@@ -139,17 +139,12 @@ pub struct RodFrame<T> {
     pub(crate) phi_e0: T,
     /// ψ(0) (0 when sin θ(0) = 0).
     pub(crate) psi0: T,
-    pub(crate) zeta0: T,
+    /// B = 2λ − (a + λ² − tP²)tP (eq. 2.50; 0 on a straight rod).
+    pub(crate) b: T,
     /// δ⁺ = 2 + a − u3 (refined).
     pub(crate) dplus: T,
     /// δ⁻' = 2 − a + u2 (refined).
     pub(crate) dminus_p: T,
-    /// κ²_min = u2 + λ² − tP² (refined).
-    pub(crate) k2min: T,
-    /// κ²(0) = κ²_min + u3 − u2.
-    pub(crate) k20: T,
-    /// B = 2λ − (a + λ² − tP²) tP.
-    pub(crate) b: T,
     /// (K0/K3 − ½) tP: the linear rate of ζ beyond its quotient's argument.
     pub(crate) zeta_rate: T,
     /// δ⁻ = 2 − a + u3 (from the roots, or from a world state).
@@ -162,6 +157,20 @@ pub struct RodFrame<T> {
     /// (kind C, zero at u = a − 2).
     pub(crate) qa: Quotient<T>,
     pub(crate) qb: Quotient<T>,
+    /// ζ's constants; `None` on a frame made for positions and orientations only (the world
+    /// rods' frames, which never ask for ζ, κ or the frame constants): they are then made
+    /// from the frame's other constants where asked ([`RodFrame::zeta_setup`]).
+    pub(crate) zeta: Option<Zeta<T>>,
+}
+
+/// ζ's constants (eq. 2.47–2.51, ERRATA B13): ζ(0), κ²_min, κ²(0) and ζ's quotient.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Zeta<T> {
+    pub(crate) zeta0: T,
+    /// κ²_min = u2 + λ² − tP² (refined).
+    pub(crate) k2min: T,
+    /// κ²(0) = κ²_min + u3 − u2.
+    pub(crate) k20: T,
     /// ζ's quotient (kind C, zero at u = tP² − λ², where κ² = 0): ζ = ζ(0) + (K0/K3 − ½)tP s
     /// + (its unwrapped argument from s = 0) (eq. 2.49–2.50).
     pub(crate) qz: Quotient<T>,
@@ -204,6 +213,16 @@ impl FrameSets {
 
     /// The sets of `rod`, with B = 2λ − (a + λ² − tP²)tP already in double-word.
     fn with_b<T: Real>(rod: &Rod<T>, b: Dd<T>) -> Self {
+        let (theta_pi, theta_zero) = Self::theta(rod);
+        FrameSets {
+            theta_pi,
+            theta_zero,
+            kappa_zero: Self::kappa_zero(rod, b),
+        }
+    }
+
+    /// θ = π and θ = 0 (the sets δ⁺ and δ⁻' need; no B).
+    fn theta<T: Real>(rod: &Rod<T>) -> (bool, bool) {
         let (lambda, tp, a) = (rod.lambda, rod.tp, rod.a);
         let r = &rod.per.r;
         let straight = rod.sing.straight;
@@ -212,14 +231,15 @@ impl FrameSets {
             let am2 = a - T::TWO;
             (am2 - r.u2).abs() <= (am2 - r.u1).abs()
         };
+        (theta_pi, theta_zero)
+    }
+
+    /// κ = 0: B = 0 and u2 = tP² − λ² (to rounding).
+    fn kappa_zero<T: Real>(rod: &Rod<T>, b: Dd<T>) -> bool {
+        let (lambda, tp) = (rod.lambda, rod.tp);
+        let r = &rod.per.r;
         let k2min = r.u2 + (lambda - tp) * (lambda + tp);
-        let kappa_zero =
-            b.is_zero() && k2min.abs() <= T::c(8.0) * T::EPS * (r.u2 + lambda * lambda + tp * tp);
-        FrameSets {
-            theta_pi,
-            theta_zero,
-            kappa_zero,
-        }
+        b.is_zero() && k2min.abs() <= T::c(8.0) * T::EPS * (r.u2 + lambda * lambda + tp * tp)
     }
 }
 
@@ -288,46 +308,64 @@ impl<T: Real> Rod<T> {
         if !(k0k3 > T::ZERO) {
             return Err(FrameError::NonPositiveStiffness);
         }
+        let mut fr = RodFrame::build(*self, k0k3, phi_e0);
+        fr.fit_quotients();
+        fr.zeta = Some(fr.zeta_setup());
+        Ok(fr)
+    }
+
+    /// The frame for positions and orientations only (the world rods): the constants of
+    /// [`Rod::with_frame`] without ζ's (made where asked, [`RodFrame::zeta_setup`]) and with the
+    /// A and B quotients not yet fitted: the caller may replace δ⁻, δ⁻', λ − tP and ψ(0) first,
+    /// then calls [`RodFrame::fit_quotients`].
+    pub(crate) fn frame_unfitted(self, k0k3: T, phi_e0: T) -> Result<RodFrame<T>, FrameError> {
+        if !(k0k3.is_finite() && phi_e0.is_finite()) {
+            return Err(FrameError::NotFinite);
+        }
+        if !(k0k3 > T::ZERO) {
+            return Err(FrameError::NonPositiveStiffness);
+        }
         Ok(RodFrame::build(self, k0k3, phi_e0))
     }
 }
 
 impl<T: Real> RodFrame<T> {
-    fn build(rod: &Rod<T>, k0k3: T, phi_e0: T) -> Self {
+    /// The constants δ⁺, δ⁻', δ⁻, λ − tP and ψ(0); the quotients A and B are left to
+    /// [`RodFrame::fit_quotients`] (until then they hold the rod's ξ, unused), ζ's constants to
+    /// [`RodFrame::zeta_setup`].
+    fn build(rod: Rod<T>, k0k3: T, phi_e0: T) -> Self {
         let z = T::ZERO;
         let one = T::ONE;
         let two = T::TWO;
         let four = T::c(4.0);
         let (lambda, tp, a) = (rod.lambda, rod.tp, rod.a);
         let r = rod.per.r;
+        let straight = rod.sing.straight;
+        let xi = rod.phi.xi;
         let mut fr = RodFrame {
-            rod: *rod,
+            rod,
             k0k3,
             phi_e0,
             psi0: z,
-            zeta0: z,
+            b: z,
             dplus: z,
             dminus_p: z,
-            k2min: z,
-            k20: z,
-            b: z,
             zeta_rate: (k0k3 - T::HALF) * tp,
-            dminus: T::TWO - rod.per.r.v1,
-            lam_minus_tp: rod.lambda - rod.tp,
-            qa: rod.phi.xi,
-            qb: rod.phi.xi,
-            qz: rod.phi.xi,
-            zeta_linear: false,
+            dminus: T::TWO - r.v1,
+            lam_minus_tp: lambda - tp,
+            qa: xi,
+            qb: xi,
+            zeta: None,
         };
-        if rod.sing.straight {
+        if straight {
             return fr;
         }
-        let bdd = b_dd(lambda, tp, a);
-        let sets = FrameSets::with_b(rod, bdd);
+        let (theta_pi, theta_zero) = FrameSets::theta(&fr.rod);
+        fr.b = b_dd(lambda, tp, a).t();
         // δ⁺ = 2 + a − u3 (c − u3 of the A quotient), refined through
         // δ⁺(δ⁺ + d23)(δ⁺ + d31) = 4(λ + tP)² (p3(a + 2) = −4(λ + tP)², ERRATA B14)
         let cp = lambda + tp;
-        let dplus = if sets.theta_pi || cp == z {
+        let dplus = if theta_pi || cp == z {
             z
         } else {
             refine(two + r.v1, four * cp * cp, r.d23, r.d31, true)
@@ -337,7 +375,7 @@ impl<T: Real> RodFrame<T> {
         // δ⁻′(δ⁻′ + d23)(d21 − δ⁻′) = 4(λ − tP)² (p3(a − 2) = −4(λ − tP)²)
         let cm = lambda - tp;
         let dminus = two - r.v1; // 2 − a + u3 ≥ 2 − a + u2 ≥ 0
-        let dminus_p = if sets.theta_zero {
+        let dminus_p = if theta_zero {
             z
         } else if cm == z {
             // λ = tP: a − 2 is a root; not the middle one, so it is u1 and δ⁻' = u2 − u1
@@ -356,12 +394,49 @@ impl<T: Real> RodFrame<T> {
             refine(direct, four * cm * cm, r.d23, r.d21, false)
         };
         fr.dminus_p = dminus_p;
-        // ζ (2.47–2.51; ERRATA B13): B = 2λ − (a + λ² − tP²)tP and κ²_min = u2 + λ² − tP²
-        // (u2 − c of the ζ quotient, c = tP² − λ²), refined through
-        // B² = (d21 − κ²_min) κ²_min (κ²_min + d23) (p3(tP² − λ²) = −B²)
-        let b = bdd.t();
-        fr.b = b;
-        let k2min = if sets.kappa_zero {
+        // ψ(0) (2.44, B16)
+        let sin_theta0 = Self::sin_theta(dplus, dminus_p, r.d23, z, one);
+        fr.psi0 = if sin_theta0 == z {
+            z
+        } else {
+            let g = cp - dplus * lambda * T::HALF; // tP − (a − u3)λ/2
+            if g < z {
+                -T::FRAC_PI_2
+            } else {
+                T::FRAC_PI_2
+            }
+        };
+        // δ⁻ = δ⁻′ + d23 (both ≥ 0: no cancellation; 2 − (a − u3) loses δ⁻ near θ(0) = 0)
+        fr.dminus = fr.dminus_p + r.d23;
+        fr
+    }
+
+    /// ζ's constants (2.47–2.51; ERRATA B13) from the rod, B, δ⁺, δ⁻', ψ(0) and φE(0): κ²_min
+    /// (refined), κ²(0), ζ(0) from the frame at s = 0, and ζ's quotient. On a straight rod the
+    /// zeros of [`Rod::with_frame`] (ζ is undefined there).
+    pub(crate) fn zeta_setup(&self) -> Zeta<T> {
+        let z = T::ZERO;
+        let one = T::ONE;
+        let rod = &self.rod;
+        let (lambda, tp, a) = (rod.lambda, rod.tp, rod.a);
+        let r = rod.per.r;
+        let mut zt = Zeta {
+            zeta0: z,
+            k2min: z,
+            k20: z,
+            qz: rod.phi.xi,
+            zeta_linear: false,
+        };
+        if rod.sing.straight {
+            return zt;
+        }
+        // B = 2λ − (a + λ² − tP²)tP and κ²_min = u2 + λ² − tP² (u2 − c of the ζ quotient,
+        // c = tP² − λ²), refined through B² = (d21 − κ²_min) κ²_min (κ²_min + d23)
+        // (p3(tP² − λ²) = −B²)
+        let bdd = b_dd(lambda, tp, a);
+        let kappa_zero = FrameSets::kappa_zero(rod, bdd);
+        let b = self.b;
+        let k2min = if kappa_zero {
             z
         } else {
             let direct = Dd::prod(lambda, lambda)
@@ -379,24 +454,14 @@ impl<T: Real> RodFrame<T> {
                 refine(direct, b * b, r.d23, r.d21, false)
             }
         };
-        fr.k2min = k2min;
-        fr.k20 = k2min + r.d23;
+        zt.k2min = k2min;
+        zt.k20 = k2min + r.d23;
         // B = 0 off the κ = 0 set: no Π term, ζ is exactly linear (ERRATA B12, B13)
-        fr.zeta_linear = b == z && !sets.kappa_zero;
-        // ψ(0) (2.44, B16) and ζ(0) from the frame at s = 0
-        let sin_theta0 = Self::sin_theta(dplus, dminus_p, r.d23, z, one);
-        fr.psi0 = if sin_theta0 == z {
-            z
-        } else {
-            let g = cp - dplus * lambda * T::HALF; // tP − (a − u3)λ/2
-            if g < z {
-                -T::FRAC_PI_2
-            } else {
-                T::FRAC_PI_2
-            }
-        };
+        zt.zeta_linear = b == z && !kappa_zero;
+        // ζ(0) from the frame at s = 0
+        let sin_theta0 = Self::sin_theta(self.dplus, self.dminus_p, r.d23, z, one);
         let zt0 = r.v1 * T::HALF;
-        let d = Self::euler_matrix(fr.psi0, zt0, sin_theta0, phi_e0);
+        let d = Self::euler_matrix(self.psi0, zt0, sin_theta0, self.phi_e0);
         let [d1, _, t0] = d;
         // r''(0) = M(0) × t(0), M(0) = (0, √u3, λ), t(0) = (0, t_y, t_z): along e_i
         let [_, ty, tz] = t0;
@@ -406,15 +471,50 @@ impl<T: Real> RodFrame<T> {
         let [d1x, d1y, d1z] = d1;
         let dn = d1x * nx;
         let db = (d1y * tz - d1z * ty) * nx;
-        fr.zeta0 = db.atan2(dn);
-        // δ⁻ = δ⁻′ + d23 (both ≥ 0: no cancellation; 2 − (a − u3) loses δ⁻ near θ(0) = 0)
-        fr.dminus = fr.dminus_p + r.d23;
-        fr.fit_quotients();
-        fr
+        zt.zeta0 = db.atan2(dn);
+        // ζ: c = tP² − λ² ∈ [u1, u2] (u2 − c = κ²_min, u3 − c = κ²(0), c − u1 from
+        // (c − u1) κ²_min κ²(0) = B² where c is nearer u1 than u2); the rate of its argument at
+        // s = 0 is the Π term's, B/(2κ²(0)) (eq. 2.49); its argument is counted from s = 0
+        let nome = &rod.per.nome;
+        let b0 = nome.basis_zero();
+        let gaps = (r.d21, r.d23, r.d31);
+        let sgn = |x: T| if x < z { -one } else { one };
+        let (k2m, k20) = (zt.k2min, zt.k20);
+        let bq = b;
+        let e3z = if k2m > r.d21 * T::HALF && k2m > z && k20 > z {
+            bq * bq / (k2m * k20)
+        } else {
+            r.d21 - k2m
+        };
+        let zz = Zero::new(
+            QKind::C,
+            &Shift {
+                e1: k2m,
+                e2: k20,
+                e3: e3z,
+            },
+            gaps,
+            rod.per.m,
+            nome.kp,
+        );
+        let mut qz = Quotient::new(nome, QKind::C, zz, sgn(bq));
+        let rate_z = if k20 > z { bq / (T::TWO * k20) } else { z };
+        let (nz, _) = qz.fit(nome, &b0, one, rate_z, rod.per.s_per);
+        qz.set_phase(-nz.arg());
+        zt.qz = qz;
+        zt
     }
 
-    /// The theta quotients A and B from δ⁺, δ⁻, δ⁻′, ψ(0) and φE(0) (called again by the
-    /// world rods after they refine these from a state).
+    /// ζ's constants: the stored ones, or made now ([`RodFrame::zeta_setup`]).
+    fn with_zeta<R>(&self, f: impl FnOnce(&Zeta<T>) -> R) -> R {
+        match &self.zeta {
+            Some(zt) => f(zt),
+            None => f(&self.zeta_setup()),
+        }
+    }
+
+    /// The theta quotients A and B from δ⁺, δ⁻, δ⁻′, ψ(0) and φE(0) (the world rods may
+    /// replace those from a state first).
     pub(crate) fn fit_quotients(&mut self) {
         let z = T::ZERO;
         let one = T::ONE;
@@ -499,7 +599,7 @@ impl<T: Real> RodFrame<T> {
         } else {
             -half_rate
         };
-        qb.fit(
+        let (nb, _) = qb.fit(
             nome,
             &b0,
             (dm * T::c(0.25)).max(z).sqrt(),
@@ -507,37 +607,9 @@ impl<T: Real> RodFrame<T> {
             rod.per.s_per,
         );
         let chi_b = (self.psi0 - self.phi_e0) * T::HALF;
-        let (nb, _) = qb.numerator(nome, &b0);
         qb.set_phase(chi_b - nb.arg());
-        // ζ: c = tP² − λ² ∈ [u1, u2] (u2 − c = κ²_min, u3 − c = κ²(0), c − u1 from
-        // (c − u1) κ²_min κ²(0) = B² where c is nearer u1 than u2); the rate of its argument at
-        // s = 0 is the Π term's, B/(2κ²(0)) (eq. 2.49); its argument is counted from s = 0
-        let (k2m, k20) = (self.k2min, self.k20);
-        let bq = self.b;
-        let e3z = if k2m > r.d21 * T::HALF && k2m > z && k20 > z {
-            bq * bq / (k2m * k20)
-        } else {
-            r.d21 - k2m
-        };
-        let zz = Zero::new(
-            QKind::C,
-            &Shift {
-                e1: k2m,
-                e2: k20,
-                e3: e3z,
-            },
-            gaps,
-            rod.per.m,
-            nome.kp,
-        );
-        let mut qz = Quotient::new(nome, QKind::C, zz, sgn(bq));
-        let rate_z = if k20 > z { bq / (T::TWO * k20) } else { z };
-        qz.fit(nome, &b0, one, rate_z, rod.per.s_per);
-        let (nz, _) = qz.numerator(nome, &b0);
-        qz.set_phase(-nz.arg());
         self.qa = qa;
         self.qb = qb;
-        self.qz = qz;
     }
 
     /// Position and section frame (rows d1, d2, d3) at s from one theta basis.
@@ -628,11 +700,19 @@ impl<T: Real> RodFrame<T> {
         let dminus = T::TWO - rod.per.r.v1;
         let st = Self::sin_theta(self.dplus, self.dminus_p, rod.per.r.d23, T::ZERO, T::ONE);
         let ct = rod.per.r.v1 * T::HALF;
+        let (zeta0, k20, zeta_q) = self.with_zeta(|zt| {
+            let q = if zt.zeta_linear {
+                T::ZERO
+            } else {
+                zt.qz.per_unwrapped
+            };
+            (zt.zeta0, zt.k20, q)
+        });
         FrameConstants {
             k0k3: self.k0k3,
             phi_e0: self.phi_e0,
             psi0: opt(!straight, self.psi0),
-            zeta0: opt(!straight, self.zeta0),
+            zeta0: opt(!straight, zeta0),
             theta0: if straight {
                 if rod.a > T::ZERO {
                     T::ZERO
@@ -647,19 +727,11 @@ impl<T: Real> RodFrame<T> {
                 -rod.per.r.d23 / self.dplus,
             ),
             n_minus: opt(!straight && dminus > T::ZERO, rod.per.r.d23 / dminus),
-            n_zeta: opt(!straight && self.k20 > T::ZERO, rod.per.r.d23 / self.k20),
+            n_zeta: opt(!straight && k20 > T::ZERO, rod.per.r.d23 / k20),
             twist: self.k0k3 * rod.tp,
             psi_per: opt(periodic, self.qa.per_unwrapped + self.qb.per_unwrapped),
             phi_e_per: opt(periodic, self.qa.per_unwrapped - self.qb.per_unwrapped),
-            zeta_per: opt(
-                periodic,
-                self.zeta_rate * rod.per.s_per
-                    + if self.zeta_linear {
-                        T::ZERO
-                    } else {
-                        self.qz.per_unwrapped
-                    },
-            ),
+            zeta_per: opt(periodic, self.zeta_rate * rod.per.s_per + zeta_q),
         }
     }
 
@@ -783,26 +855,36 @@ impl<T: Real> RodFrame<T> {
         if self.rod.sing.straight {
             return T::ZERO;
         }
-        self.k2min + self.rod.per.r.d23 * ph.cn * ph.cn
+        self.with_zeta(|zt| self.kappa2_zeta(zt, ph))
+    }
+
+    /// κ²(s) from ζ's constants.
+    fn kappa2_zeta(&self, zt: &Zeta<T>, ph: &Phase<T>) -> T {
+        zt.k2min + self.rod.per.r.d23 * ph.cn * ph.cn
     }
 
     /// ζ from a phase.
     pub fn zeta_phase(&self, ph: &Phase<T>) -> Option<T> {
-        if self.rod.sing.straight || !(self.kappa2_phase(ph) > T::ZERO) {
+        if self.rod.sing.straight {
             return None;
         }
-        let s = if ph.k != T::ZERO {
-            ph.k * self.rod.per.s_per + ph.s_red
-        } else {
-            ph.s_red
-        };
-        let lin = self.zeta0 + self.zeta_rate * s;
-        if self.zeta_linear {
-            return Some(lin);
-        }
-        let rod = &self.rod;
-        let (b, _) = rod.theta_point(ph.s_red);
-        Some(lin + self.qz.arg_unwrapped(&rod.per.nome, &b, ph.s_red, ph.k))
+        self.with_zeta(|zt| {
+            if !(self.kappa2_zeta(zt, ph) > T::ZERO) {
+                return None;
+            }
+            let s = if ph.k != T::ZERO {
+                ph.k * self.rod.per.s_per + ph.s_red
+            } else {
+                ph.s_red
+            };
+            let lin = zt.zeta0 + self.zeta_rate * s;
+            if zt.zeta_linear {
+                return Some(lin);
+            }
+            let rod = &self.rod;
+            let (b, _) = rod.theta_point(ph.s_red);
+            Some(lin + zt.qz.arg_unwrapped(&rod.per.nome, &b, ph.s_red, ph.k))
+        })
     }
 }
 

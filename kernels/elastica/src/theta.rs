@@ -864,8 +864,16 @@ impl<T: Real> Quotient<T> {
     /// Set Ω and the modulus of C (C real and positive) from the quotient's modulus
     /// `modulus` and phase rate `rate` at the point of basis `b0` (taken where the modulus is
     /// largest), and the per-period phase for the rod's `s_per`. [`Quotient::set_phase`]
-    /// then turns C.
-    pub(crate) fn fit(&mut self, nome: &Nome<T>, b0: &Basis<T>, modulus: T, rate: T, s_per: T) {
+    /// then turns C. Returns N and dN/dx at `b0` (the series coefficients are not changed by
+    /// the fit).
+    pub(crate) fn fit(
+        &mut self,
+        nome: &Nome<T>,
+        b0: &Basis<T>,
+        modulus: T,
+        rate: T,
+        s_per: T,
+    ) -> (Cplx<T>, Cplx<T>) {
         let (n, dn) = self.numerator(nome, b0);
         let den = nome.denominator(b0);
         // arg rate of N/D at x0: Im(N′/N) − Im(D′/D) = Im(N′ N̄)/|N|² (D is real)
@@ -884,6 +892,7 @@ impl<T: Real> Quotient<T> {
         };
         self.c = Cplx::new(cm, T::ZERO);
         self.set_period(s_per);
+        (n, dn)
     }
 
     /// Give C the argument `phase` (C = |C| e^{i phase}).

@@ -1,6 +1,7 @@
 //! The elastic world rod (F ≠ 0): initial-value map to the canonical rod (eq. 2.15–2.17), the
 //! abscissa s* (eq. 2.34a inverted, DLMF 19.25.5), the rigid transform, and evaluation.
 use super::displacement::Anchor;
+use super::force_free::ForceFree;
 use super::WorldError;
 use crate::domain::{a_min, param_limit};
 use crate::error::DomainError;
@@ -30,21 +31,26 @@ pub(crate) struct Elastic<T> {
     /// cos δ, sin δ: the turn about d3 from the canonical d1 (φE(0) = 0) to the given d1.
     cd: T,
     sd: T,
-    /// The force-free rod from the same state, used for positions at |σ| ≤ σ_p, frames at |σ| ≤ σ_f (see
-    /// `sigma_p`, `sigma_f`, `sigma_d`); `None` when |M|/K0 overflows.
-    ff: Option<super::force_free::ForceFree<T>>,
-    /// σ_p = μ̃ (6 ε max(1, √u3))^(1/3): force-free positions for |σ| ≤ σ_p.
-    sigma_p: T,
+    /// K0, K3, the frame and M at σ = 0: the force-free rod from the same state
+    /// ([`Elastic::force_free`]), made where it is used, for positions at |σ| ≤ σ_p and frames
+    /// at |σ| ≤ σ_f ([`Elastic::near`], [`Elastic::near_frame`]).
+    ff_state: FfState<T>,
     /// σ_f = μ̃ (2 ε)^(1/2): force-free frames for |σ| ≤ σ_f.
     sigma_f: T,
-    /// σ_d = μ̃ (6 ε)^(1/3): where the direct displacement ([`Elastic::disp_direct`]) applies,
-    /// the force-free positions are used only for |σ| ≤ σ_d (its error is ε μ̃ there).
-    sigma_d: T,
     /// The anchor s* of the direct displacement ([`Elastic::disp_direct`]), kept only far from
     /// the canonical axis (u2 ≥ 64 max(1, u3 − u2)), where differencing two points cancels, and
     /// for |s*| ≥ 64, where s* + σ/μ̃ would round σ/μ̃ to ulp(s*) ≥ 64 ε; elsewhere the exact
     /// path's difference is as accurate (m ≤ ½ only: [`Anchor::new`]).
     anchor: Option<Anchor<T>>,
+}
+
+/// What the force-free rod of a state is made from ([`ForceFree::new`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FfState<T> {
+    k0: T,
+    k3: T,
+    frame0: [[T; 3]; 3],
+    moment: [T; 3],
 }
 
 /// (λ, tP, a, u0, u̇, in-plane world r⊥ and t⊥ in the basis (b1, b2)) of a state.
@@ -365,17 +371,18 @@ fn refine_minus<T: Real>(direct: T, c4: T, g1: T, g2: T) -> T {
 /// Kabsch rotation) would be off by √ε. From the state without cancellation instead:
 /// 2 − a = |t − e_k|² − u0, so δ⁻ = |t − e_k|² + (u3 − u0), δ⁻' = |t − e_k|² + (u2 − u0) (then
 /// refined by δ⁻'(δ⁻' + u3 − u2)(u2 − u1 − δ⁻') = 4(λ − tP)², ERRATA B14), λ − tP = m·(e_k − t),
-/// tP − (a − u3)λ/2 = λδ⁻/2 − (λ − tP). With them the ψ⁻ term (B5a), its per-period increment
-/// and ψ(0) are rebuilt; ψ⁺ (δ⁺ ≈ 4) and the rest of the frame are kept. These are consistent
+/// tP − (a − u3)λ/2 = λδ⁻/2 − (λ − tP). They replace the frame's before its quotients are
+/// fitted ([`RodFrame::fit_quotients`]: the ψ⁻ term (B5a), its per-period increment and ψ(0)
+/// follow); ψ⁺ (δ⁺ ≈ 4) and the rest of the frame are kept. These are consistent
 /// with the state's roots: 1 − z_θ(s*) = (δ⁻' + (u3 − u2) cn²)/2 = |t − e_k|²/2 exactly in the
 /// unrefined form, so the canonical tangent at s* is the state's own.
 fn theta_zero_constants<T: Real>(fr: &mut RodFrame<T>, dl: &Dimless<T>, g: &StateGaps<T>) {
     let z = T::ZERO;
-    let rod = *fr.rod();
-    let r = rod.per.r;
+    let rod = fr.rod();
+    let (sing, r, lambda) = (rod.sing, rod.per.r, rod.lambda);
     let cm = dl.cm;
     let dminus = dl.w2 + g.v3;
-    if rod.sing.straight || rod.sing.homoclinic || cm == z || !(dminus > z) {
+    if sing.straight || sing.homoclinic || cm == z || !(dminus > z) {
         return;
     }
     let dmp = refine_minus(dl.w2 + g.v2, T::c(4.0) * cm * cm, r.d23, r.d21);
@@ -386,8 +393,8 @@ fn theta_zero_constants<T: Real>(fr: &mut RodFrame<T>, dl: &Dimless<T>, g: &Stat
     // moment-along-force-theta-near-pi-f32-1, f32 |m| = 83, whose frame came out turned by π
     // about e_k against its positions)
     let st0 = fr.dplus * (dmp + r.d23);
-    let ld = rod.lambda * dminus * T::HALF;
-    let lu3 = rod.lambda * r.u3;
+    let ld = lambda * dminus * T::HALF;
+    let lu3 = lambda * r.u3;
     let g = if dl.q.abs() + lu3.abs() < T::TWO * (ld.abs() + cm.abs()) {
         (dl.q + lu3) * T::HALF
     } else {
@@ -400,21 +407,8 @@ fn theta_zero_constants<T: Real>(fr: &mut RodFrame<T>, dl: &Dimless<T>, g: &Stat
     } else {
         T::FRAC_PI_2
     };
-    // ζ(0) from φE(0) with that ψ(0), as the frame does (the angle from n(0) to d1(0) about t(0))
-    let st = if st0 > z {
-        (st0 * T::c(0.25)).sqrt()
-    } else {
-        z
-    };
-    let [d1, _, t0] = RodFrame::euler_matrix(fr.psi0, r.v1 * T::HALF, st, fr.phi_e0);
-    let [_, ty, tz] = t0;
-    let rx = r.u3.sqrt() * tz - rod.lambda * ty;
-    let nx = if rx > z { T::ONE } else { -T::ONE };
-    let [d1x, d1y, d1z] = d1;
-    fr.zeta0 = ((d1y * tz - d1z * ty) * nx).atan2(d1x * nx);
     fr.dminus = dminus;
     fr.lam_minus_tp = cm;
-    fr.fit_quotients();
 }
 
 /// The straight rod u ≡ 0 at a = 2, tP = λ (coexisting with the homoclinic for |λ| < 2,
@@ -630,10 +624,11 @@ impl<T: Real> Elastic<T> {
                 z
             }
         };
-        let mut fr = rod.with_frame(k0 / k3, z)?;
+        let mut fr = rod.frame_unfitted(k0 / k3, z)?;
         if let Some(g) = &theta0 {
             theta_zero_constants(&mut fr, dl, g);
         }
+        fr.fit_quotients();
         let (rc0, [dc1, _, tc]) = fr.position_frame(s_star)?;
         // 2D Kabsch about e_k on r⊥ and t⊥ (canonical (x, y) against world (b1, b2))
         let [rx, ry, _] = rc0;
@@ -670,11 +665,7 @@ impl<T: Real> Elastic<T> {
         } else {
             (T::ONE, z)
         };
-        let u3 = fr.rod().per.r.u3;
-        let sigma_p = mu * (T::c(6.0) * T::EPS * u3.sqrt().max(T::ONE)).cbrt();
         let sigma_f = mu * (T::TWO * T::EPS).sqrt();
-        let sigma_d = mu * (T::c(6.0) * T::EPS).cbrt();
-        let ff = super::force_free::ForceFree::new(k0, k3, frame0, moment).ok();
         let rr = &fr.rod().per.r;
         // far from the axis, or far from the canonical origin: r_c(s*) has z ≈ s*, and
         // s* + σ/μ̃ keeps only ulp(s*) of σ/μ̃ (fuzz finding aligned-critical-twist-position-
@@ -687,11 +678,14 @@ impl<T: Real> Elastic<T> {
             None
         };
         Ok(Elastic {
-            ff,
+            ff_state: FfState {
+                k0,
+                k3,
+                frame0,
+                moment,
+            },
             anchor,
-            sigma_p,
             sigma_f,
-            sigma_d,
             frame: fr,
             mu,
             s_star,
@@ -822,15 +816,45 @@ impl<T: Real> Elastic<T> {
     fn near(&self, sigma: T) -> Option<[T; 3]> {
         // the direct displacement has no ε μ̃ √u3 error: the force-free form only where its
         // neglect of F is below ε μ̃
-        if sigma.abs() > self.sigma_d {
+        if !self.within_cbrt(sigma, Self::c_d()) {
             if let Some(d) = self.disp_direct(sigma) {
                 return Some(d);
             }
         }
-        match &self.ff {
-            Some(f) if sigma.abs() <= self.sigma_p => Some(f.displacement(sigma)),
-            _ => None,
+        if self.within_cbrt(sigma, self.c_p()) {
+            self.force_free().map(|f| f.displacement(sigma))
+        } else {
+            None
         }
+    }
+
+    /// σ_p = μ̃ c_p^(1/3), c_p = 6 ε max(1, √u3): force-free positions for |σ| ≤ σ_p.
+    fn c_p(&self) -> T {
+        T::c(6.0) * T::EPS * self.frame.rod().per.r.u3.sqrt().max(T::ONE)
+    }
+
+    /// σ_d = μ̃ c_d^(1/3), c_d = 6 ε: where the direct displacement ([`Elastic::disp_direct`])
+    /// applies, the force-free positions are used only for |σ| ≤ σ_d (its error is ε μ̃ there).
+    fn c_d() -> T {
+        T::c(6.0) * T::EPS
+    }
+
+    /// |σ| ≤ μ̃ c^(1/3) (c ≥ 6ε): first by (|σ|/μ̃)³ against 2c, which decides every σ not
+    /// within a factor 2^(1/3) of the threshold without the cube root (the rounding of the
+    /// cube, of the quotient and of μ̃ c^(1/3) is a few ε against that factor), then as
+    /// written.
+    fn within_cbrt(&self, sigma: T, c: T) -> bool {
+        let x = sigma.abs() / self.mu;
+        if x * x * x > T::TWO * c {
+            return false;
+        }
+        sigma.abs() <= self.mu * c.cbrt()
+    }
+
+    /// The force-free rod from the state at σ = 0 (`None` when |M|/K0 overflows).
+    fn force_free(&self) -> Option<ForceFree<T>> {
+        let f = &self.ff_state;
+        ForceFree::new(f.k0, f.k3, f.frame0, f.moment).ok()
     }
 
     /// The force-free frame where it is the more accurate one: elastic frame error about ε
@@ -838,9 +862,10 @@ impl<T: Real> Elastic<T> {
     /// axis the rod is on the state's roots), neglect of F about F σ²/(2K0) = σ²/(2μ̃²): they
     /// cross at σ_f = μ̃ √(2ε).
     fn near_frame(&self, sigma: T) -> Option<[[T; 3]; 3]> {
-        match &self.ff {
-            Some(f) if sigma.abs() <= self.sigma_f => Some(f.frame(sigma)),
-            _ => None,
+        if sigma.abs() <= self.sigma_f {
+            self.force_free().map(|f| f.frame(sigma))
+        } else {
+            None
         }
     }
 
