@@ -302,36 +302,38 @@ impl<T: Real> Rod<T> {
     /// assert!(rod.with_frame(-1.0, 0.0).is_err());
     /// ```
     pub fn with_frame(&self, k0k3: T, phi_e0: T) -> Result<RodFrame<T>, FrameError> {
-        if !(k0k3.is_finite() && phi_e0.is_finite()) {
-            return Err(FrameError::NotFinite);
-        }
-        if !(k0k3 > T::ZERO) {
-            return Err(FrameError::NonPositiveStiffness);
-        }
+        Self::frame_inputs(k0k3, phi_e0)?;
         let mut fr = RodFrame::build(*self, k0k3, phi_e0);
         fr.fit_quotients();
         fr.zeta = Some(fr.zeta_setup());
         Ok(fr)
     }
 
-    /// The frame for positions and orientations only (the world rods): the constants of
+    /// The frame for positions and orientations only (the world rods; inputs checked by
+    /// [`Rod::frame_inputs`]): the constants of
     /// [`Rod::with_frame`] without ζ's (made where asked, [`RodFrame::zeta_setup`]) and with the
     /// A and B quotients not yet fitted: the caller may replace δ⁻, δ⁻', λ − tP and ψ(0) first,
     /// then calls [`RodFrame::fit_quotients`].
-    pub(crate) fn frame_unfitted(self, k0k3: T, phi_e0: T) -> Result<RodFrame<T>, FrameError> {
+    /// K0/K3 and φE(0) as [`Rod::with_frame`] checks them.
+    pub(crate) fn frame_inputs(k0k3: T, phi_e0: T) -> Result<(), FrameError> {
         if !(k0k3.is_finite() && phi_e0.is_finite()) {
             return Err(FrameError::NotFinite);
         }
         if !(k0k3 > T::ZERO) {
             return Err(FrameError::NonPositiveStiffness);
         }
-        Ok(RodFrame::build(self, k0k3, phi_e0))
+        Ok(())
+    }
+
+    /// [`Rod::frame_unfitted`] on inputs that passed [`Rod::frame_inputs`].
+    pub(crate) fn frame_unfitted(self, k0k3: T, phi_e0: T) -> RodFrame<T> {
+        RodFrame::build(self, k0k3, phi_e0)
     }
 }
 
 impl<T: Real> RodFrame<T> {
     /// The constants δ⁺, δ⁻', δ⁻, λ − tP and ψ(0); the quotients A and B are left to
-    /// [`RodFrame::fit_quotients`] (until then they hold the rod's ξ, unused), ζ's constants to
+    /// [`RodFrame::fit_quotients`] (until then blank), ζ's constants to
     /// [`RodFrame::zeta_setup`].
     fn build(rod: Rod<T>, k0k3: T, phi_e0: T) -> Self {
         let z = T::ZERO;
@@ -341,7 +343,6 @@ impl<T: Real> RodFrame<T> {
         let (lambda, tp, a) = (rod.lambda, rod.tp, rod.a);
         let r = rod.per.r;
         let straight = rod.sing.straight;
-        let xi = rod.phi.xi;
         let mut fr = RodFrame {
             rod,
             k0k3,
@@ -353,8 +354,8 @@ impl<T: Real> RodFrame<T> {
             zeta_rate: (k0k3 - T::HALF) * tp,
             dminus: T::TWO - r.v1,
             lam_minus_tp: lambda - tp,
-            qa: xi,
-            qb: xi,
+            qa: Quotient::blank(),
+            qb: Quotient::blank(),
             zeta: None,
         };
         if straight {
@@ -543,7 +544,8 @@ impl<T: Real> RodFrame<T> {
             nome.kp,
         );
         let cp = lambda + tp;
-        let mut qa = Quotient::new(nome, QKind::S, za, sgn(cp));
+        self.qa = Quotient::new(nome, QKind::S, za, sgn(cp));
+        let qa = &mut self.qa;
         // |A| is largest at w = K: cos²(θ/2) = (δ⁺ + d23)/4, (ψ + φE)′/2 = ½(K0/K3 − 1)tP
         // + (λ + tP)/(δ⁺ + d23) (B1a with 1 + z_θ = (δ⁺ + d23)/2)
         let ek = dp + r.d23;
@@ -592,7 +594,8 @@ impl<T: Real> RodFrame<T> {
             rod.per.m,
             nome.kp,
         );
-        let mut qb = Quotient::new(nome, QKind::C, zb, sgn(cm));
+        self.qb = Quotient::new(nome, QKind::C, zb, sgn(cm));
+        let qb = &mut self.qb;
         // |B| is largest at s = 0: sin²(θ0/2) = δ⁻/4, (ψ − φE)′/2 = −½(K0/K3 − 1)tP + (λ − tP)/δ⁻
         let rate_b = if dm > z {
             -half_rate + cm / dm
@@ -608,8 +611,6 @@ impl<T: Real> RodFrame<T> {
         );
         let chi_b = (self.psi0 - self.phi_e0) * T::HALF;
         qb.set_phase(chi_b - nb.arg());
-        self.qa = qa;
-        self.qb = qb;
     }
 
     /// Position and section frame (rows d1, d2, d3) at s from one theta basis.

@@ -441,6 +441,13 @@ impl<T: Real> Rod<T> {
     /// assert!(matches!(Rod::new(0.0f64, 0.0, -3.0), Err(DomainError::BelowMinimum { .. })));
     /// ```
     pub fn new(lambda: T, tp: T, a: T) -> Result<Self, DomainError> {
+        let (r, q) = Self::roots_of(lambda, tp, a)?;
+        Ok(Self::from_parts(lambda, tp, a, r, q))
+    }
+
+    /// The roots of [`Rod::new`] and q = 2tP − λa, without the rest of the precompute (the
+    /// world rods decide from them which roots to build on).
+    pub(crate) fn roots_of(lambda: T, tp: T, a: T) -> Result<(RootData<T>, T), DomainError> {
         check_inputs(lambda, tp, a)?;
         let co = crate::roots::coeffs(lambda, tp, a);
         let r = match p3_roots(&co, a) {
@@ -459,7 +466,7 @@ impl<T: Real> Rod<T> {
                 return Err(DomainError::BelowMinimum { a_min: am.to_f64() });
             }
         };
-        Ok(Self::from_parts(lambda, tp, a, r, co.q.t()))
+        Ok((r, co.q.t()))
     }
 
     /// Precompute from roots already known (all constructors end here).

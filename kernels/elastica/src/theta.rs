@@ -676,6 +676,26 @@ impl<T: Real> Zero<T> {
 }
 
 impl<T: Real> Quotient<T> {
+    /// A quotient with no terms (a placeholder until one is made by [`Quotient::new`]).
+    pub(crate) fn blank() -> Self {
+        let z = T::ZERO;
+        Quotient {
+            kind: Kind::C,
+            regime: Regime::Trig,
+            ra: [z; NT],
+            rb: [z; NT],
+            ia: [z; NT],
+            ib: [z; NT],
+            c: Cplx::new(z, z),
+            omega: z,
+            per: z,
+            x_shift: z,
+            sigma: z,
+            arg_c: z,
+            per_unwrapped: z,
+        }
+    }
+
     /// The series coefficients of a quotient of `kind` with zero `zr` and sign σ (C, Ω and the
     /// per-period phase are set by the caller with [`Quotient::fit`]).
     pub(crate) fn new(nome: &Nome<T>, kind: Kind, zr: Zero<T>, sigma: T) -> Self {

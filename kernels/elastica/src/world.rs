@@ -329,16 +329,27 @@ impl<T: Real> WorldRod<T> {
             return Err(WorldError::NonPositiveStiffness);
         }
         let frame0 = unit_frame(tangent, d1)?;
-        let shape = match Elastic::new(k0, k3, frame0, force, moment)? {
-            Some(e) => Shape::Elastic(e),
-            None => Shape::ForceFree(ForceFree::new(k0, k3, frame0, moment)?),
-        };
-        Ok(WorldRod {
-            shape,
-            r0: position,
+        Elastic::build(
+            k0,
+            k3,
+            frame0,
             force,
             moment,
-        })
+            |e| WorldRod {
+                shape: Shape::Elastic(e),
+                r0: position,
+                force,
+                moment,
+            },
+            || {
+                Ok(WorldRod {
+                    shape: Shape::ForceFree(ForceFree::new(k0, k3, frame0, moment)?),
+                    r0: position,
+                    force,
+                    moment,
+                })
+            },
+        )
     }
 
     /// (λ, tP, a) of the canonical rod (eq. 2.15–2.17; a after the documented a_Min clamp);

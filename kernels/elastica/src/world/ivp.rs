@@ -79,10 +79,16 @@ struct Dimless<T> {
     cm: T,
 }
 
-/// Rod::new with the documented clamp of a up to a_Min (module docs of `world`).
-fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, WorldError> {
-    match Rod::new(lambda, tp, a) {
-        Ok(r) => Ok(r),
+/// The roots of [`Rod::new`] with the documented clamp of a up to a_Min (module docs of
+/// `world`): (a as clamped, the roots, q = 2tP − λa), for [`Rod::from_parts`].
+fn canonical_roots<T: Real>(
+    lambda: T,
+    tp: T,
+    a: T,
+    u0: T,
+) -> Result<(T, RootData<T>, T), WorldError> {
+    match Rod::roots_of(lambda, tp, a) {
+        Ok((r, q)) => Ok((a, r, q)),
         Err(DomainError::BelowMinimum { .. }) => {
             let am = a_min(lambda, tp)?;
             let scale = T::c(4.0) + u0 + lambda * lambda + tp * tp;
@@ -97,8 +103,8 @@ fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, World
             let mut step = T::EPS * am.abs().max(T::ONE);
             let mut at = am;
             for _ in 0..8 {
-                if let Ok(r) = Rod::new(lambda, tp, at) {
-                    return Ok(r);
+                if let Ok((r, q)) = Rod::roots_of(lambda, tp, at) {
+                    return Ok((at, r, q));
                 }
                 at = am + step;
                 step = step * T::TWO;
@@ -109,6 +115,44 @@ fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, World
         }
         Err(e) => Err(WorldError::Domain(e)),
     }
+}
+
+/// Whether the state's roots ([`state_roots`]) cannot change the rod built on the roots `rp`
+/// of the rounded (λ, tP, a) (parameters λ² + |tP| + u0 ≤ 64 only), so that they need not be
+/// solved for: the state is not far from the axis by `rp` (s* then takes the rod's roots),
+/// not near a straight rod by `rp` ([`near_straight`] needs u3 ≤ max(ε^(1/4), 1/64)(u3 − u1)
+/// or u3 − u1 ≤ 1/4 of `rp`), not on the axis (u0 > 16ε²), and `rp` is away from the helix
+/// and homoclinic sets of [`prefer_state_roots`] by more than the two cubics' roots can
+/// differ. Both cubics are p3 of the same state from coefficients rounded to a few ε of their
+/// terms (of size W³, W = 2 + max(u3, −u1, u0) + λ² + |tP| + |a|), so a simple root u_i of
+/// either is within Δ_i = 256 ε W³/|p3'(u_i)| of the other's, p3'(u_i) the product of u_i's
+/// gaps, and the root differences within 2Δ: then u3 − u2 > ε^(1/4) u3 + 3Δ and
+/// u2 − u1 > ε^(1/4)(u3 − u1) + 4Δ (Δ the largest Δ_i) keep the state's roots off both sets,
+/// and u3 > 2Δ keeps its u3 > 0.
+fn state_roots_unneeded<T: Real>(rp: &RootData<T>, dl: &Dimless<T>) -> bool {
+    let z = T::ZERO;
+    let u0 = dl.u0;
+    let far = u0 >= T::c(64.0) * rp.d23.max(T::ONE);
+    let small = rp.u3 > z && rp.d31 <= T::c(0.25);
+    let e2 = T::c(16.0) * T::EPS * T::EPS;
+    if far || small || !(rp.u3 > axis_ratio::<T>() * rp.d31) || !(u0 > e2) {
+        return false;
+    }
+    let w = T::TWO + rp.u3.max(-rp.u1).max(u0) + dl.lambda * dl.lambda + dl.tp.abs() + dl.a.abs();
+    let e = T::c(256.0) * T::EPS * (w * w * w);
+    let (d21, d23, d31) = (rp.d21, rp.d23, rp.d31);
+    let p1 = d21 * d31;
+    let p2 = d21 * d23;
+    let p3 = d23 * d31;
+    if !(p1 > z && p2 > z && p3 > z) {
+        return false;
+    }
+    let delta = (e / p1).max(e / p2).max(e / p3);
+    let q4 = T::EPS.sqrt().sqrt();
+    delta.is_finite()
+        && rp.u3 > T::TWO * delta
+        && d23 > q4 * rp.u3 + T::c(3.0) * delta
+        && d21 > q4 * d31 + T::c(4.0) * delta
 }
 
 /// The roots of p3 from the state itself: p3(u0 + v) = u̇² + 2ü v + (p3''(u0)/2) v² − v³
@@ -498,6 +542,7 @@ fn s_star<T: Real>(
 impl<T: Real> Elastic<T> {
     /// The elastic world rod, or `None` when the force-free form applies (F = 0, μ̃ not
     /// finite, or parameters beyond [`param_limit`]).
+    #[cfg(test)]
     pub(crate) fn new(
         k0: T,
         k3: T,
@@ -505,10 +550,25 @@ impl<T: Real> Elastic<T> {
         force: [T; 3],
         moment: [T; 3],
     ) -> Result<Option<Self>, WorldError> {
+        Self::build(k0, k3, frame0, force, moment, Some, || Ok(None))
+    }
+
+    /// [`Elastic::new`] handing the rod to `elastic`, or calling `free` where the force-free
+    /// form applies: the caller's value is made where the rod is (`WorldRod::from_state` builds
+    /// the world rod itself there), not moved out through the layers of options and results.
+    pub(crate) fn build<R>(
+        k0: T,
+        k3: T,
+        frame0: [[T; 3]; 3],
+        force: [T; 3],
+        moment: [T; 3],
+        elastic: impl FnOnce(Self) -> R,
+        free: impl FnOnce() -> Result<R, WorldError>,
+    ) -> Result<R, WorldError> {
         let z = T::ZERO;
         let f = norm(force);
         if !(f > z) {
-            return Ok(None);
+            return free();
         }
         let mu = {
             let q = k0 / f;
@@ -527,7 +587,7 @@ impl<T: Real> Elastic<T> {
             }
         };
         if !(mu.is_finite() && muf.is_finite()) {
-            return Ok(None);
+            return free();
         }
         if !(mu >= T::MIN_POSITIVE) {
             // F so large against K0 that μ̃ underflows: σ/μ̃ is not representable.
@@ -542,11 +602,36 @@ impl<T: Real> Elastic<T> {
         let [_, _, t] = frame0;
         let m = scale(T::ONE / muf, moment);
         let Some(dl) = Self::dimless(m, t, ek, b1, b2) else {
-            return Ok(None);
+            return free();
         };
         let lim = param_limit::<T>();
         if !(dl.lambda * dl.lambda <= lim && dl.tp.abs() <= lim && dl.a.abs() <= lim) {
-            return Ok(None);
+            return free();
+        }
+        // for λ² + |tP| + u0 ≤ 64 the roots of the rounded (λ, tP, a) first: where the state's
+        // roots cannot change the rod (`state_roots_unneeded`) they are not solved for
+        let small_params = dl.lambda * dl.lambda + dl.tp.abs() + dl.u0 <= T::c(64.0);
+        let canon = if small_params {
+            Some(canonical_roots(dl.lambda, dl.tp, dl.a, dl.u0))
+        } else {
+            None
+        };
+        if let Some(Ok((a, rp, q))) = canon {
+            if state_roots_unneeded(&rp, &dl) {
+                let rod = Rod::from_parts(dl.lambda, dl.tp, a, rp, q);
+                return Self::place(
+                    rod,
+                    &dl,
+                    (k0, k3),
+                    frame0,
+                    moment,
+                    mu,
+                    (b1, b2, ek),
+                    None,
+                    None,
+                    elastic,
+                );
+            }
         }
         let sr_full = state_roots(&dl);
         let sr = sr_full.map(|(r, _)| r);
@@ -568,14 +653,18 @@ impl<T: Real> Elastic<T> {
                 on_state = true;
                 Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
             }
-            _ => match (canonical_rod(dl.lambda, dl.tp, dl.a, dl.u0), sr) {
-                (Ok(rod), _) => rod,
-                // beyond the a_Min clamp, the state's own roots (always real) still give the rod
-                (Err(WorldError::Domain(DomainError::BelowMinimum { .. })), Some(r)) => {
-                    Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
+            _ => {
+                let canon = canon.unwrap_or_else(|| canonical_roots(dl.lambda, dl.tp, dl.a, dl.u0));
+                match (canon, sr) {
+                    (Ok((a, rp, q)), _) => Rod::from_parts(dl.lambda, dl.tp, a, rp, q),
+                    // beyond the a_Min clamp, the state's own roots (always real) still give
+                    // the rod
+                    (Err(WorldError::Domain(DomainError::BelowMinimum { .. })), Some(r)) => {
+                        Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
+                    }
+                    (Err(e), _) => return Err(e),
                 }
-                (Err(e), _) => return Err(e),
-            },
+            }
         };
         // near a straight rod (u2, u3, u0 all near 0 against u3 − u1) the state's roots, with the
         // frame's θ ≈ 0 constants from the state too (see `near_straight`)
@@ -585,7 +674,7 @@ impl<T: Real> Elastic<T> {
             }
             _ => (rod, if on_state { gaps } else { None }),
         };
-        let main = Self::place(
+        Self::place(
             rod,
             &dl,
             (k0, k3),
@@ -595,13 +684,13 @@ impl<T: Real> Elastic<T> {
             (b1, b2, ek),
             gaps,
             theta0,
-        )?;
-        Ok(Some(main))
+            elastic,
+        )
     }
 
     /// The rigid placement of a canonical rod on the state: s*, the rotation about e_k, φE(0).
     #[allow(clippy::too_many_arguments)]
-    fn place(
+    fn place<R>(
         mut rod: Rod<T>,
         dl: &Dimless<T>,
         (k0, k3): (T, T),
@@ -611,7 +700,8 @@ impl<T: Real> Elastic<T> {
         basis: ([T; 3], [T; 3], [T; 3]),
         gaps: Option<StateGaps<T>>,
         theta0: Option<StateGaps<T>>,
-    ) -> Result<Self, WorldError> {
+        elastic: impl FnOnce(Self) -> R,
+    ) -> Result<R, WorldError> {
         let z = T::ZERO;
         let (b1, b2, ek) = basis;
         let [d1, _, _] = frame0;
@@ -624,7 +714,9 @@ impl<T: Real> Elastic<T> {
                 z
             }
         };
-        let mut fr = rod.frame_unfitted(k0 / k3, z)?;
+        let k0k3 = k0 / k3;
+        Rod::frame_inputs(k0k3, z)?;
+        let mut fr = rod.frame_unfitted(k0k3, z);
         if let Some(g) = &theta0 {
             theta_zero_constants(&mut fr, dl, g);
         }
@@ -677,7 +769,7 @@ impl<T: Real> Elastic<T> {
         } else {
             None
         };
-        Ok(Elastic {
+        Ok(elastic(Elastic {
             ff_state: FfState {
                 k0,
                 k3,
@@ -695,7 +787,7 @@ impl<T: Real> Elastic<T> {
             ek,
             cd,
             sd,
-        })
+        }))
     }
 
     fn dimless(m: [T; 3], t: [T; 3], ek: [T; 3], b1: [T; 3], b2: [T; 3]) -> Option<Dimless<T>> {
