@@ -1,5 +1,6 @@
 //! criterion benches of the world rod (issue 9): the initial-value constructor
-//! `WorldRod::from_state` (roots, rod and frame precompute, s*, the rigid transform), and one
+//! `WorldRod::from_state` (roots, rod and frame precompute, s*, the rigid transform), alone and
+//! followed by the state at L = 1 m (the pair a boundary-value solve evaluates), and one
 //! world-rod point (position; full frame; full state with the moment), in f32 and f64, beside the
 //! canonical `Rod::position` / `RodFrame::orientation` on the same arcs for the overhead.
 //! 256 arc lengths spread over ±5 unit lengths μ̃.
@@ -66,6 +67,21 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
         )
     };
     g.bench_function("from_state", |b| b.iter(|| from_state(black_box(c3(f)))));
+    // The initial-value map as the boundary-value solvers use it: from_state, then the state
+    // at the length L = 1 m (black-boxed).
+    g.bench_function("from_state_state_at_L", |b| {
+        b.iter(|| {
+            let rod = WorldRod::from_state(
+                black_box(k),
+                r0,
+                black_box(c3(t)),
+                Some(c3(d1)),
+                black_box(c3(f)),
+                black_box(c3(m)),
+            );
+            black_box(rod.and_then(|r| r.state(black_box(T::ONE))).ok())
+        })
+    });
     g.bench_function("from_state_force_free", |b| {
         b.iter(|| from_state([T::ZERO; 3]))
     });

@@ -139,7 +139,8 @@ pub struct RodFrame<T> {
     pub(crate) phi_e0: T,
     /// ψ(0) (0 when sin θ(0) = 0).
     pub(crate) psi0: T,
-    /// B = 2λ − (a + λ² − tP²)tP (eq. 2.50; 0 on a straight rod).
+    /// B = 2λ − (a + λ² − tP²)tP (eq. 2.50; 0 on a straight rod), for the torsion and ζ; 0 on
+    /// the frames for positions and orientations only ([`Rod::frame_unfitted`]).
     pub(crate) b: T,
     /// δ⁺ = 2 + a − u3 (refined).
     pub(crate) dplus: T,
@@ -305,7 +306,9 @@ impl<T: Real> Rod<T> {
         Self::frame_inputs(k0k3, phi_e0)?;
         let mut fr = RodFrame::build(*self, k0k3, phi_e0);
         fr.fit_quotients();
-        fr.zeta = Some(fr.zeta_setup());
+        let (zt, b) = fr.zeta_and_b();
+        fr.b = b;
+        fr.zeta = Some(zt);
         Ok(fr)
     }
 
@@ -362,7 +365,6 @@ impl<T: Real> RodFrame<T> {
             return fr;
         }
         let (theta_pi, theta_zero) = FrameSets::theta(&fr.rod);
-        fr.b = b_dd(lambda, tp, a).t();
         // δ⁺ = 2 + a − u3 (c − u3 of the A quotient), refined through
         // δ⁺(δ⁺ + d23)(δ⁺ + d31) = 4(λ + tP)² (p3(a + 2) = −4(λ + tP)², ERRATA B14)
         let cp = lambda + tp;
@@ -412,10 +414,15 @@ impl<T: Real> RodFrame<T> {
         fr
     }
 
-    /// ζ's constants (2.47–2.51; ERRATA B13) from the rod, B, δ⁺, δ⁻', ψ(0) and φE(0): κ²_min
+    /// ζ's constants (2.47–2.51; ERRATA B13) from the rod, δ⁺, δ⁻', ψ(0) and φE(0): B, κ²_min
     /// (refined), κ²(0), ζ(0) from the frame at s = 0, and ζ's quotient. On a straight rod the
     /// zeros of [`Rod::with_frame`] (ζ is undefined there).
     pub(crate) fn zeta_setup(&self) -> Zeta<T> {
+        self.zeta_and_b().0
+    }
+
+    /// [`RodFrame::zeta_setup`] and B (0 on a straight rod).
+    fn zeta_and_b(&self) -> (Zeta<T>, T) {
         let z = T::ZERO;
         let one = T::ONE;
         let rod = &self.rod;
@@ -429,14 +436,14 @@ impl<T: Real> RodFrame<T> {
             zeta_linear: false,
         };
         if rod.sing.straight {
-            return zt;
+            return (zt, z);
         }
         // B = 2λ − (a + λ² − tP²)tP and κ²_min = u2 + λ² − tP² (u2 − c of the ζ quotient,
         // c = tP² − λ²), refined through B² = (d21 − κ²_min) κ²_min (κ²_min + d23)
         // (p3(tP² − λ²) = −B²)
         let bdd = b_dd(lambda, tp, a);
         let kappa_zero = FrameSets::kappa_zero(rod, bdd);
-        let b = self.b;
+        let b = bdd.t();
         let k2min = if kappa_zero {
             z
         } else {
@@ -503,7 +510,7 @@ impl<T: Real> RodFrame<T> {
         let (nz, _) = qz.fit(nome, &b0, one, rate_z, rod.per.s_per);
         qz.set_phase(-nz.arg());
         zt.qz = qz;
-        zt
+        (zt, b)
     }
 
     /// ζ's constants: the stored ones, or made now ([`RodFrame::zeta_setup`]).

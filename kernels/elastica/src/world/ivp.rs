@@ -716,9 +716,30 @@ impl<T: Real> Elastic<T> {
         };
         let k0k3 = k0 / k3;
         Rod::frame_inputs(k0k3, z)?;
-        let mut fr = rod.frame_unfitted(k0k3, z);
+        // the rod's value made at once with its frame in place (no move of the frame into it
+        // afterwards); the rigid transform is filled in below
+        let mut e = Elastic {
+            ff_state: FfState {
+                k0,
+                k3,
+                frame0,
+                moment,
+            },
+            anchor: None,
+            sigma_f: mu * (T::TWO * T::EPS).sqrt(),
+            frame: rod.frame_unfitted(k0k3, z),
+            mu,
+            s_star,
+            rc0: [z; 3],
+            ei: [z; 3],
+            ej: [z; 3],
+            ek,
+            cd: T::ONE,
+            sd: z,
+        };
+        let fr = &mut e.frame;
         if let Some(g) = &theta0 {
-            theta_zero_constants(&mut fr, dl, g);
+            theta_zero_constants(fr, dl, g);
         }
         fr.fit_quotients();
         let (rc0, [dc1, _, tc]) = fr.position_frame(s_star)?;
@@ -757,37 +778,21 @@ impl<T: Real> Elastic<T> {
         } else {
             (T::ONE, z)
         };
-        let sigma_f = mu * (T::TWO * T::EPS).sqrt();
         let rr = &fr.rod().per.r;
         // far from the axis, or far from the canonical origin: r_c(s*) has z ≈ s*, and
         // s* + σ/μ̃ keeps only ulp(s*) of σ/μ̃ (fuzz finding aligned-critical-twist-position-
         // jump-f32-1: f32 s* = 3.5e8, half the period of a rod within 6e-8 μ̃ of its axis, so
         // r(σ) stood still for 32 μ̃ and then jumped by 32 μ̃); the addition theorems take σ/μ̃
         // apart from s*
-        let anchor = if rr.u2 >= T::c(64.0) * rr.d23.max(T::ONE) || s_star.abs() >= T::c(64.0) {
-            Anchor::new(fr.rod(), s_star)
-        } else {
-            None
-        };
-        Ok(elastic(Elastic {
-            ff_state: FfState {
-                k0,
-                k3,
-                frame0,
-                moment,
-            },
-            anchor,
-            sigma_f,
-            frame: fr,
-            mu,
-            s_star,
-            rc0,
-            ei,
-            ej,
-            ek,
-            cd,
-            sd,
-        }))
+        if rr.u2 >= T::c(64.0) * rr.d23.max(T::ONE) || s_star.abs() >= T::c(64.0) {
+            e.anchor = Anchor::new(fr.rod(), s_star);
+        }
+        e.rc0 = rc0;
+        e.ei = ei;
+        e.ej = ej;
+        e.cd = cd;
+        e.sd = sd;
+        Ok(elastic(e))
     }
 
     fn dimless(m: [T; 3], t: [T; 3], ek: [T; 3], b1: [T; 3], b2: [T; 3]) -> Option<Dimless<T>> {
