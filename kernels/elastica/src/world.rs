@@ -292,8 +292,11 @@ impl<T: Real> WorldRod<T> {
     /// Errors: `NotFinite`, `NonPositiveStiffness`, `ZeroTangent`, `NonUnitTangent`,
     /// `NonOrthonormalFrame`, `Domain(..)` (beyond the documented a_Min clamp), `Frame(..)`.
     ///
-    /// Cost: one root solve and rod precompute, the frame constants, one R_F, two canonical
-    /// evaluations (position + frame at s*).
+    /// Cost: one root solve and the rod precompute (a second solve, of the state's own cubic,
+    /// only near the helix, homoclinic, axis and straight sets and for large parameters, where
+    /// its roots may be the ones built on), the frame constants and its two Cayley–Klein
+    /// quotients (ζ's are never made), one R_F for s*, one canonical evaluation (position and
+    /// frame at s*). The force-free rod used next to σ = 0 is made only where σ asks for it.
     ///
     /// ```
     /// use elastica::{Stiffness, WorldRod};
