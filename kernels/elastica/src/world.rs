@@ -292,8 +292,11 @@ impl<T: Real> WorldRod<T> {
     /// Errors: `NotFinite`, `NonPositiveStiffness`, `ZeroTangent`, `NonUnitTangent`,
     /// `NonOrthonormalFrame`, `Domain(..)` (beyond the documented a_Min clamp), `Frame(..)`.
     ///
-    /// Cost: one root solve and rod precompute, the frame constants, one R_F, two canonical
-    /// evaluations (position + frame at s*).
+    /// Cost: one root solve and the rod precompute (a second solve, of the state's own cubic,
+    /// only near the helix, homoclinic, axis and straight sets and for large parameters, where
+    /// its roots may be the ones built on), the frame constants and its two Cayley–Klein
+    /// quotients (ζ's are never made), one R_F for s*, one canonical evaluation (position and
+    /// frame at s*). The force-free rod used next to σ = 0 is made only where σ asks for it.
     ///
     /// ```
     /// use elastica::{Stiffness, WorldRod};
@@ -329,16 +332,27 @@ impl<T: Real> WorldRod<T> {
             return Err(WorldError::NonPositiveStiffness);
         }
         let frame0 = unit_frame(tangent, d1)?;
-        let shape = match Elastic::new(k0, k3, frame0, force, moment)? {
-            Some(e) => Shape::Elastic(e),
-            None => Shape::ForceFree(ForceFree::new(k0, k3, frame0, moment)?),
-        };
-        Ok(WorldRod {
-            shape,
-            r0: position,
+        Elastic::build(
+            k0,
+            k3,
+            frame0,
             force,
             moment,
-        })
+            |e| WorldRod {
+                shape: Shape::Elastic(e),
+                r0: position,
+                force,
+                moment,
+            },
+            || {
+                Ok(WorldRod {
+                    shape: Shape::ForceFree(ForceFree::new(k0, k3, frame0, moment)?),
+                    r0: position,
+                    force,
+                    moment,
+                })
+            },
+        )
     }
 
     /// (λ, tP, a) of the canonical rod (eq. 2.15–2.17; a after the documented a_Min clamp);

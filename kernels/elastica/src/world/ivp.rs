@@ -1,6 +1,7 @@
 //! The elastic world rod (F ≠ 0): initial-value map to the canonical rod (eq. 2.15–2.17), the
 //! abscissa s* (eq. 2.34a inverted, DLMF 19.25.5), the rigid transform, and evaluation.
 use super::displacement::Anchor;
+use super::force_free::ForceFree;
 use super::WorldError;
 use crate::domain::{a_min, param_limit};
 use crate::error::DomainError;
@@ -30,21 +31,26 @@ pub(crate) struct Elastic<T> {
     /// cos δ, sin δ: the turn about d3 from the canonical d1 (φE(0) = 0) to the given d1.
     cd: T,
     sd: T,
-    /// The force-free rod from the same state, used for positions at |σ| ≤ σ_p, frames at |σ| ≤ σ_f (see
-    /// `sigma_p`, `sigma_f`, `sigma_d`); `None` when |M|/K0 overflows.
-    ff: Option<super::force_free::ForceFree<T>>,
-    /// σ_p = μ̃ (6 ε max(1, √u3))^(1/3): force-free positions for |σ| ≤ σ_p.
-    sigma_p: T,
+    /// K0, K3, the frame and M at σ = 0: the force-free rod from the same state
+    /// ([`Elastic::force_free`]), made where it is used, for positions at |σ| ≤ σ_p and frames
+    /// at |σ| ≤ σ_f ([`Elastic::near`], [`Elastic::near_frame`]).
+    ff_state: FfState<T>,
     /// σ_f = μ̃ (2 ε)^(1/2): force-free frames for |σ| ≤ σ_f.
     sigma_f: T,
-    /// σ_d = μ̃ (6 ε)^(1/3): where the direct displacement ([`Elastic::disp_direct`]) applies,
-    /// the force-free positions are used only for |σ| ≤ σ_d (its error is ε μ̃ there).
-    sigma_d: T,
     /// The anchor s* of the direct displacement ([`Elastic::disp_direct`]), kept only far from
     /// the canonical axis (u2 ≥ 64 max(1, u3 − u2)), where differencing two points cancels, and
     /// for |s*| ≥ 64, where s* + σ/μ̃ would round σ/μ̃ to ulp(s*) ≥ 64 ε; elsewhere the exact
     /// path's difference is as accurate (m ≤ ½ only: [`Anchor::new`]).
     anchor: Option<Anchor<T>>,
+}
+
+/// What the force-free rod of a state is made from ([`ForceFree::new`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FfState<T> {
+    k0: T,
+    k3: T,
+    frame0: [[T; 3]; 3],
+    moment: [T; 3],
 }
 
 /// (λ, tP, a, u0, u̇, in-plane world r⊥ and t⊥ in the basis (b1, b2)) of a state.
@@ -73,10 +79,16 @@ struct Dimless<T> {
     cm: T,
 }
 
-/// Rod::new with the documented clamp of a up to a_Min (module docs of `world`).
-fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, WorldError> {
-    match Rod::new(lambda, tp, a) {
-        Ok(r) => Ok(r),
+/// The roots of [`Rod::new`] with the documented clamp of a up to a_Min (module docs of
+/// `world`): (a as clamped, the roots, q = 2tP − λa), for [`Rod::from_parts`].
+fn canonical_roots<T: Real>(
+    lambda: T,
+    tp: T,
+    a: T,
+    u0: T,
+) -> Result<(T, RootData<T>, T), WorldError> {
+    match Rod::roots_of(lambda, tp, a) {
+        Ok((r, q)) => Ok((a, r, q)),
         Err(DomainError::BelowMinimum { .. }) => {
             let am = a_min(lambda, tp)?;
             let scale = T::c(4.0) + u0 + lambda * lambda + tp * tp;
@@ -91,8 +103,8 @@ fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, World
             let mut step = T::EPS * am.abs().max(T::ONE);
             let mut at = am;
             for _ in 0..8 {
-                if let Ok(r) = Rod::new(lambda, tp, at) {
-                    return Ok(r);
+                if let Ok((r, q)) = Rod::roots_of(lambda, tp, at) {
+                    return Ok((at, r, q));
                 }
                 at = am + step;
                 step = step * T::TWO;
@@ -103,6 +115,44 @@ fn canonical_rod<T: Real>(lambda: T, tp: T, a: T, u0: T) -> Result<Rod<T>, World
         }
         Err(e) => Err(WorldError::Domain(e)),
     }
+}
+
+/// Whether the state's roots ([`state_roots`]) cannot change the rod built on the roots `rp`
+/// of the rounded (λ, tP, a) (parameters λ² + |tP| + u0 ≤ 64 only), so that they need not be
+/// solved for: the state is not far from the axis by `rp` (s* then takes the rod's roots),
+/// not near a straight rod by `rp` ([`near_straight`] needs u3 ≤ max(ε^(1/4), 1/64)(u3 − u1)
+/// or u3 − u1 ≤ 1/4 of `rp`), not on the axis (u0 > 16ε²), and `rp` is away from the helix
+/// and homoclinic sets of [`prefer_state_roots`] by more than the two cubics' roots can
+/// differ. Both cubics are p3 of the same state from coefficients rounded to a few ε of their
+/// terms (of size W³, W = 2 + max(u3, −u1, u0) + λ² + |tP| + |a|), so a simple root u_i of
+/// either is within Δ_i = 256 ε W³/|p3'(u_i)| of the other's, p3'(u_i) the product of u_i's
+/// gaps, and the root differences within 2Δ: then u3 − u2 > ε^(1/4) u3 + 3Δ and
+/// u2 − u1 > ε^(1/4)(u3 − u1) + 4Δ (Δ the largest Δ_i) keep the state's roots off both sets,
+/// and u3 > 2Δ keeps its u3 > 0.
+fn state_roots_unneeded<T: Real>(rp: &RootData<T>, dl: &Dimless<T>) -> bool {
+    let z = T::ZERO;
+    let u0 = dl.u0;
+    let far = u0 >= T::c(64.0) * rp.d23.max(T::ONE);
+    let small = rp.u3 > z && rp.d31 <= T::c(0.25);
+    let e2 = T::c(16.0) * T::EPS * T::EPS;
+    if far || small || !(rp.u3 > axis_ratio::<T>() * rp.d31) || !(u0 > e2) {
+        return false;
+    }
+    let w = T::TWO + rp.u3.max(-rp.u1).max(u0) + dl.lambda * dl.lambda + dl.tp.abs() + dl.a.abs();
+    let e = T::c(256.0) * T::EPS * (w * w * w);
+    let (d21, d23, d31) = (rp.d21, rp.d23, rp.d31);
+    let p1 = d21 * d31;
+    let p2 = d21 * d23;
+    let p3 = d23 * d31;
+    if !(p1 > z && p2 > z && p3 > z) {
+        return false;
+    }
+    let delta = (e / p1).max(e / p2).max(e / p3);
+    let q4 = T::EPS.sqrt().sqrt();
+    delta.is_finite()
+        && rp.u3 > T::TWO * delta
+        && d23 > q4 * rp.u3 + T::c(3.0) * delta
+        && d21 > q4 * d31 + T::c(4.0) * delta
 }
 
 /// The roots of p3 from the state itself: p3(u0 + v) = u̇² + 2ü v + (p3''(u0)/2) v² − v³
@@ -365,17 +415,18 @@ fn refine_minus<T: Real>(direct: T, c4: T, g1: T, g2: T) -> T {
 /// Kabsch rotation) would be off by √ε. From the state without cancellation instead:
 /// 2 − a = |t − e_k|² − u0, so δ⁻ = |t − e_k|² + (u3 − u0), δ⁻' = |t − e_k|² + (u2 − u0) (then
 /// refined by δ⁻'(δ⁻' + u3 − u2)(u2 − u1 − δ⁻') = 4(λ − tP)², ERRATA B14), λ − tP = m·(e_k − t),
-/// tP − (a − u3)λ/2 = λδ⁻/2 − (λ − tP). With them the ψ⁻ term (B5a), its per-period increment
-/// and ψ(0) are rebuilt; ψ⁺ (δ⁺ ≈ 4) and the rest of the frame are kept. These are consistent
+/// tP − (a − u3)λ/2 = λδ⁻/2 − (λ − tP). They replace the frame's before its quotients are
+/// fitted ([`RodFrame::fit_quotients`]: the ψ⁻ term (B5a), its per-period increment and ψ(0)
+/// follow); ψ⁺ (δ⁺ ≈ 4) and the rest of the frame are kept. These are consistent
 /// with the state's roots: 1 − z_θ(s*) = (δ⁻' + (u3 − u2) cn²)/2 = |t − e_k|²/2 exactly in the
 /// unrefined form, so the canonical tangent at s* is the state's own.
 fn theta_zero_constants<T: Real>(fr: &mut RodFrame<T>, dl: &Dimless<T>, g: &StateGaps<T>) {
     let z = T::ZERO;
-    let rod = *fr.rod();
-    let r = rod.per.r;
+    let rod = fr.rod();
+    let (sing, r, lambda) = (rod.sing, rod.per.r, rod.lambda);
     let cm = dl.cm;
     let dminus = dl.w2 + g.v3;
-    if rod.sing.straight || rod.sing.homoclinic || cm == z || !(dminus > z) {
+    if sing.straight || sing.homoclinic || cm == z || !(dminus > z) {
         return;
     }
     let dmp = refine_minus(dl.w2 + g.v2, T::c(4.0) * cm * cm, r.d23, r.d21);
@@ -386,8 +437,8 @@ fn theta_zero_constants<T: Real>(fr: &mut RodFrame<T>, dl: &Dimless<T>, g: &Stat
     // moment-along-force-theta-near-pi-f32-1, f32 |m| = 83, whose frame came out turned by π
     // about e_k against its positions)
     let st0 = fr.dplus * (dmp + r.d23);
-    let ld = rod.lambda * dminus * T::HALF;
-    let lu3 = rod.lambda * r.u3;
+    let ld = lambda * dminus * T::HALF;
+    let lu3 = lambda * r.u3;
     let g = if dl.q.abs() + lu3.abs() < T::TWO * (ld.abs() + cm.abs()) {
         (dl.q + lu3) * T::HALF
     } else {
@@ -400,21 +451,8 @@ fn theta_zero_constants<T: Real>(fr: &mut RodFrame<T>, dl: &Dimless<T>, g: &Stat
     } else {
         T::FRAC_PI_2
     };
-    // ζ(0) from φE(0) with that ψ(0), as the frame does (the angle from n(0) to d1(0) about t(0))
-    let st = if st0 > z {
-        (st0 * T::c(0.25)).sqrt()
-    } else {
-        z
-    };
-    let [d1, _, t0] = RodFrame::euler_matrix(fr.psi0, r.v1 * T::HALF, st, fr.phi_e0);
-    let [_, ty, tz] = t0;
-    let rx = r.u3.sqrt() * tz - rod.lambda * ty;
-    let nx = if rx > z { T::ONE } else { -T::ONE };
-    let [d1x, d1y, d1z] = d1;
-    fr.zeta0 = ((d1y * tz - d1z * ty) * nx).atan2(d1x * nx);
     fr.dminus = dminus;
     fr.lam_minus_tp = cm;
-    fr.fit_quotients();
 }
 
 /// The straight rod u ≡ 0 at a = 2, tP = λ (coexisting with the homoclinic for |λ| < 2,
@@ -504,6 +542,7 @@ fn s_star<T: Real>(
 impl<T: Real> Elastic<T> {
     /// The elastic world rod, or `None` when the force-free form applies (F = 0, μ̃ not
     /// finite, or parameters beyond [`param_limit`]).
+    #[cfg(test)]
     pub(crate) fn new(
         k0: T,
         k3: T,
@@ -511,10 +550,25 @@ impl<T: Real> Elastic<T> {
         force: [T; 3],
         moment: [T; 3],
     ) -> Result<Option<Self>, WorldError> {
+        Self::build(k0, k3, frame0, force, moment, Some, || Ok(None))
+    }
+
+    /// [`Elastic::new`] handing the rod to `elastic`, or calling `free` where the force-free
+    /// form applies: the caller's value is made where the rod is (`WorldRod::from_state` builds
+    /// the world rod itself there), not moved out through the layers of options and results.
+    pub(crate) fn build<R>(
+        k0: T,
+        k3: T,
+        frame0: [[T; 3]; 3],
+        force: [T; 3],
+        moment: [T; 3],
+        elastic: impl FnOnce(Self) -> R,
+        free: impl FnOnce() -> Result<R, WorldError>,
+    ) -> Result<R, WorldError> {
         let z = T::ZERO;
         let f = norm(force);
         if !(f > z) {
-            return Ok(None);
+            return free();
         }
         let mu = {
             let q = k0 / f;
@@ -533,7 +587,7 @@ impl<T: Real> Elastic<T> {
             }
         };
         if !(mu.is_finite() && muf.is_finite()) {
-            return Ok(None);
+            return free();
         }
         if !(mu >= T::MIN_POSITIVE) {
             // F so large against K0 that μ̃ underflows: σ/μ̃ is not representable.
@@ -548,11 +602,36 @@ impl<T: Real> Elastic<T> {
         let [_, _, t] = frame0;
         let m = scale(T::ONE / muf, moment);
         let Some(dl) = Self::dimless(m, t, ek, b1, b2) else {
-            return Ok(None);
+            return free();
         };
         let lim = param_limit::<T>();
         if !(dl.lambda * dl.lambda <= lim && dl.tp.abs() <= lim && dl.a.abs() <= lim) {
-            return Ok(None);
+            return free();
+        }
+        // for λ² + |tP| + u0 ≤ 64 the roots of the rounded (λ, tP, a) first: where the state's
+        // roots cannot change the rod (`state_roots_unneeded`) they are not solved for
+        let small_params = dl.lambda * dl.lambda + dl.tp.abs() + dl.u0 <= T::c(64.0);
+        let canon = if small_params {
+            Some(canonical_roots(dl.lambda, dl.tp, dl.a, dl.u0))
+        } else {
+            None
+        };
+        if let Some(Ok((a, rp, q))) = canon {
+            if state_roots_unneeded(&rp, &dl) {
+                let rod = Rod::from_parts(dl.lambda, dl.tp, a, rp, q);
+                return Self::place(
+                    rod,
+                    &dl,
+                    (k0, k3),
+                    frame0,
+                    moment,
+                    mu,
+                    (b1, b2, ek),
+                    None,
+                    None,
+                    elastic,
+                );
+            }
         }
         let sr_full = state_roots(&dl);
         let sr = sr_full.map(|(r, _)| r);
@@ -574,14 +653,18 @@ impl<T: Real> Elastic<T> {
                 on_state = true;
                 Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
             }
-            _ => match (canonical_rod(dl.lambda, dl.tp, dl.a, dl.u0), sr) {
-                (Ok(rod), _) => rod,
-                // beyond the a_Min clamp, the state's own roots (always real) still give the rod
-                (Err(WorldError::Domain(DomainError::BelowMinimum { .. })), Some(r)) => {
-                    Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
+            _ => {
+                let canon = canon.unwrap_or_else(|| canonical_roots(dl.lambda, dl.tp, dl.a, dl.u0));
+                match (canon, sr) {
+                    (Ok((a, rp, q)), _) => Rod::from_parts(dl.lambda, dl.tp, a, rp, q),
+                    // beyond the a_Min clamp, the state's own roots (always real) still give
+                    // the rod
+                    (Err(WorldError::Domain(DomainError::BelowMinimum { .. })), Some(r)) => {
+                        Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
+                    }
+                    (Err(e), _) => return Err(e),
                 }
-                (Err(e), _) => return Err(e),
-            },
+            }
         };
         // near a straight rod (u2, u3, u0 all near 0 against u3 − u1) the state's roots, with the
         // frame's θ ≈ 0 constants from the state too (see `near_straight`)
@@ -591,7 +674,7 @@ impl<T: Real> Elastic<T> {
             }
             _ => (rod, if on_state { gaps } else { None }),
         };
-        let main = Self::place(
+        Self::place(
             rod,
             &dl,
             (k0, k3),
@@ -601,13 +684,13 @@ impl<T: Real> Elastic<T> {
             (b1, b2, ek),
             gaps,
             theta0,
-        )?;
-        Ok(Some(main))
+            elastic,
+        )
     }
 
     /// The rigid placement of a canonical rod on the state: s*, the rotation about e_k, φE(0).
     #[allow(clippy::too_many_arguments)]
-    fn place(
+    fn place<R>(
         mut rod: Rod<T>,
         dl: &Dimless<T>,
         (k0, k3): (T, T),
@@ -617,7 +700,8 @@ impl<T: Real> Elastic<T> {
         basis: ([T; 3], [T; 3], [T; 3]),
         gaps: Option<StateGaps<T>>,
         theta0: Option<StateGaps<T>>,
-    ) -> Result<Self, WorldError> {
+        elastic: impl FnOnce(Self) -> R,
+    ) -> Result<R, WorldError> {
         let z = T::ZERO;
         let (b1, b2, ek) = basis;
         let [d1, _, _] = frame0;
@@ -630,10 +714,34 @@ impl<T: Real> Elastic<T> {
                 z
             }
         };
-        let mut fr = rod.with_frame(k0 / k3, z)?;
+        let k0k3 = k0 / k3;
+        Rod::frame_inputs(k0k3, z)?;
+        // the rod's value made at once with its frame in place (no move of the frame into it
+        // afterwards); the rigid transform is filled in below
+        let mut e = Elastic {
+            ff_state: FfState {
+                k0,
+                k3,
+                frame0,
+                moment,
+            },
+            anchor: None,
+            sigma_f: mu * (T::TWO * T::EPS).sqrt(),
+            frame: rod.frame_unfitted(k0k3, z),
+            mu,
+            s_star,
+            rc0: [z; 3],
+            ei: [z; 3],
+            ej: [z; 3],
+            ek,
+            cd: T::ONE,
+            sd: z,
+        };
+        let fr = &mut e.frame;
         if let Some(g) = &theta0 {
-            theta_zero_constants(&mut fr, dl, g);
+            theta_zero_constants(fr, dl, g);
         }
+        fr.fit_quotients();
         let (rc0, [dc1, _, tc]) = fr.position_frame(s_star)?;
         // 2D Kabsch about e_k on r⊥ and t⊥ (canonical (x, y) against world (b1, b2))
         let [rx, ry, _] = rc0;
@@ -670,38 +778,21 @@ impl<T: Real> Elastic<T> {
         } else {
             (T::ONE, z)
         };
-        let u3 = fr.rod().per.r.u3;
-        let sigma_p = mu * (T::c(6.0) * T::EPS * u3.sqrt().max(T::ONE)).cbrt();
-        let sigma_f = mu * (T::TWO * T::EPS).sqrt();
-        let sigma_d = mu * (T::c(6.0) * T::EPS).cbrt();
-        let ff = super::force_free::ForceFree::new(k0, k3, frame0, moment).ok();
         let rr = &fr.rod().per.r;
         // far from the axis, or far from the canonical origin: r_c(s*) has z ≈ s*, and
         // s* + σ/μ̃ keeps only ulp(s*) of σ/μ̃ (fuzz finding aligned-critical-twist-position-
         // jump-f32-1: f32 s* = 3.5e8, half the period of a rod within 6e-8 μ̃ of its axis, so
         // r(σ) stood still for 32 μ̃ and then jumped by 32 μ̃); the addition theorems take σ/μ̃
         // apart from s*
-        let anchor = if rr.u2 >= T::c(64.0) * rr.d23.max(T::ONE) || s_star.abs() >= T::c(64.0) {
-            Anchor::new(fr.rod(), s_star)
-        } else {
-            None
-        };
-        Ok(Elastic {
-            ff,
-            anchor,
-            sigma_p,
-            sigma_f,
-            sigma_d,
-            frame: fr,
-            mu,
-            s_star,
-            rc0,
-            ei,
-            ej,
-            ek,
-            cd,
-            sd,
-        })
+        if rr.u2 >= T::c(64.0) * rr.d23.max(T::ONE) || s_star.abs() >= T::c(64.0) {
+            e.anchor = Anchor::new(fr.rod(), s_star);
+        }
+        e.rc0 = rc0;
+        e.ei = ei;
+        e.ej = ej;
+        e.cd = cd;
+        e.sd = sd;
+        Ok(elastic(e))
     }
 
     fn dimless(m: [T; 3], t: [T; 3], ek: [T; 3], b1: [T; 3], b2: [T; 3]) -> Option<Dimless<T>> {
@@ -822,15 +913,45 @@ impl<T: Real> Elastic<T> {
     fn near(&self, sigma: T) -> Option<[T; 3]> {
         // the direct displacement has no ε μ̃ √u3 error: the force-free form only where its
         // neglect of F is below ε μ̃
-        if sigma.abs() > self.sigma_d {
+        if !self.within_cbrt(sigma, Self::c_d()) {
             if let Some(d) = self.disp_direct(sigma) {
                 return Some(d);
             }
         }
-        match &self.ff {
-            Some(f) if sigma.abs() <= self.sigma_p => Some(f.displacement(sigma)),
-            _ => None,
+        if self.within_cbrt(sigma, self.c_p()) {
+            self.force_free().map(|f| f.displacement(sigma))
+        } else {
+            None
         }
+    }
+
+    /// σ_p = μ̃ c_p^(1/3), c_p = 6 ε max(1, √u3): force-free positions for |σ| ≤ σ_p.
+    fn c_p(&self) -> T {
+        T::c(6.0) * T::EPS * self.frame.rod().per.r.u3.sqrt().max(T::ONE)
+    }
+
+    /// σ_d = μ̃ c_d^(1/3), c_d = 6 ε: where the direct displacement ([`Elastic::disp_direct`])
+    /// applies, the force-free positions are used only for |σ| ≤ σ_d (its error is ε μ̃ there).
+    fn c_d() -> T {
+        T::c(6.0) * T::EPS
+    }
+
+    /// |σ| ≤ μ̃ c^(1/3) (c ≥ 6ε): first by (|σ|/μ̃)³ against 2c, which decides every σ not
+    /// within a factor 2^(1/3) of the threshold without the cube root (the rounding of the
+    /// cube, of the quotient and of μ̃ c^(1/3) is a few ε against that factor), then as
+    /// written.
+    fn within_cbrt(&self, sigma: T, c: T) -> bool {
+        let x = sigma.abs() / self.mu;
+        if x * x * x > T::TWO * c {
+            return false;
+        }
+        sigma.abs() <= self.mu * c.cbrt()
+    }
+
+    /// The force-free rod from the state at σ = 0 (`None` when |M|/K0 overflows).
+    fn force_free(&self) -> Option<ForceFree<T>> {
+        let f = &self.ff_state;
+        ForceFree::new(f.k0, f.k3, f.frame0, f.moment).ok()
     }
 
     /// The force-free frame where it is the more accurate one: elastic frame error about ε
@@ -838,9 +959,10 @@ impl<T: Real> Elastic<T> {
     /// axis the rod is on the state's roots), neglect of F about F σ²/(2K0) = σ²/(2μ̃²): they
     /// cross at σ_f = μ̃ √(2ε).
     fn near_frame(&self, sigma: T) -> Option<[[T; 3]; 3]> {
-        match &self.ff {
-            Some(f) if sigma.abs() <= self.sigma_f => Some(f.frame(sigma)),
-            _ => None,
+        if sigma.abs() <= self.sigma_f {
+            self.force_free().map(|f| f.frame(sigma))
+        } else {
+            None
         }
     }
 
