@@ -223,6 +223,8 @@ WHAT = {
     "frame_position_frame": "RodFrame::position_frame (position and d1 d2 d3)",
     "positions_grid_point": "Rod::positions_grid, 256 points, per point",
     "rod_phase": "Rod::phase (reduction, sn cn dn from the theta basis)",
+    "world_tip": "WorldRod::from_state + state(L), the 8 base states of the bvp bench",
+    "bvp_clamped_warm": "WorldRod::clamped_with warm (tip moved 1 % of L), the bvp bench's 8 targets, per solve",
 }
 
 # ---- where a rod point goes ---------------------------------------------------------------

@@ -11,20 +11,6 @@ use elastica::{BvpOptions, Guess, Pose, Stiffness, WorldRod};
 use elastica_real::Real;
 use std::hint::black_box;
 
-/// Generated targets: (K0, K3, L, F L²/K0, M L/K0) with the base at the origin along z; the tip
-/// pose is the rod's own at σ = L.
-type Target = (f64, f64, f64, [f64; 3], [f64; 3]);
-const SET: [Target; 8] = [
-    (1.0, 0.8, 1.0, [0.5, -0.3, 2.0], [0.4, 1.1, -0.2]),
-    (0.02, 0.015, 0.3, [-3.0, 1.0, -1.5], [0.2, -0.7, 0.9]),
-    (2.0, 2.5, 0.7, [6.0, 2.0, 4.0], [-1.5, 0.3, 0.8]),
-    (0.5, 0.4, 1.5, [-0.2, 0.1, -8.0], [0.1, 0.2, 1.2]),
-    (1.0, 1.0, 1.0, [0.0, 4.0, -5.0], [2.5, 0.0, 0.3]),
-    (5.0, 3.0, 2.0, [1.0, 1.0, 1.0], [-0.3, -0.3, 2.8]),
-    (0.1, 0.12, 0.5, [9.0, -1.0, 2.0], [0.0, 1.0, 0.0]),
-    (1.0, 0.6, 0.4, [-2.0, -2.0, 0.5], [1.0, -2.0, -1.0]),
-];
-
 fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
     let c3 = |v: [f64; 3]| v.map(T::c);
     let base = Pose {
@@ -47,7 +33,7 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
         tangent: c3([1.0, 0.0, 0.0]),
         d1: c3([0.0, 0.0, -1.0]),
     };
-    let set: Vec<(Stiffness<T>, T, Pose<T>)> = SET
+    let set: Vec<(Stiffness<T>, T, Pose<T>)> = benches::BVP_TARGETS
         .iter()
         .filter_map(|&(k0, k3, l, f, m)| {
             let k = Stiffness {

@@ -64,6 +64,23 @@ pub fn heldout_set<const K: usize>(name: &str, prec: &str, set: &str) -> Vec<[f6
         .collect()
 }
 
+/// One target of [`BVP_TARGETS`]: (K0, K3, L, F L²/K0, M L/K0).
+pub type BvpTarget = (f64, f64, f64, [f64; 3], [f64; 3]);
+
+/// The boundary-value benches' generated targets (benches/benches/bvp.rs, and the
+/// `world_tip` / `bvp_clamped_warm` cases of `callgrind_calls`): (K0, K3, L, F L²/K0,
+/// M L/K0), the base at the origin along z with d1 = x; the tip pose is the rod's own at σ = L.
+pub const BVP_TARGETS: [BvpTarget; 8] = [
+    (1.0, 0.8, 1.0, [0.5, -0.3, 2.0], [0.4, 1.1, -0.2]),
+    (0.02, 0.015, 0.3, [-3.0, 1.0, -1.5], [0.2, -0.7, 0.9]),
+    (2.0, 2.5, 0.7, [6.0, 2.0, 4.0], [-1.5, 0.3, 0.8]),
+    (0.5, 0.4, 1.5, [-0.2, 0.1, -8.0], [0.1, 0.2, 1.2]),
+    (1.0, 1.0, 1.0, [0.0, 4.0, -5.0], [2.5, 0.0, 0.3]),
+    (5.0, 3.0, 2.0, [1.0, 1.0, 1.0], [-0.3, -0.3, 2.8]),
+    (0.1, 0.12, 0.5, [9.0, -1.0, 2.0], [0.0, 1.0, 0.0]),
+    (1.0, 0.6, 0.4, [-2.0, -2.0, 0.5], [1.0, -2.0, -1.0]),
+];
+
 pub mod elliptic {
     use super::SplitMix64;
     use core::f64::consts::FRAC_PI_2;
