@@ -304,7 +304,7 @@ impl<T: Real> Rod<T> {
     /// ```
     pub fn with_frame(&self, k0k3: T, phi_e0: T) -> Result<RodFrame<T>, FrameError> {
         Self::frame_inputs(k0k3, phi_e0)?;
-        let mut fr = RodFrame::build(*self, k0k3, phi_e0);
+        let mut fr = RodFrame::build(self, k0k3, phi_e0);
         fr.fit_quotients();
         let (zt, b) = fr.zeta_and_b();
         fr.b = b;
@@ -329,7 +329,7 @@ impl<T: Real> Rod<T> {
     }
 
     /// [`Rod::frame_unfitted`] on inputs that passed [`Rod::frame_inputs`].
-    pub(crate) fn frame_unfitted(self, k0k3: T, phi_e0: T) -> RodFrame<T> {
+    pub(crate) fn frame_unfitted(&self, k0k3: T, phi_e0: T) -> RodFrame<T> {
         RodFrame::build(self, k0k3, phi_e0)
     }
 }
@@ -338,7 +338,8 @@ impl<T: Real> RodFrame<T> {
     /// The constants δ⁺, δ⁻', δ⁻, λ − tP and ψ(0); the quotients A and B are left to
     /// [`RodFrame::fit_quotients`] (until then blank), ζ's constants to
     /// [`RodFrame::zeta_setup`].
-    fn build(rod: Rod<T>, k0k3: T, phi_e0: T) -> Self {
+    /// (The rod by reference: its one copy is the one into the frame.)
+    fn build(rod: &Rod<T>, k0k3: T, phi_e0: T) -> Self {
         let z = T::ZERO;
         let one = T::ONE;
         let two = T::TWO;
@@ -347,7 +348,7 @@ impl<T: Real> RodFrame<T> {
         let r = rod.per.r;
         let straight = rod.sing.straight;
         let mut fr = RodFrame {
-            rod,
+            rod: *rod,
             k0k3,
             phi_e0,
             psi0: z,

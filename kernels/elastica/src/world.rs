@@ -344,6 +344,10 @@ impl<T: Real> WorldRod<T> {
                 force,
                 moment,
             },
+            |w| match &mut w.shape {
+                Shape::Elastic(e) => Some(e),
+                Shape::ForceFree(_) => None,
+            },
             || {
                 Ok(WorldRod {
                     shape: Shape::ForceFree(ForceFree::new(k0, k3, frame0, moment)?),

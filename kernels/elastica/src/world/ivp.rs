@@ -550,12 +550,17 @@ impl<T: Real> Elastic<T> {
         force: [T; 3],
         moment: [T; 3],
     ) -> Result<Option<Self>, WorldError> {
-        Self::build(k0, k3, frame0, force, moment, Some, || Ok(None))
+        Self::build(k0, k3, frame0, force, moment, Some, Option::as_mut, || {
+            Ok(None)
+        })
     }
 
     /// [`Elastic::new`] handing the rod to `elastic`, or calling `free` where the force-free
     /// form applies: the caller's value is made where the rod is (`WorldRod::from_state` builds
     /// the world rod itself there), not moved out through the layers of options and results.
+    /// `inner` gives back the rod inside the caller's value (`Some` for every value `elastic`
+    /// makes): the frame is fitted and the rigid transform filled in there.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn build<R>(
         k0: T,
         k3: T,
@@ -563,6 +568,7 @@ impl<T: Real> Elastic<T> {
         force: [T; 3],
         moment: [T; 3],
         elastic: impl FnOnce(Self) -> R,
+        inner: impl FnOnce(&mut R) -> Option<&mut Self>,
         free: impl FnOnce() -> Result<R, WorldError>,
     ) -> Result<R, WorldError> {
         let z = T::ZERO;
@@ -630,6 +636,7 @@ impl<T: Real> Elastic<T> {
                     None,
                     None,
                     elastic,
+                    inner,
                 );
             }
         }
@@ -685,6 +692,7 @@ impl<T: Real> Elastic<T> {
             gaps,
             theta0,
             elastic,
+            inner,
         )
     }
 
@@ -701,6 +709,7 @@ impl<T: Real> Elastic<T> {
         gaps: Option<StateGaps<T>>,
         theta0: Option<StateGaps<T>>,
         elastic: impl FnOnce(Self) -> R,
+        inner: impl FnOnce(&mut R) -> Option<&mut Self>,
     ) -> Result<R, WorldError> {
         let z = T::ZERO;
         let (b1, b2, ek) = basis;
@@ -716,9 +725,11 @@ impl<T: Real> Elastic<T> {
         };
         let k0k3 = k0 / k3;
         Rod::frame_inputs(k0k3, z)?;
-        // the rod's value made at once with its frame in place (no move of the frame into it
-        // afterwards); the rigid transform is filled in below
-        let mut e = Elastic {
+        // the caller's value made first, with the rod's frame not yet fitted: the quotients are
+        // fitted and the rigid transform filled in where they stay (one move of the frame into
+        // it, none of the world rod afterwards)
+        let frame = rod.frame_unfitted(k0k3, z);
+        let mut res = Ok(elastic(Elastic {
             ff_state: FfState {
                 k0,
                 k3,
@@ -727,7 +738,7 @@ impl<T: Real> Elastic<T> {
             },
             anchor: None,
             sigma_f: mu * (T::TWO * T::EPS).sqrt(),
-            frame: rod.frame_unfitted(k0k3, z),
+            frame,
             mu,
             s_star,
             rc0: [z; 3],
@@ -736,13 +747,23 @@ impl<T: Real> Elastic<T> {
             ek,
             cd: T::ONE,
             sd: z,
+        }));
+        let Some(e) = res.as_mut().ok().and_then(inner) else {
+            // not reached: `inner` gives back the rod that `elastic` was given
+            return res;
         };
         let fr = &mut e.frame;
         if let Some(g) = &theta0 {
             theta_zero_constants(fr, dl, g);
         }
         fr.fit_quotients();
-        let (rc0, [dc1, _, tc]) = fr.position_frame(s_star)?;
+        let (rc0, [dc1, _, tc]) = match fr.position_frame(s_star) {
+            Ok(v) => v,
+            Err(err) => {
+                res = Err(err.into());
+                return res;
+            }
+        };
         // 2D Kabsch about e_k on r⊥ and t⊥ (canonical (x, y) against world (b1, b2))
         let [rx, ry, _] = rc0;
         let [tx, ty, _] = tc;
@@ -792,7 +813,7 @@ impl<T: Real> Elastic<T> {
         e.ej = ej;
         e.cd = cd;
         e.sd = sd;
-        Ok(elastic(e))
+        res
     }
 
     fn dimless(m: [T; 3], t: [T; 3], ek: [T; 3], b1: [T; 3], b2: [T; 3]) -> Option<Dimless<T>> {
