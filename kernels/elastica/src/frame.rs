@@ -552,7 +552,7 @@ impl<T: Real> RodFrame<T> {
             nome.kp,
         );
         let cp = lambda + tp;
-        self.qa = Quotient::new(nome, QKind::S, za, sgn(cp));
+        self.qa.init(nome, QKind::S, za, sgn(cp));
         let qa = &mut self.qa;
         // |A| is largest at w = K: cos²(θ/2) = (δ⁺ + d23)/4, (ψ + φE)′/2 = ½(K0/K3 − 1)tP
         // + (λ + tP)/(δ⁺ + d23) (B1a with 1 + z_θ = (δ⁺ + d23)/2)
@@ -602,7 +602,7 @@ impl<T: Real> RodFrame<T> {
             rod.per.m,
             nome.kp,
         );
-        self.qb = Quotient::new(nome, QKind::C, zb, sgn(cm));
+        self.qb.init(nome, QKind::C, zb, sgn(cm));
         let qb = &mut self.qb;
         // |B| is largest at s = 0: sin²(θ0/2) = δ⁻/4, (ψ − φE)′/2 = −½(K0/K3 − 1)tP + (λ − tP)/δ⁻
         let rate_b = if dm > z {

@@ -699,9 +699,18 @@ impl<T: Real> Quotient<T> {
     /// The series coefficients of a quotient of `kind` with zero `zr` and sign σ (C, Ω and the
     /// per-period phase are set by the caller with [`Quotient::fit`]).
     pub(crate) fn new(nome: &Nome<T>, kind: Kind, zr: Zero<T>, sigma: T) -> Self {
+        let mut qt = Self::blank();
+        qt.init(nome, kind, zr, sigma);
+        qt
+    }
+
+    /// [`Quotient::new`] made in place (a field of a frame: no move of the value into it).
+    #[inline(always)]
+    pub(crate) fn init(&mut self, nome: &Nome<T>, kind: Kind, zr: Zero<T>, sigma: T) {
         let z = T::ZERO;
         let one = T::ONE;
-        let mut qt = Quotient {
+        let qt = self;
+        *qt = Quotient {
             kind,
             regime: nome.regime,
             ra: [z; NT],
@@ -796,7 +805,6 @@ impl<T: Real> Quotient<T> {
                 }
             }
         }
-        qt
     }
 
     /// N at a basis (the derivative slot is zero).
