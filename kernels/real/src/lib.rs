@@ -154,7 +154,11 @@ pub trait Real:
     /// (Dekker/Veltkamp splitting; no FMA needed; exact barring over/underflow). For operands
     /// beyond [`Precision::SPLIT_LIMIT`] (where the split would overflow) `e` is 0: the product is
     /// then only correctly rounded, never NaN.
-    #[inline(always)]
+    // Inlined at every call on hosts (about five calls per Π(n; φ|m), whose out-of-line calls
+    // cost several per cent there); left to the inliner on bare-metal targets, where the f64
+    // split is soft-float and inlining it everywhere grows a rod's f64 .text by about 14 %.
+    #[cfg_attr(not(target_os = "none"), inline(always))]
+    #[cfg_attr(target_os = "none", inline)]
     fn two_prod(self, b: Self) -> (Self, Self) {
         let p = self * b;
         if !(self.abs() < Self::SPLIT_LIMIT && b.abs() < Self::SPLIT_LIMIT) {
