@@ -33,27 +33,13 @@ fn bench_prec<T: Real>(c: &mut Criterion, prec: &str) {
         tangent: c3([1.0, 0.0, 0.0]),
         d1: c3([0.0, 0.0, -1.0]),
     };
-    let set: Vec<(Stiffness<T>, T, Pose<T>)> = benches::BVP_TARGETS
-        .iter()
-        .filter_map(|&(k0, k3, l, f, m)| {
-            let k = Stiffness {
-                k0: T::c(k0),
-                k3: T::c(k3),
-            };
-            let f = c3(f.map(|x| x * k0 / (l * l)));
-            let m = c3(m.map(|x| x * k0 / l));
-            let rod =
-                WorldRod::from_state(k, base.position, base.tangent, Some(base.d1), f, m).ok()?;
-            let st = rod.state(T::c(l)).ok()?;
-            let tip = Pose {
-                position: st.position,
-                tangent: st.frame[2],
-                d1: st.frame[0],
-            };
-            // only targets the cold solve reaches: the bench's name carries their count
-            WorldRod::clamped_with(k, T::c(l), base, tip, Guess::None, &off).ok()?;
-            Some((k, T::c(l), tip))
+    let set: Vec<(Stiffness<T>, T, Pose<T>)> = benches::bvp_cases::<T>()
+        .into_iter()
+        // only targets the cold solve reaches: the bench's name carries their count
+        .filter(|&((k, l, _, _), tip)| {
+            WorldRod::clamped_with(k, l, base, tip, Guess::None, &off).is_ok()
         })
+        .map(|((k, l, _, _), tip)| (k, l, tip))
         .collect();
     let Ok(first) = WorldRod::clamped_with(k, len, base, tip, Guess::None, &off) else {
         return;

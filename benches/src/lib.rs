@@ -12,6 +12,7 @@
 //! assert_eq!(a32.len(), 8);
 //! ```
 
+use elastica::{Pose, Stiffness, WorldRod};
 use elastica_real::Real;
 
 /// Number of points per benchmark set: large enough to defeat branch-predictor memorisation
@@ -80,6 +81,44 @@ pub const BVP_TARGETS: [BvpTarget; 8] = [
     (0.1, 0.12, 0.5, [9.0, -1.0, 2.0], [0.0, 1.0, 0.0]),
     (1.0, 0.6, 0.4, [-2.0, -2.0, 0.5], [1.0, -2.0, -1.0]),
 ];
+
+/// The base pose of [`BVP_TARGETS`]: origin, tangent z, d1 = x.
+pub fn bvp_base<T: Real>() -> Pose<T> {
+    Pose {
+        position: [T::ZERO; 3],
+        tangent: [T::ZERO, T::ZERO, T::ONE],
+        d1: [T::ONE, T::ZERO, T::ZERO],
+    }
+}
+
+/// A base state of [`BVP_TARGETS`] in physical units: stiffness, length, base force and moment.
+pub type BvpBaseState<T> = (Stiffness<T>, T, [T; 3], [T; 3]);
+
+/// [`BVP_TARGETS`] in physical units (F = f K0/L², M = m K0/L, formed in f64): each base state
+/// and its rod's tip pose at σ = L (targets whose closed form fails are skipped).
+pub fn bvp_cases<T: Real>() -> Vec<(BvpBaseState<T>, Pose<T>)> {
+    let base = bvp_base::<T>();
+    BVP_TARGETS
+        .iter()
+        .filter_map(|&(k0, k3, l, f, m)| {
+            let k = Stiffness {
+                k0: T::c(k0),
+                k3: T::c(k3),
+            };
+            let f = f.map(|x| T::c(x * k0 / (l * l)));
+            let m = m.map(|x| T::c(x * k0 / l));
+            let rod =
+                WorldRod::from_state(k, base.position, base.tangent, Some(base.d1), f, m).ok()?;
+            let st = rod.state(T::c(l)).ok()?;
+            let tip = Pose {
+                position: st.position,
+                tangent: st.frame[2],
+                d1: st.frame[0],
+            };
+            Some(((k, T::c(l), f, m), tip))
+        })
+        .collect()
+}
 
 pub mod elliptic {
     use super::SplitMix64;

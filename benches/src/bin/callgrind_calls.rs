@@ -26,7 +26,7 @@
 use std::hint::black_box;
 
 use benches::{cast, elliptic as sets, SplitMix64, N_POINTS};
-use elastica::{a_min, BvpOptions, FrameWant, Guess, Loads, Pose, Rod, Stiffness, Want, WorldRod};
+use elastica::{a_min, BvpOptions, FrameWant, Guess, Loads, Rod, Want, WorldRod};
 use elastica_elliptic as ee;
 use elastica_elliptic::JacobiParam;
 use elastica_polyroots::{cubic_roots, quartic_roots};
@@ -290,9 +290,9 @@ fn case<T: Real>(name: &str) -> Option<usize> {
         // The boundary-value solver's tip map: WorldRod::from_state, then state(L), on the
         // base states of the bvp bench's targets.
         "world_tip" => {
-            let states: Vec<_> = bvp_cases::<T>().into_iter().map(|c| c.0).collect();
+            let states: Vec<_> = benches::bvp_cases::<T>().into_iter().map(|c| c.0).collect();
             run(&states, |(k, l, f, m)| {
-                let base = bvp_base::<T>();
+                let base = benches::bvp_base::<T>();
                 WorldRod::from_state(k, base.position, base.tangent, Some(base.d1), f, m)
                     .and_then(|r| r.state(l))
             })
@@ -304,8 +304,8 @@ fn case<T: Real>(name: &str) -> Option<usize> {
                 stability: false,
                 ..BvpOptions::default()
             };
-            let base = bvp_base::<T>();
-            let solved: Vec<_> = bvp_cases::<T>()
+            let base = benches::bvp_base::<T>();
+            let solved: Vec<_> = benches::bvp_cases::<T>()
                 .into_iter()
                 .filter_map(|((k, l, f, m), tip)| {
                     let first = WorldRod::clamped_with(
@@ -333,42 +333,6 @@ fn case<T: Real>(name: &str) -> Option<usize> {
         }
         _ => return None,
     })
-}
-
-/// The base pose of the boundary-value cases: origin, tangent z, d1 = x.
-fn bvp_base<T: Real>() -> Pose<T> {
-    Pose {
-        position: [T::ZERO; 3],
-        tangent: [T::ZERO, T::ZERO, T::ONE],
-        d1: [T::ONE, T::ZERO, T::ZERO],
-    }
-}
-
-/// The bvp bench's targets ([`benches::BVP_TARGETS`]) in physical units: the base state
-/// (stiffness, length, base force and moment) and its rod's tip pose at σ = L.
-type BaseState<T> = (Stiffness<T>, T, [T; 3], [T; 3]);
-fn bvp_cases<T: Real>() -> Vec<(BaseState<T>, Pose<T>)> {
-    let base = bvp_base::<T>();
-    benches::BVP_TARGETS
-        .iter()
-        .filter_map(|&(k0, k3, l, f, m)| {
-            let k = Stiffness {
-                k0: T::c(k0),
-                k3: T::c(k3),
-            };
-            let f = f.map(|x| T::c(x * k0 / (l * l)));
-            let m = m.map(|x| T::c(x * k0 / l));
-            let rod =
-                WorldRod::from_state(k, base.position, base.tangent, Some(base.d1), f, m).ok()?;
-            let st = rod.state(T::c(l)).ok()?;
-            let tip = Pose {
-                position: st.position,
-                tangent: st.frame[2],
-                d1: st.frame[0],
-            };
-            Some(((k, T::c(l), f, m), tip))
-        })
-        .collect()
 }
 
 /// The grid step of the rod benches: s_per/25.6 (0.4 on an infinite period).

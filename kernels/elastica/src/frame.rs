@@ -334,6 +334,20 @@ impl<T: Real> Rod<T> {
     }
 }
 
+/// The shift of a C-kind quotient's zero c ∈ [u1, u2] (ζ's and B's) from its gaps
+/// e1 = u2 − c and e2 = u3 − c: c − u1 = prod/(e1 e2), with prod = (c − u1) e1 e2 known
+/// exactly, where c is nearer u1 than u2 (e1 > (u2 − u1)/2, so the difference would cancel),
+/// else (u2 − u1) − e1.
+fn c_shift<T: Real>(e1: T, e2: T, prod: T, d21: T) -> Shift<T> {
+    let z = T::ZERO;
+    let e3 = if e1 > d21 * T::HALF && e1 > z && e2 > z {
+        prod / (e1 * e2)
+    } else {
+        d21 - e1
+    };
+    Shift { e1, e2, e3 }
+}
+
 impl<T: Real> RodFrame<T> {
     /// The constants δ⁺, δ⁻', δ⁻, λ − tP and ψ(0); the quotients A and B are left to
     /// [`RodFrame::fit_quotients`] (until then blank), ζ's constants to
@@ -490,18 +504,9 @@ impl<T: Real> RodFrame<T> {
         let sgn = |x: T| if x < z { -one } else { one };
         let (k2m, k20) = (zt.k2min, zt.k20);
         let bq = b;
-        let e3z = if k2m > r.d21 * T::HALF && k2m > z && k20 > z {
-            bq * bq / (k2m * k20)
-        } else {
-            r.d21 - k2m
-        };
         let zz = Zero::new(
             QKind::C,
-            &Shift {
-                e1: k2m,
-                e2: k20,
-                e3: e3z,
-            },
+            &c_shift(k2m, k20, bq * bq, r.d21),
             gaps,
             rod.per.m,
             nome.kp,
@@ -586,18 +591,9 @@ impl<T: Real> RodFrame<T> {
         let dmp = self.dminus_p;
         let dm = self.dminus;
         let cm = self.lam_minus_tp;
-        let e3 = if dmp > r.d21 * T::HALF && dmp > z && dm > z {
-            T::c(4.0) * cm * cm / (dmp * dm)
-        } else {
-            r.d21 - dmp
-        };
         let zb = Zero::new(
             QKind::C,
-            &Shift {
-                e1: dmp,
-                e2: dm,
-                e3,
-            },
+            &c_shift(dmp, dm, T::c(4.0) * cm * cm, r.d21),
             gaps,
             rod.per.m,
             nome.kp,

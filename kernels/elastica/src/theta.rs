@@ -713,17 +713,9 @@ impl<T: Real> Quotient<T> {
         *qt = Quotient {
             kind,
             regime: nome.regime,
-            ra: [z; NT],
-            rb: [z; NT],
-            ia: [z; NT],
-            ib: [z; NT],
             c: Cplx::new(one, z),
-            omega: z,
-            per: z,
-            x_shift: z,
             sigma,
-            arg_c: z,
-            per_unwrapped: z,
+            ..Self::blank()
         };
         let tiny = T::EPS * T::EPS;
         let keep = |v: T| if v.abs() < tiny { z } else { v };

@@ -622,64 +622,56 @@ impl<T: Real> Elastic<T> {
         } else {
             None
         };
-        if let Some(Ok((a, rp, q))) = canon {
-            if state_roots_unneeded(&rp, &dl) {
-                let rod = Rod::from_parts(dl.lambda, dl.tp, a, rp, q);
-                return Self::place(
-                    rod,
-                    &dl,
-                    (k0, k3),
-                    frame0,
-                    moment,
-                    mu,
-                    (b1, b2, ek),
-                    None,
-                    None,
-                    elastic,
-                    inner,
-                );
-            }
-        }
-        let sr_full = state_roots(&dl);
-        let sr = sr_full.map(|(r, _)| r);
-        let gaps = sr_full.map(|(_, g)| g);
-        // on the state's roots, the frame's θ ≈ 0 constants from the state too
-        // (`theta_zero_constants`: consistent with those roots, and accurate near θ = 0; near
-        // the unstable straight twisted rod, whose states near the homoclinic's bottom take this
-        // path: host-tests world_ivp, "t, F, M aligned")
-        let mut on_state = false;
-        let rod = match sr {
-            // the state on the axis with no transverse motion (u3 ≤ 0 or subnormal by its own
-            // cubic): the straight rod through it
-            Some(r) if r.u3 == z => {
-                crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
-                straight_rod(dl.lambda, dl.tp, dl.a)
-            }
-            Some(r) if prefer_state_roots(&r, &dl) => {
-                crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
-                on_state = true;
-                Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
-            }
-            _ => {
-                let canon = canon.unwrap_or_else(|| canonical_roots(dl.lambda, dl.tp, dl.a, dl.u0));
-                match (canon, sr) {
-                    (Ok((a, rp, q)), _) => Rod::from_parts(dl.lambda, dl.tp, a, rp, q),
-                    // beyond the a_Min clamp, the state's own roots (always real) still give
-                    // the rod
-                    (Err(WorldError::Domain(DomainError::BelowMinimum { .. })), Some(r)) => {
-                        Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
-                    }
-                    (Err(e), _) => return Err(e),
+        // the rod, the state's gaps and the frame's θ ≈ 0 constants from the state (if any)
+        let (rod, gaps, theta0) = 'pick: {
+            if let Some(Ok((a, rp, q))) = canon {
+                if state_roots_unneeded(&rp, &dl) {
+                    break 'pick (Rod::from_parts(dl.lambda, dl.tp, a, rp, q), None, None);
                 }
             }
-        };
-        // near a straight rod (u2, u3, u0 all near 0 against u3 − u1) the state's roots, with the
-        // frame's θ ≈ 0 constants from the state too (see `near_straight`)
-        let (rod, theta0) = match (sr, gaps) {
-            (Some(r), Some(g)) if near_straight(&rod.per.r, &r, &dl) => {
-                (Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q), Some(g))
-            }
-            _ => (rod, if on_state { gaps } else { None }),
+            let sr_full = state_roots(&dl);
+            let sr = sr_full.map(|(r, _)| r);
+            let gaps = sr_full.map(|(_, g)| g);
+            // on the state's roots, the frame's θ ≈ 0 constants from the state too
+            // (`theta_zero_constants`: consistent with those roots, and accurate near θ = 0;
+            // near the unstable straight twisted rod, whose states near the homoclinic's bottom
+            // take this path: host-tests world_ivp, "t, F, M aligned")
+            let mut on_state = false;
+            let rod = match sr {
+                // the state on the axis with no transverse motion (u3 ≤ 0 or subnormal by its own
+                // cubic): the straight rod through it
+                Some(r) if r.u3 == z => {
+                    crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
+                    straight_rod(dl.lambda, dl.tp, dl.a)
+                }
+                Some(r) if prefer_state_roots(&r, &dl) => {
+                    crate::domain::check_inputs(dl.lambda, dl.tp, dl.a)?;
+                    on_state = true;
+                    Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
+                }
+                _ => {
+                    let canon =
+                        canon.unwrap_or_else(|| canonical_roots(dl.lambda, dl.tp, dl.a, dl.u0));
+                    match (canon, sr) {
+                        (Ok((a, rp, q)), _) => Rod::from_parts(dl.lambda, dl.tp, a, rp, q),
+                        // beyond the a_Min clamp, the state's own roots (always real) still give
+                        // the rod
+                        (Err(WorldError::Domain(DomainError::BelowMinimum { .. })), Some(r)) => {
+                            Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q)
+                        }
+                        (Err(e), _) => return Err(e),
+                    }
+                }
+            };
+            // near a straight rod (u2, u3, u0 all near 0 against u3 − u1) the state's roots, with
+            // the frame's θ ≈ 0 constants from the state too (see `near_straight`)
+            let (rod, theta0) = match (sr, gaps) {
+                (Some(r), Some(g)) if near_straight(&rod.per.r, &r, &dl) => {
+                    (Rod::from_parts(dl.lambda, dl.tp, dl.a, r, dl.q), Some(g))
+                }
+                _ => (rod, if on_state { gaps } else { None }),
+            };
+            (rod, gaps, theta0)
         };
         Self::place(
             rod,

@@ -95,6 +95,36 @@ pub(crate) fn max_col2<T: Real>(j: &M6<T>) -> T {
     best
 }
 
+/// Takes out of q its components along the orthonormal directions `us` and out of b the same
+/// combinations of their images `cs` (b stays the image of q under a linear map taking each
+/// u_k to c_k): one Gram–Schmidt step of a direction and its image.
+pub(crate) fn project_out_pair<T: Real>(q: &mut V6<T>, b: &mut V6<T>, us: &[V6<T>], cs: &[V6<T>]) {
+    for (u, cu) in us.iter().zip(cs.iter()) {
+        let p = q
+            .iter()
+            .zip(u.iter())
+            .fold(T::ZERO, |a, (&x, &y)| a + x * y);
+        for ((qe, be), (&ue, &ce)) in q.iter_mut().zip(b.iter_mut()).zip(u.iter().zip(cu.iter())) {
+            *qe = *qe - p * ue;
+            *be = *be - p * ce;
+        }
+    }
+}
+
+/// J ← J + Σ_k (c_k − J u_k) u_kᵀ over orthonormal u_k: J then maps every u_k to c_k and is
+/// unchanged on their orthogonal complement.
+pub(crate) fn impose_images<T: Real>(j: &mut M6<T>, us: &[V6<T>], cs: &[V6<T>]) {
+    for (u, cu) in us.iter().zip(cs.iter()) {
+        let ju = mat_vec(j, u);
+        for ((row, &ci), &jui) in j.iter_mut().zip(cu.iter()).zip(ju.iter()) {
+            let c = ci - jui;
+            for (e, &ue) in row.iter_mut().zip(u.iter()) {
+                *e = *e + c * ue;
+            }
+        }
+    }
+}
+
 /// Broyden's rank-one update J ← J + (Δr − J δ) δᵀ / (δᵀδ) (the "good" update: the model
 /// then reproduces the last secant exactly).
 pub(crate) fn broyden<T: Real>(j: &mut M6<T>, delta: &V6<T>, dr: &V6<T>) {

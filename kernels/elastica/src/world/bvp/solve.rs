@@ -1,7 +1,9 @@
 //! The Newton iteration (dogleg or damped steps in a trust region), the Jacobian and the
 //! continuation in the tip pose (method: module docs of `bvp`).
 use super::geom::{rotate_frame, rotation_vector};
-use super::linalg::{broyden, dogleg, mat_vec, norm2, vg, vs, M6, V6};
+use super::linalg::{
+    broyden, dogleg, impose_images, mat_vec, norm2, project_out_pair, vg, vs, M6, V6,
+};
 use super::{BvpError, BvpKind, BvpOptions, BvpSolution, Guess, Loads};
 use crate::vec3::{add, cross, dot, norm, scale, sub};
 use crate::world::{Stiffness, WorldError, WorldRod, WorldState};
@@ -383,18 +385,12 @@ impl<T: Real> Problem<T> {
         }
         for (q, b) in qs.iter().zip(bs.iter()).take(nq) {
             let (mut q, mut b) = (*q, *b);
-            for (u, cu) in us.iter().zip(cs.iter()).take(nu) {
-                let p = q
-                    .iter()
-                    .zip(u.iter())
-                    .fold(T::ZERO, |a, (&x, &y)| a + x * y);
-                for ((qe, be), (&ue, &ce)) in
-                    q.iter_mut().zip(b.iter_mut()).zip(u.iter().zip(cu.iter()))
-                {
-                    *qe = *qe - p * ue;
-                    *be = *be - p * ce;
-                }
-            }
+            project_out_pair(
+                &mut q,
+                &mut b,
+                us.get(..nu).unwrap_or(&[]),
+                cs.get(..nu).unwrap_or(&[]),
+            );
             let nn = norm2(&q).sqrt();
             if nn > T::c(0.1) {
                 if let (Some(u), Some(cu)) = (us.get_mut(nu), cs.get_mut(nu)) {
@@ -404,15 +400,7 @@ impl<T: Real> Problem<T> {
                 }
             }
         }
-        for (u, cu) in us.iter().zip(cs.iter()).take(nu) {
-            let ju = mat_vec(j, u);
-            for ((row, &ci), &jui) in j.iter_mut().zip(cu.iter()).zip(ju.iter()) {
-                let c = ci - jui;
-                for (e, &ue) in row.iter_mut().zip(u.iter()) {
-                    *e = *e + c * ue;
-                }
-            }
-        }
+        impose_images(j, us.get(..nu).unwrap_or(&[]), cs.get(..nu).unwrap_or(&[]));
     }
 
     /// The orthonormalized exact directions q_i and their images b_i = J q_i
@@ -485,18 +473,12 @@ impl<T: Real> Problem<T> {
             let [b0, b1, b2] = scale(T::ONE / lens, dpos);
             let [b3, b4, b5] = super::geom::inv_left_jacobian(w, dth);
             let mut b = [b0, b1, b2, b3, b4, b5];
-            for (qj, bj) in qs.iter().zip(bs.iter()).take(nq) {
-                let p = q
-                    .iter()
-                    .zip(qj.iter())
-                    .fold(T::ZERO, |a, (&x, &y)| a + x * y);
-                for ((qe, be), (&qje, &bje)) in
-                    q.iter_mut().zip(b.iter_mut()).zip(qj.iter().zip(bj.iter()))
-                {
-                    *qe = *qe - p * qje;
-                    *be = *be - p * bje;
-                }
-            }
+            project_out_pair(
+                &mut q,
+                &mut b,
+                qs.get(..nq).unwrap_or(&[]),
+                bs.get(..nq).unwrap_or(&[]),
+            );
             let nn = norm2(&q).sqrt();
             // kept where q stands out of its terms by 1e3 and the image's rounding
             // (ε · its terms) is below √ε of it
